@@ -1,0 +1,82 @@
+cmake_minimum_required(VERSION 3.22)
+project(armfit VERSION 0.1.0 DESCRIPTION "Passive musculoskeletal elbow model fitting" LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+option(ARMFIT_BUILD_TESTS "Build the test suite" ON)
+option(ARMFIT_BUILD_APPS "Build armfit_cli and armfit_bench" ON)
+
+include(GNUInstallDirs)
+
+# Dependencies: Debian 12 packages only (see README).
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(SUNDIALS 6 REQUIRED)
+find_package(yaml-cpp REQUIRED)
+find_package(nlohmann_json 3 REQUIRED)
+find_package(fmt REQUIRED)
+
+# Warnings, as an INTERFACE target that in-tree targets link privately.
+add_library(armfit_warnings INTERFACE)
+target_compile_options(armfit_warnings INTERFACE
+  $<$<CXX_COMPILER_ID:GNU,Clang>:-Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wno-sign-conversion>)
+
+# Header-only dynamics: the model, no I/O, no SUNDIALS.
+add_library(armfit_dynamics INTERFACE)
+add_library(armfit::dynamics ALIAS armfit_dynamics)
+set_target_properties(armfit_dynamics PROPERTIES EXPORT_NAME dynamics)
+target_include_directories(armfit_dynamics INTERFACE
+  $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>
+  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+target_compile_features(armfit_dynamics INTERFACE cxx_std_17)
+
+# The compiled engine: simulation, file I/O.
+file(GLOB ARMFIT_ENGINE_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/*/*.cpp)
+file(GLOB ARMFIT_ENGINE_HEADERS CONFIGURE_DEPENDS RELATIVE ${PROJECT_SOURCE_DIR}/src ${PROJECT_SOURCE_DIR}/src/*/*.hpp)
+add_library(armfit_engine ${ARMFIT_ENGINE_SOURCES})
+add_library(armfit::engine ALIAS armfit_engine)
+set_target_properties(armfit_engine PROPERTIES EXPORT_NAME engine OUTPUT_NAME armfit
+  POSITION_INDEPENDENT_CODE ON)
+target_include_directories(armfit_engine PUBLIC
+  $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/src>
+  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/armfit>)
+target_link_libraries(armfit_engine
+  PUBLIC armfit::dynamics
+  PRIVATE $<BUILD_INTERFACE:armfit_warnings> SUNDIALS::cvode_shared SUNDIALS::nvecserial_shared
+          SUNDIALS::sunlinsoldense_shared SUNDIALS::sunmatrixdense_shared
+          SUNDIALS::sunnonlinsolfixedpoint_shared SUNDIALS::sunnonlinsolnewton_shared
+          yaml-cpp nlohmann_json::nlohmann_json fmt::fmt)
+target_compile_definitions(armfit_engine PRIVATE ARMFIT_VERSION="${PROJECT_VERSION}")
+
+if(ARMFIT_BUILD_APPS)
+  add_subdirectory(apps)
+endif()
+
+if(ARMFIT_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+
+# Installation and the CMake package: find_package(armfit CONFIG) gives armfit::dynamics and
+# armfit::engine.
+install(DIRECTORY include/armfit DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+foreach(h ${ARMFIT_ENGINE_HEADERS})
+  get_filename_component(dir ${h} DIRECTORY)
+  install(FILES src/${h} DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/armfit/${dir})
+endforeach()
+install(TARGETS armfit_dynamics armfit_engine EXPORT armfitTargets
+  LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
+  ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
+  RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(EXPORT armfitTargets NAMESPACE armfit:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/armfit)
+include(CMakePackageConfigHelpers)
+configure_package_config_file(cmake/armfitConfig.cmake.in
+  ${PROJECT_BINARY_DIR}/armfitConfig.cmake INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/armfit)
+write_basic_package_version_file(${PROJECT_BINARY_DIR}/armfitConfigVersion.cmake
+  COMPATIBILITY SameMinorVersion)
+install(FILES ${PROJECT_BINARY_DIR}/armfitConfig.cmake ${PROJECT_BINARY_DIR}/armfitConfigVersion.cmake
+  DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/armfit)

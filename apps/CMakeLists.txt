@@ -1,0 +1,9 @@
+find_package(CLI11 REQUIRED)
+
+add_executable(armfit_cli armfit_cli.cpp)
+target_link_libraries(armfit_cli PRIVATE armfit::engine armfit_warnings CLI11::CLI11 fmt::fmt)
+
+add_executable(armfit_bench armfit_bench.cpp)
+target_link_libraries(armfit_bench PRIVATE armfit::engine armfit_warnings CLI11::CLI11 fmt::fmt)
+
+install(TARGETS armfit_cli armfit_bench RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

@@ -1,0 +1,137 @@
+// armfit_bench: speed of the simulator (a benchmark, not a test; nothing here asserts).
+//
+// Per experiment and load: the median wall time of a 2-s simulation on the 200 Hz grid over
+// several batches, with CVODE's step, right-hand-side and root-function counts and the
+// switching events, at the tolerance the fit uses; then the same totals for each
+// integration method, so the choice of method rests on a measurement.
+#include <CLI/CLI.hpp>
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <chrono>
+#include <ctime>
+#include <fstream>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include "armfit/model.hpp"
+#include "io/subject_file.hpp"
+#include "simulate/simulator.hpp"
+
+namespace {
+
+std::string cpu_model() {
+  std::ifstream in("/proc/cpuinfo");
+  std::string line;
+  while (std::getline(in, line))
+    if (line.rfind("model name", 0) == 0) return line.substr(line.find(':') + 2);
+  return "unknown CPU";
+}
+
+std::string today() {
+  std::time_t now = std::time(nullptr);
+  char buf[32];
+  std::strftime(buf, sizeof buf, "%Y-%m-%d", std::gmtime(&now));
+  return buf;
+}
+
+double median(std::vector<double> v) {
+  std::sort(v.begin(), v.end());
+  const std::size_t n = v.size();
+  return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
+}
+
+struct Timing {
+  double median_us = 0;
+  armfit::SimResult last;
+};
+
+// Median over `batches` of the mean time of `reps` simulations.
+Timing time_simulation(armfit::Simulator& sim, const armfit::ArmModel<double>& model, double theta0,
+                       const std::vector<double>& grid, int batches, int reps) {
+  armfit::Trajectory traj;
+  Timing t;
+  t.last = sim.simulate(model, theta0, grid, traj);  // warm-up
+  std::vector<double> per_sim;
+  for (int b = 0; b < batches; ++b) {
+    const auto start = std::chrono::steady_clock::now();
+    for (int i = 0; i < reps; ++i) t.last = sim.simulate(model, theta0, grid, traj);
+    const std::chrono::duration<double, std::micro> dt = std::chrono::steady_clock::now() - start;
+    per_sim.push_back(dt.count() / reps);
+  }
+  t.median_us = median(per_sim);
+  return t;
+}
+
+const char* method_name(armfit::IntegrationMethod m) {
+  switch (m) {
+    case armfit::IntegrationMethod::adams_fixed_point: return "Adams + fixed point";
+    case armfit::IntegrationMethod::adams_newton: return "Adams + Newton (dense)";
+    case armfit::IntegrationMethod::bdf_newton: return "BDF + Newton (dense, analytic J)";
+  }
+  return "?";
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"armfit_bench: simulator speed per experiment and load, and per integration method"};
+  std::string subject_file = "data/P1.yaml", params_file = "data/P1.table3.yaml";
+  int batches = 7, reps = 200;
+  double rtol = armfit::SolverOptions{}.rtol, atol = armfit::SolverOptions{}.atol;
+  app.add_option("--subject", subject_file, "Subject file")->capture_default_str();
+  app.add_option("--params", params_file, "Passive parameters file")->capture_default_str();
+  app.add_option("--batches", batches, "Timed batches (the median is reported)")->capture_default_str();
+  app.add_option("--reps", reps, "Simulations per batch")->capture_default_str();
+  app.add_option("--rtol", rtol, "Relative tolerance")->capture_default_str();
+  app.add_option("--atol", atol, "Absolute tolerance")->capture_default_str();
+  CLI11_PARSE(app, argc, argv);
+
+  try {
+    const armfit::LoadedSubject loaded = armfit::load_subject(subject_file);
+    const armfit::PassiveParams<double> params = armfit::load_params(params_file);
+    const std::vector<double> grid = armfit::uniform_grid(2.0, 200.0);
+
+    fmt::print("armfit_bench {} | {} | {} hardware threads | {}\n", today(), cpu_model(),
+               std::thread::hardware_concurrency(), subject_file);
+    fmt::print("2-s simulations at 200 Hz, rtol {:g}, atol {:g}, median of {} batches x {} runs\n\n",
+               rtol, atol, batches, reps);
+
+    const std::vector<armfit::IntegrationMethod> methods = {
+        armfit::IntegrationMethod::adams_fixed_point, armfit::IntegrationMethod::adams_newton,
+        armfit::IntegrationMethod::bdf_newton};
+    for (const auto method : methods) {
+      armfit::SolverOptions opt;
+      opt.rtol = rtol;
+      opt.atol = atol;
+      opt.method = method;
+      armfit::Simulator sim(opt);
+      fmt::print("{}\n", method_name(method));
+      fmt::print("  {:>4} {:>5} {:>10} {:>7} {:>8} {:>8} {:>7}  {}\n", "exp", "load", "us/sim", "steps",
+                 "rhs", "g evals", "events", "status");
+      double total_us = 0;
+      long total_steps = 0, total_rhs = 0;
+      for (int e = 1; e <= 3; ++e) {
+        for (double load : {0.0, 1.0, 2.0}) {
+          const auto exp = *armfit::experiment_from_number(e);
+          const auto model = armfit::make_model(loaded.subject, params, exp, load);
+          const double theta0 = armfit::nominal_theta0(exp, loaded.subject.limits.theta_lim1);
+          const Timing t = time_simulation(sim, model, theta0, grid, batches, reps);
+          fmt::print("  {:>4} {:>5.0f} {:>10.1f} {:>7} {:>8} {:>8} {:>7}  {}\n", e, load, t.median_us,
+                     t.last.steps, t.last.rhs_evals, t.last.root_evals, t.last.events,
+                     armfit::to_string(t.last.status));
+          total_us += t.median_us;
+          total_steps += t.last.steps;
+          total_rhs += t.last.rhs_evals;
+        }
+      }
+      fmt::print("  all nine configurations: {:.1f} us, {} steps, {} rhs evaluations\n\n", total_us,
+                 total_steps, total_rhs);
+    }
+  } catch (const std::exception& e) {
+    fmt::print(stderr, "armfit_bench: error: {}\n", e.what());
+    return 1;
+  }
+  return 0;
+}

@@ -1,0 +1,129 @@
+// armfit_cli: the command-line front end. It parses options and calls into the engine.
+#include <CLI/CLI.hpp>
+#include <fmt/format.h>
+
+#include <cmath>
+#include <cstdio>
+#include <exception>
+#include <optional>
+#include <string>
+
+#include "armfit/model.hpp"
+#include "io/atomic_file.hpp"
+#include "io/input_error.hpp"
+#include "io/subject_file.hpp"
+#include "report/trajectory_csv.hpp"
+#include "simulate/simulator.hpp"
+
+namespace {
+
+// Exit statuses, stated in --help.
+constexpr int exit_ok = 0;
+constexpr int exit_input = 1;       // a file or an option value is wrong
+constexpr int exit_usage = 2;       // the command line itself is wrong
+constexpr int exit_simulation = 3;  // the solver could not simulate
+
+struct SimulateOptions {
+  std::string subject, params, out;
+  int experiment = 0;
+  double load = 0;
+  std::optional<double> theta0;
+  double duration = 2.0;
+  double rate = 200.0;
+  std::string sign;
+};
+
+int run_simulate(const SimulateOptions& o) {
+  const auto experiment = armfit::experiment_from_number(o.experiment);
+  if (!experiment)
+    throw armfit::InputError("--experiment", 0, "",
+                             fmt::format("unknown experiment {} (expected 1, 2 or 3)", o.experiment));
+  if (!(o.load >= 0) || !std::isfinite(o.load))
+    throw armfit::InputError("--load", 0, "", "hand load must be a finite number of kg >= 0");
+  if (!(o.duration > 0) || !std::isfinite(o.duration))
+    throw armfit::InputError("--duration", 0, "", "duration must be a positive number of seconds");
+  if (!(o.rate > 0) || !std::isfinite(o.rate))
+    throw armfit::InputError("--rate", 0, "", "rate must be a positive number of Hz");
+
+  armfit::LoadedSubject loaded = armfit::load_subject(o.subject);
+  for (const auto& w : loaded.warnings) fmt::print(stderr, "warning: {}\n", w);
+  if (!o.sign.empty()) {
+    try {
+      loaded.subject.sign = armfit::parse_muscle_torque_sign(o.sign);
+    } catch (const std::invalid_argument& e) {
+      throw armfit::InputError("--sign", 0, "", e.what());
+    }
+  }
+  const armfit::PassiveParams<double> params = armfit::load_params(o.params);
+  const armfit::ArmModel<double> model = armfit::make_model(loaded.subject, params, *experiment, o.load);
+  const double theta0 =
+      o.theta0.value_or(armfit::nominal_theta0(*experiment, loaded.subject.limits.theta_lim1));
+  if (!std::isfinite(theta0)) throw armfit::InputError("--theta0", 0, "", "initial angle must be finite");
+
+  armfit::Simulator sim;
+  armfit::Trajectory traj;
+  const armfit::SimResult r = sim.simulate(model, theta0, armfit::uniform_grid(o.duration, o.rate), traj);
+  if (!r.ok()) {
+    fmt::print(stderr, "armfit_cli: error: simulation failed ({}): {}\n", armfit::to_string(r.status),
+               r.message);
+    return exit_simulation;
+  }
+  armfit::write_file_atomically(o.out, armfit::format_simulation_csv(model, traj));
+  fmt::print("{}: experiment {}, {} kg, J = {:.4g} kg m^2, theta0 = {:.4f} rad, {} samples, "
+             "{} steps, {} switching events -> {}\n",
+             loaded.subject.name, o.experiment, o.load, model.J, theta0, traj.t.size(), r.steps,
+             r.events, o.out);
+  return exit_ok;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"armfit: fits a passive musculoskeletal elbow model (Yu & Wilson) to free-fall "
+               "recordings of the forearm.\n"
+               "Exit status: 0 success, 1 bad input file or value, 2 bad command line, "
+               "3 simulation failed."};
+  app.require_subcommand(1);
+
+  SimulateOptions so;
+  CLI::App* simulate = app.add_subcommand(
+      "simulate", "Simulate one free-fall experiment and write t,theta,omega, the muscle forces and "
+                  "torque terms as CSV.");
+  simulate->add_option("--subject", so.subject, "Subject file (YAML, e.g. data/P1.yaml)")->required();
+  simulate->add_option("--params", so.params, "Passive parameters file (YAML, e.g. data/P1.table3.yaml)")
+      ->required();
+  simulate->add_option("--experiment", so.experiment,
+                       "1: upper arm vertical, 2: horizontal (flexion), 3: leaned 45 deg")
+      ->required();
+  simulate->add_option("--load", so.load, "Hand load [kg]")->default_val(0.0);
+  simulate->add_option("--out", so.out, "Output CSV file")->required();
+  simulate->add_option("--theta0", so.theta0,
+                       "Initial elbow angle [rad] (default: 90 deg for experiment 1, theta_lim1 for "
+                       "2, 45 deg for 3)");
+  simulate->add_option("--duration", so.duration, "Simulated time after release [s]")->default_val(2.0);
+  simulate->add_option("--rate", so.rate, "Output sample rate [Hz]")->default_val(200.0);
+  simulate->add_option("--sign", so.sign,
+                       "Muscle torque sign: consistent (virtual work, default) or as_printed "
+                       "(eqs. 2, 10, 11 as printed); overrides the subject file");
+
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::CallForHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForAllHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::ParseError& e) {
+    fmt::print(stderr, "armfit_cli: error: {}\n", e.what());
+    return exit_usage;
+  }
+  try {
+    if (*simulate) return run_simulate(so);
+  } catch (const armfit::InputError& e) {
+    fmt::print(stderr, "armfit_cli: error: {}\n", e.what());
+    return exit_input;
+  } catch (const std::exception& e) {
+    fmt::print(stderr, "armfit_cli: error: {}\n", e.what());
+    return exit_input;
+  }
+  return exit_usage;
+}

@@ -1,0 +1,313 @@
+// The equation of motion of the passive elbow (journal sec. 3.3, eqs. 1-12) as a hybrid
+// system: a smooth right-hand side per discrete mode, and switching functions whose zeros
+// are the surfaces where the mode changes.
+//
+//   J theta'' = tau_lim1 + tau_lim2 + tau_biceps + tau_triceps
+//               + (m_arm d_arm + m_load d_load) g G(theta) - b_arm theta'        (eqs. 2, 10, 11)
+//
+// The model (ArmModel) is const data; the discrete mode (which limit zone, whether the limit
+// damper acts, which muscles are taut) is per-simulation state held by the caller, e.g. in
+// a Workspace. Inside a mode every term is a smooth function of (theta, theta'), extended
+// analytically past its switching surface, so an integrator step that overshoots a surface
+// is still accurate up to the located root.
+#pragma once
+
+#include <array>
+#include <cmath>
+
+#include "armfit/experiment.hpp"
+#include "armfit/inertia.hpp"
+#include "armfit/joint_limits.hpp"
+#include "armfit/muscle.hpp"
+#include "armfit/parameters.hpp"
+#include "armfit/subject.hpp"
+
+namespace armfit {
+
+/// Everything the dynamics of one experiment configuration depend on.
+template <typename T = double>
+struct ArmModel {
+  ArmGeometry<T> arm;
+  JointLimits<T> limits;
+  PassiveParams<T> params;
+  Experiment experiment = Experiment::flexion_horizontal;
+  T m_load = T(0);  ///< hand load [kg], >= 0 (journal: 0, 1, 2)
+  T J = T(0);       ///< moment of inertia about the elbow [kg m^2], > 0 (eq. 12 or Table 2)
+  T g = T(standard_gravity);  ///< gravitational acceleration [m/s^2], > 0
+  MuscleTorqueSign sign = MuscleTorqueSign::consistent;
+
+  template <typename U>
+  ArmModel<U> cast() const {
+    return {arm.template cast<U>(), limits.template cast<U>(), params.template cast<U>(),
+            experiment, U(m_load), U(J), U(g), sign};
+  }
+};
+
+/// The model of one configuration (experiment, hand load) of a subject.
+inline ArmModel<double> make_model(const Subject& s, const PassiveParams<double>& p, Experiment e,
+                                   double m_load) {
+  return {s.arm, s.limits, p, e, m_load, s.J(m_load), s.gravity, s.sign};
+}
+
+/// Optional contractile-element forces F_CE,1(t), F_CE,2(t) [N] (eq. 3); zero when passive.
+template <typename T = double>
+struct ActiveForces {
+  T F_CE1 = T(0);  ///< biceps contractile force [N], >= 0
+  T F_CE2 = T(0);  ///< triceps contractile force [N], >= 0
+};
+
+/// Discrete state of the hybrid system.
+struct Mode {
+  LimitZone zone = LimitZone::none;
+  bool limit_damping = false;          ///< the one-sided limit damper of eqs. 8-9 acts
+  std::array<bool, 2> taut{true, true};  ///< muscle i carries its unclipped force
+};
+
+/// Switching functions, in this order (see switching_functions).
+enum SwitchIndex : int {
+  switch_lim1 = 0,          ///< theta - theta_lim1
+  switch_lim2 = 1,          ///< theta - theta_lim2
+  switch_limit_rate = 2,    ///< theta' inside a limit zone (the limit damper toggles)
+  switch_biceps = 3,        ///< unclipped biceps force (slack / taut)
+  switch_triceps = 4,       ///< unclipped triceps force
+  switch_count = 5,
+};
+
+/// The torque terms of the equation of motion, named as in the paper [N m], with the muscle
+/// tensions [N] that produce the muscle torques.
+template <typename T>
+struct TorqueTerms {
+  T gravity;        ///< (m_arm d_arm + m_load d_load) g G(theta)
+  T joint_damping;  ///< -b_arm theta'
+  T biceps;         ///< muscle torque of F_1 (eq. 2, third term)
+  T triceps;        ///< muscle torque of F_2 (eq. 2, fourth term)
+  T lim1;           ///< tau_lim1 (eq. 8)
+  T lim2;           ///< tau_lim2 (eq. 9)
+  T F1;             ///< biceps tension [N], >= 0 when the muscle is taut
+  T F2;             ///< triceps tension [N]
+
+  T total() const { return gravity + joint_damping + biceps + triceps + lim1 + lim2; }
+};
+
+/// Gravity lever moment (m_arm d_arm + m_load d_load) [kg m].
+template <typename T>
+T gravity_moment(const ArmModel<T>& m) {
+  return m.arm.m_arm * m.arm.d_arm + m.m_load * m.arm.d_load;
+}
+
+/// All torque terms in a given mode. Tensions of taut muscles are their unclipped Hill forces
+/// (eq. 3); slack muscles carry none. Limit torques follow eqs. 8-9 with zone and damper
+/// taken from the mode (see limit_torque).
+template <typename T>
+TorqueTerms<T> torque_terms(const ArmModel<T>& m, const Mode& mode, const T& theta, const T& omega,
+                            const ActiveForces<T>& fce = {}) {
+  const MusclePath<T> p1 = biceps_path(m.arm, theta);
+  const MusclePath<T> p2 = triceps_path(m.arm, theta);
+  TorqueTerms<T> t;
+  t.gravity = gravity_moment(m) * m.g * gravity_factor(m.experiment, theta);
+  t.joint_damping = -m.params.b_arm * omega;
+  t.F1 = mode.taut[0] ? muscle_force_unclipped(Muscle::biceps, m.arm, m.params, p1, omega, fce.F_CE1)
+                      : T(0);
+  t.F2 = mode.taut[1] ? muscle_force_unclipped(Muscle::triceps, m.arm, m.params, p2, omega, fce.F_CE2)
+                      : T(0);
+  t.biceps = muscle_torque(m.sign, t.F1, p1.dl);
+  t.triceps = muscle_torque(m.sign, t.F2, p2.dl);
+  const T tau_lim = limit_torque(mode.zone, mode.limit_damping, m.limits, m.params, theta, omega);
+  t.lim1 = mode.zone == LimitZone::extension ? tau_lim : T(0);
+  t.lim2 = mode.zone == LimitZone::flexion ? tau_lim : T(0);
+  return t;
+}
+
+/// The same torques decided directly from the state, as the paper writes them: F_i =
+/// max(0, F_i unclipped) (eq. 3) and eqs. 8-9 by sign tests. Equal to torque_terms in the
+/// mode that mode_from_state gives, away from switching surfaces.
+template <typename T>
+TorqueTerms<T> torque_terms_from_state(const ArmModel<T>& m, const T& theta, const T& omega,
+                                       const ActiveForces<T>& fce = {}) {
+  const MusclePath<T> p1 = biceps_path(m.arm, theta);
+  const MusclePath<T> p2 = triceps_path(m.arm, theta);
+  TorqueTerms<T> t;
+  t.gravity = gravity_moment(m) * m.g * gravity_factor(m.experiment, theta);
+  t.joint_damping = -m.params.b_arm * omega;
+  const T f1 = muscle_force_unclipped(Muscle::biceps, m.arm, m.params, p1, omega, fce.F_CE1);
+  const T f2 = muscle_force_unclipped(Muscle::triceps, m.arm, m.params, p2, omega, fce.F_CE2);
+  t.F1 = f1 > T(0) ? f1 : T(0);
+  t.F2 = f2 > T(0) ? f2 : T(0);
+  t.biceps = muscle_torque(m.sign, t.F1, p1.dl);
+  t.triceps = muscle_torque(m.sign, t.F2, p2.dl);
+  const auto lim = limit_torques_eq8_9(m.limits, m.params, theta, omega);
+  t.lim1 = lim[0];
+  t.lim2 = lim[1];
+  return t;
+}
+
+/// theta'' = (sum of torques) / J in a given mode (eqs. 2, 10, 11) [rad/s^2].
+template <typename T>
+T acceleration(const ArmModel<T>& m, const Mode& mode, const T& theta, const T& omega,
+               const ActiveForces<T>& fce = {}) {
+  return torque_terms(m, mode, theta, omega, fce).total() / m.J;
+}
+
+/// Partial derivatives of theta'' with respect to theta and theta' in a mode; the Jacobian
+/// of the first-order system is [[0, 1], [dtheta, domega]].
+template <typename T>
+struct AccelerationJacobian {
+  T dtheta;  ///< d theta'' / d theta [1/s^2]
+  T domega;  ///< d theta'' / d theta' [1/s]
+};
+
+/// Analytic derivatives of acceleration(); the tests check them against central differences
+/// and automatic differentiation. For muscle i taut, with a = dl_i/dtheta, F = F_i:
+///   d tau_i/d theta = -s [(b_mi a' theta' + k_mi a) a + F a'],  d tau_i/d theta' = -s b_mi a^2
+/// (s = +1 consistent, -1 as printed).
+template <typename T>
+AccelerationJacobian<T> acceleration_jacobian(const ArmModel<T>& m, const Mode& mode,
+                                              const T& theta, const T& omega,
+                                              const ActiveForces<T>& fce = {}) {
+  const T s = m.sign == MuscleTorqueSign::consistent ? T(1) : T(-1);
+  T dth = gravity_moment(m) * m.g * gravity_factor_derivative(m.experiment, theta);
+  T dom = -m.params.b_arm;
+  const std::array<Muscle, 2> muscles{Muscle::biceps, Muscle::triceps};
+  const std::array<T, 2> F_CE{fce.F_CE1, fce.F_CE2};
+  for (int i = 0; i < 2; ++i) {
+    if (!mode.taut[i]) continue;
+    const Muscle mu = muscles[i];
+    const MusclePath<T> p = muscle_path(mu, m.arm, theta);
+    const T k = muscle_spring(mu, m.params);
+    const T b = muscle_damper(mu, m.params);
+    const T F = muscle_force_unclipped(mu, m.arm, m.params, p, omega, F_CE[i]);
+    const T dF_dtheta = b * p.d2l * omega + k * p.dl;
+    dth -= s * (dF_dtheta * p.dl + F * p.d2l);
+    dom -= s * b * p.dl * p.dl;
+  }
+  if (mode.zone != LimitZone::none) {
+    dth -= m.params.k_lim;
+    if (mode.limit_damping) dom -= m.params.b_lim;
+  }
+  return {dth / m.J, dom / m.J};
+}
+
+/// The switching functions of a mode, g[switch_count]; the mode changes where one crosses
+/// zero. switch_limit_rate is theta' inside a limit zone and the constant 1 outside (no event
+/// there). A muscle with k = b = 0 and no active force never switches (constant 1).
+template <typename T>
+void switching_functions(const ArmModel<T>& m, const Mode& mode, const T& theta, const T& omega,
+                         const ActiveForces<T>& fce, T* g) {
+  g[switch_lim1] = theta - m.limits.theta_lim1;
+  g[switch_lim2] = theta - m.limits.theta_lim2;
+  g[switch_limit_rate] = mode.zone == LimitZone::none ? T(1) : omega;
+  const std::array<Muscle, 2> muscles{Muscle::biceps, Muscle::triceps};
+  const std::array<T, 2> F_CE{fce.F_CE1, fce.F_CE2};
+  for (int i = 0; i < 2; ++i) {
+    const Muscle mu = muscles[i];
+    const bool inert = muscle_spring(mu, m.params) == T(0) && muscle_damper(mu, m.params) == T(0) &&
+                       F_CE[i] == T(0);
+    g[switch_biceps + i] =
+        inert ? T(1)
+              : muscle_force_unclipped(mu, m.arm, m.params, muscle_path(mu, m.arm, theta), omega,
+                                       F_CE[i]);
+  }
+}
+
+namespace detail {
+template <typename T>
+int sign_of(const T& v) { return (v > T(0)) - (v < T(0)); }
+}  // namespace detail
+
+/// The mode the state (theta, theta') is in. `crossing`, when given, holds for each switching
+/// function the direction (+1 / -1, 0 = none) in which it has just crossed zero, as an
+/// integrator's root finder reports; those components follow the crossing direction, the
+/// others the sign of their function. A function exactly zero takes the sign it is about to
+/// have (its first non-vanishing time derivative), so a start on a surface (experiment 2
+/// starts at theta_lim1) enters the right mode.
+template <typename T>
+Mode mode_from_state(const ArmModel<T>& m, const T& theta, const T& omega,
+                     const ActiveForces<T>& fce = {}, const int* crossing = nullptr) {
+  using detail::sign_of;
+  // Provisional mode by strict signs; ties resolved below with the acceleration it gives
+  // (the tied terms are continuous across their surface, so the tie does not matter there).
+  Mode mode;
+  mode.zone = theta > m.limits.theta_lim1 ? LimitZone::extension
+              : theta < m.limits.theta_lim2 ? LimitZone::flexion
+                                            : LimitZone::none;
+  std::array<T, switch_count> g;
+  switching_functions(m, mode, theta, omega, fce, g.data());
+  mode.taut = {g[switch_biceps] > T(0), g[switch_triceps] > T(0)};
+  mode.limit_damping = (mode.zone == LimitZone::extension && omega > T(0)) ||
+                       (mode.zone == LimitZone::flexion && omega < T(0));
+  const T acc = acceleration(m, mode, theta, omega, fce);
+
+  auto direction = [&](int i, const T& value, const T& rate, const T& second) {
+    if (crossing && crossing[i] != 0) return crossing[i];
+    if (int s = sign_of(value)) return s;
+    if (int s = sign_of(rate)) return s;
+    return sign_of(second);
+  };
+  const int s1 = direction(switch_lim1, g[switch_lim1], omega, acc);
+  const int s2 = direction(switch_lim2, g[switch_lim2], omega, acc);
+  mode.zone = s1 > 0 ? LimitZone::extension : s2 < 0 ? LimitZone::flexion : LimitZone::none;
+  const int sw = direction(switch_limit_rate, omega, acc, T(0));
+  mode.limit_damping = (mode.zone == LimitZone::extension && sw > 0) ||
+                       (mode.zone == LimitZone::flexion && sw < 0);
+  const std::array<Muscle, 2> muscles{Muscle::biceps, Muscle::triceps};
+  for (int i = 0; i < 2; ++i) {
+    const Muscle mu = muscles[i];
+    const MusclePath<T> p = muscle_path(mu, m.arm, theta);
+    const T k = muscle_spring(mu, m.params);
+    const T b = muscle_damper(mu, m.params);
+    // dF/dt ignoring dF_CE/dt, and the sign dF/dt takes once theta' has grown from zero.
+    const T rate = k * p.dl * omega + b * (p.d2l * omega * omega + p.dl * acc);
+    mode.taut[i] = direction(switch_biceps + i, g[switch_biceps + i], rate, p.dl * acc) > 0;
+  }
+  return mode;
+}
+
+/// Energy stored in the conservative parts of the model [J]. With all dampers zero, no
+/// active force and the consistent sign, total() is a constant of the motion.
+template <typename T>
+struct EnergyTerms {
+  T kinetic;   ///< J theta'^2 / 2
+  T gravity;   ///< (m_arm d_arm + m_load d_load) g P(theta), -dP/dtheta = G(theta)
+  T biceps;    ///< k_m1 (x_1 - x_10)^2 / 2 while x_1 > x_10 (slack: 0)
+  T triceps;   ///< k_m2 (x_2 - x_20)^2 / 2 while x_2 > x_20
+  T limits;    ///< k_lim (theta - theta_lim)^2 / 2 inside a limit zone
+
+  T total() const { return kinetic + gravity + biceps + triceps + limits; }
+};
+
+template <typename T>
+EnergyTerms<T> energy_terms(const ArmModel<T>& m, const T& theta, const T& omega) {
+  EnergyTerms<T> e;
+  e.kinetic = m.J * omega * omega / T(2);
+  e.gravity = gravity_moment(m) * m.g * gravity_potential_factor(m.experiment, theta);
+  auto elastic = [&](Muscle mu) {
+    const T x = bulk_length(mu, m.arm, muscle_path(mu, m.arm, theta).l);
+    const T stretch = x - natural_length(mu, m.arm);
+    return stretch > T(0) ? muscle_spring(mu, m.params) * stretch * stretch / T(2) : T(0);
+  };
+  e.biceps = elastic(Muscle::biceps);
+  e.triceps = elastic(Muscle::triceps);
+  T depth = T(0);
+  if (theta > m.limits.theta_lim1) depth = theta - m.limits.theta_lim1;
+  if (theta < m.limits.theta_lim2) depth = theta - m.limits.theta_lim2;
+  e.limits = m.params.k_lim * depth * depth / T(2);
+  return e;
+}
+
+/// Per-simulation mutable state of the header-level dynamics: the current mode and the
+/// active forces at the current time. Kept apart from the const ArmModel, so that one model
+/// can be simulated by several threads, each with its own workspace.
+template <typename T = double>
+struct Workspace {
+  Mode mode;
+  ActiveForces<T> fce;
+};
+
+/// State derivative of the first-order system y = (theta, theta'):  y' = (theta', theta'').
+template <typename T>
+std::array<T, 2> state_derivative(const ArmModel<T>& m, const Workspace<T>& ws,
+                                  const std::array<T, 2>& y) {
+  return {y[1], acceleration(m, ws.mode, y[0], y[1], ws.fce)};
+}
+
+}  // namespace armfit

@@ -1,0 +1,75 @@
+// Plain parameter structs of the Yu & Wilson arm model (journal sec. 3.3, Tables 2 and 3).
+//
+// Every field is in SI units; each doc comment states the unit and the valid range once.
+// The structs are templated on the scalar type so that automatic-differentiation types can
+// flow through the dynamics (sensitivities with respect to parameters); `cast<U>()` converts.
+#pragma once
+
+#include <array>
+#include <cstddef>
+#include <string_view>
+
+namespace armfit {
+
+/// Measured anthropometry of forearm, hand and the two muscle groups (journal Table 2, Fig. 1).
+template <typename T = double>
+struct ArmGeometry {
+  T m_arm;   ///< forearm + hand mass [kg], > 0
+  T d11;     ///< elbow centre to biceps free-tendon origin, upper arm [m], > 0
+  T d12;     ///< elbow centre to biceps free-tendon insertion, forearm [m], > 0
+  T d21;     ///< triceps wrap radius = elbow centre to triceps insertion [m], > 0, < d22
+  T d22;     ///< elbow centre to triceps free-tendon origin [m], > d21
+  T x1t;     ///< biceps free-tendon length (fixed, eq. 4) [m], > 0
+  T x2t;     ///< triceps free-tendon length (fixed, eq. 6) [m], > 0
+  T x10;     ///< biceps bulk-muscle natural length x_{1,0} (eq. 3) [m], > 0
+  T x20;     ///< triceps bulk-muscle natural length x_{2,0} (eq. 3) [m], > 0
+  T l_arm;   ///< cylinder length, elbow centre to 2nd knuckle (eq. 12) [m], > 0
+  T d_arm;   ///< elbow centre to forearm + hand centre of mass [m], > 0
+  T d_load;  ///< elbow centre to centre of the hand load [m], > 0
+  T r_arm;   ///< forearm cylinder radius (eq. 12) [m], > 0
+
+  template <typename U>
+  ArmGeometry<U> cast() const {
+    return {U(m_arm), U(d11), U(d12), U(d21), U(d22), U(x1t), U(x2t),
+            U(x10),   U(x20), U(l_arm), U(d_arm), U(d_load), U(r_arm)};
+  }
+};
+
+/// Joint-limit angles of eqs. 8-9 (journal sec. 6: measured on P1).
+template <typename T = double>
+struct JointLimits {
+  T theta_lim1;  ///< extension limit [rad], (theta_lim2, pi]; journal: 2.618 (150 deg)
+  T theta_lim2;  ///< flexion limit [rad], [0, theta_lim1); journal: 0.873 (50 deg)
+
+  template <typename U>
+  JointLimits<U> cast() const { return {U(theta_lim1), U(theta_lim2)}; }
+};
+
+/// The seven passive parameters the fit estimates (journal sec. 5, Table 3).
+/// Bounds used by the fit: springs [0, 1000], dampers [0, 100].
+template <typename T = double>
+struct PassiveParams {
+  T b_arm;  ///< joint soft-tissue damping [N m s/rad], [0, 100]
+  T k_m1;   ///< biceps parallel spring [N/m], [0, 1000]
+  T b_m1;   ///< biceps parallel damper [N s/m], [0, 100]
+  T k_m2;   ///< triceps parallel spring [N/m], [0, 1000]
+  T b_m2;   ///< triceps parallel damper [N s/m], [0, 100]
+  T k_lim;  ///< joint-limit rotational spring, both limits (eqs. 8-9) [N m/rad], [0, 1000]
+  T b_lim;  ///< joint-limit one-sided damper, both limits (eqs. 8-9) [N m s/rad], [0, 100]
+
+  static constexpr std::size_t size = 7;
+  /// Field names in the paper's symbols, in the order of as_array().
+  static constexpr std::array<std::string_view, size> names = {
+      "b_arm", "k_m1", "b_m1", "k_m2", "b_m2", "k_lim", "b_lim"};
+
+  std::array<T, size> as_array() const { return {b_arm, k_m1, b_m1, k_m2, b_m2, k_lim, b_lim}; }
+  static PassiveParams from_array(const std::array<T, size>& v) {
+    return {v[0], v[1], v[2], v[3], v[4], v[5], v[6]};
+  }
+  template <typename U>
+  PassiveParams<U> cast() const {
+    return {U(b_arm), U(k_m1), U(b_m1), U(k_m2), U(b_m2), U(k_lim), U(b_lim)};
+  }
+};
+
+}  // namespace armfit

@@ -1,0 +1,494 @@
+// Reading and checking subject and parameters files. Every problem becomes an InputError
+// naming file, line and dotted key, because these files are written by hand from tables and
+// the typical mistake (a typo, mm instead of m, a swapped pair) must be found before a fit
+// runs for minutes on it.
+#include "io/subject_file.hpp"
+
+#include <yaml-cpp/yaml.h>
+
+#include <algorithm>
+#include <charconv>
+#include <cmath>
+#include <cstdio>
+#include <cerrno>
+#include <initializer_list>
+#include <map>
+#include <stdexcept>
+#include <system_error>
+
+#include <fmt/format.h>
+
+#include "armfit/inertia.hpp"
+
+namespace armfit {
+namespace {
+
+namespace fs = std::filesystem;
+using Keys = std::initializer_list<std::string_view>;
+
+int line_of(const YAML::Node& n) {
+  const YAML::Mark m = n.Mark();
+  return m.is_null() ? 0 : m.line + 1;
+}
+
+/// A scalar as it may appear in a one-line message: quoted, control characters escaped,
+/// long text cut.
+std::string quote_text(std::string_view s) {
+  constexpr std::size_t max_len = 40;
+  std::string out = "\"";
+  for (std::size_t i = 0; i < s.size() && i < max_len; ++i) {
+    const unsigned char c = static_cast<unsigned char>(s[i]);
+    if (c == '"' || c == '\\') {
+      out += '\\';
+      out += static_cast<char>(c);
+    } else if (c < 0x20 || c == 0x7f) {
+      out += fmt::format("\\x{:02x}", c);
+    } else {
+      out += static_cast<char>(c);
+    }
+  }
+  if (s.size() > max_len) out += "...";
+  return out + "\"";
+}
+
+/// What a node holds, for "expected X, got Y".
+std::string describe(const YAML::Node& n) {
+  switch (n.Type()) {
+    case YAML::NodeType::Null: return "no value";
+    case YAML::NodeType::Sequence: return "a list";
+    case YAML::NodeType::Map: return "a map";
+    case YAML::NodeType::Scalar: return quote_text(n.Scalar());
+    case YAML::NodeType::Undefined: break;
+  }
+  return "nothing";
+}
+
+/// Optimal string alignment distance (Levenshtein plus adjacent transpositions): "hieght"
+/// is one edit from "height", as a typist would count it.
+std::size_t edit_distance(std::string_view a, std::string_view b) {
+  std::vector<std::vector<std::size_t>> d(a.size() + 1, std::vector<std::size_t>(b.size() + 1));
+  for (std::size_t i = 0; i <= a.size(); ++i) d[i][0] = i;
+  for (std::size_t j = 0; j <= b.size(); ++j) d[0][j] = j;
+  for (std::size_t i = 1; i <= a.size(); ++i) {
+    for (std::size_t j = 1; j <= b.size(); ++j) {
+      const std::size_t cost = a[i - 1] == b[j - 1] ? 0 : 1;
+      d[i][j] = std::min({d[i - 1][j] + 1, d[i][j - 1] + 1, d[i - 1][j - 1] + cost});
+      if (i > 1 && j > 1 && a[i - 1] == b[j - 2] && a[i - 2] == b[j - 1]) {
+        d[i][j] = std::min(d[i][j], d[i - 2][j - 2] + 1);
+      }
+    }
+  }
+  return d[a.size()][b.size()];
+}
+
+/// "unknown key (did you mean X?)" when a known key is within two edits (all the nearest ones
+/// when several tie, e.g. d23 -> d21 or d22), else the list of known keys.
+std::string unknown_key_reason(std::string_view key, Keys known) {
+  constexpr std::size_t max_hint_distance = 2;
+  std::size_t best = max_hint_distance + 1;
+  std::vector<std::string_view> nearest;
+  for (std::string_view k : known) {
+    const std::size_t d = edit_distance(key, k);
+    if (d < best) {
+      best = d;
+      nearest.clear();
+    }
+    if (d == best) nearest.push_back(k);
+  }
+  if (!nearest.empty()) return fmt::format("unknown key (did you mean {}?)", fmt::join(nearest, " or "));
+  return fmt::format("unknown key (known keys: {})", fmt::join(known, ", "));
+}
+
+/// The whole file as text; the distinct reasons a file cannot be read get distinct messages.
+std::string read_text(const fs::path& file) {
+  const std::string name = file.string();
+  std::error_code ec;
+  const fs::file_status st = fs::status(file, ec);
+  if (st.type() == fs::file_type::not_found) throw InputError(name, 0, "", "file not found");
+  if (st.type() == fs::file_type::directory) throw InputError(name, 0, "", "is a directory, not a file");
+  std::FILE* f = std::fopen(file.c_str(), "rb");
+  if (f == nullptr) {
+    throw InputError(name, 0, "", "cannot read: " + std::generic_category().message(errno));
+  }
+  std::string text;
+  char buf[8192];
+  std::size_t n;
+  while ((n = std::fread(buf, 1, sizeof buf, f)) > 0) text.append(buf, n);
+  const bool failed = std::ferror(f) != 0;
+  const int err = errno;
+  std::fclose(f);
+  if (failed) throw InputError(name, 0, "", "cannot read: " + std::generic_category().message(err));
+  return text;
+}
+
+/// The single YAML document of a file, which must be a map.
+YAML::Node parse_map_document(const fs::path& file) {
+  const std::string name = file.string();
+  const std::string text = read_text(file);
+  if (text.find_first_not_of(" \t\r\n") == std::string::npos) {
+    throw InputError(name, 0, "", "file is empty");
+  }
+  std::vector<YAML::Node> docs;
+  try {
+    docs = YAML::LoadAll(text);
+  } catch (const YAML::ParserException& e) {
+    throw InputError(name, e.mark.is_null() ? 0 : e.mark.line + 1, "", "invalid YAML: " + e.msg);
+  } catch (const YAML::Exception& e) {
+    throw InputError(name, 0, "", std::string("invalid YAML: ") + e.what());
+  }
+  if (docs.empty() || (docs.size() == 1 && docs[0].IsNull())) {
+    throw InputError(name, 0, "", "file is empty (only comments)");
+  }
+  if (docs.size() > 1) {
+    throw InputError(name, line_of(docs[1]), "", "more than one YAML document (a second '---')");
+  }
+  if (!docs[0].IsMap()) {
+    throw InputError(name, line_of(docs[0]), "",
+                     fmt::format("expected a map of keys at the top level, got {}", describe(docs[0])));
+  }
+  return docs[0];
+}
+
+/// One YAML map of a file being read, with its dotted path, and the checks on its values.
+class MapReader {
+ public:
+  MapReader(std::string file, YAML::Node map, std::string path)
+      : file_(std::move(file)), map_(std::move(map)), path_(std::move(path)) {}
+
+  std::string field(std::string_view key) const {
+    if (key.empty()) return path_;
+    return path_.empty() ? std::string(key) : fmt::format("{}.{}", path_, key);
+  }
+
+  [[noreturn]] void fail(const YAML::Node& at, std::string_view key, const std::string& reason) const {
+    throw InputError(file_, line_of(at), field(key), reason);
+  }
+
+  /// Rejects keys that are not plain names, duplicated keys (yaml-cpp 0.7 keeps both and
+  /// lookups silently take the first) and keys not in `known`.
+  void check_keys(Keys known) const {
+    std::map<std::string, int> seen;
+    for (const auto& kv : map_) {
+      const YAML::Node& k = kv.first;
+      if (!k.IsScalar()) fail(k, "", fmt::format("a key must be a plain name, got {}", describe(k)));
+      const std::string& name = k.Scalar();
+      if (const auto it = seen.find(name); it != seen.end()) {
+        fail(k, name, fmt::format("duplicated key (first given on line {})", it->second));
+      }
+      seen.emplace(name, line_of(k));
+      if (std::find(known.begin(), known.end(), name) == known.end()) {
+        fail(k, name, unknown_key_reason(name, known));
+      }
+    }
+  }
+
+  /// The value of a key, or an undefined node when absent.
+  YAML::Node optional(std::string_view key) const { return map_[std::string(key)]; }
+
+  YAML::Node required(std::string_view key) const {
+    const YAML::Node n = optional(key);
+    if (!n.IsDefined()) fail(map_, key, "missing key");
+    return n;
+  }
+
+  /// A required sub-map.
+  MapReader section(std::string_view key) const { return as_section(required(key), key); }
+
+  MapReader as_section(const YAML::Node& n, std::string_view key) const {
+    if (!n.IsMap()) fail(n, key, fmt::format("expected a map, got {}", describe(n)));
+    return MapReader(file_, n, field(key));
+  }
+
+  /// Any finite number; YAML's .nan and .inf are rejected (they parse as numbers).
+  double number(const YAML::Node& n, std::string_view key) const {
+    if (!n.IsScalar()) fail(n, key, fmt::format("expected a number, got {}", describe(n)));
+    const std::string& s = n.Scalar();
+    static const std::initializer_list<std::string_view> non_finite = {
+        ".nan", ".NaN", ".NAN", ".inf", ".Inf", ".INF", "+.inf", "+.Inf", "+.INF",
+        "-.inf", "-.Inf", "-.INF"};
+    if (std::find(non_finite.begin(), non_finite.end(), s) != non_finite.end()) {
+      fail(n, key, fmt::format("must be a finite number, got {}", s));
+    }
+    // from_chars, not yaml-cpp's stream conversion: locale-independent and correctly
+    // rounded, which format_params_yaml's bit-exact round trip relies on.
+    std::string_view t = s;
+    if (t.size() > 1 && t[0] == '+' && t[1] != '-') t.remove_prefix(1);
+    double v = 0;
+    const auto [end, ec] = std::from_chars(t.data(), t.data() + t.size(), v);
+    if (ec == std::errc::result_out_of_range) {
+      fail(n, key, fmt::format("number {} is out of range", quote_text(s)));
+    }
+    if (ec != std::errc() || end != t.data() + t.size()) {
+      fail(n, key, fmt::format("expected a number, got {}", quote_text(s)));
+    }
+    if (!std::isfinite(v)) fail(n, key, fmt::format("must be a finite number, got {}", s));
+    return v;
+  }
+
+  double number(std::string_view key) const { return number(required(key), key); }
+
+  /// A required number > 0; `what` names its kind and unit, e.g. "a length in m".
+  double positive(std::string_view key, std::string_view what) const {
+    const YAML::Node n = required(key);
+    const double v = number(n, key);
+    if (!(v > 0)) fail(n, key, fmt::format("must be > 0 ({}), got {}", what, n.Scalar()));
+    return v;
+  }
+
+  /// Text (a scalar); an absent key gives `fallback`.
+  std::string text(std::string_view key, const std::string& fallback) const {
+    const YAML::Node n = optional(key);
+    if (!n.IsDefined()) return fallback;
+    if (n.IsNull()) return "";
+    if (!n.IsScalar()) fail(n, key, fmt::format("expected text, got {}", describe(n)));
+    return n.Scalar();
+  }
+
+  const std::string& file() const { return file_; }
+  const YAML::Node& node() const { return map_; }
+
+ private:
+  std::string file_;
+  YAML::Node map_;
+  std::string path_;
+};
+
+std::string read_subject_name(const MapReader& top) {
+  const YAML::Node n = top.required("subject");
+  if (!n.IsScalar() && !n.IsNull()) {
+    top.fail(n, "subject", fmt::format("expected a name, got {}", describe(n)));
+  }
+  const std::string name = n.IsNull() ? "" : n.Scalar();
+  if (name.find_first_not_of(" \t") == std::string::npos) {
+    top.fail(n, "subject", "must be a non-empty name");
+  }
+  return name;
+}
+
+ArmGeometry<double> read_arm(const MapReader& arm) {
+  constexpr std::string_view length = "a length in m";
+  ArmGeometry<double> a{};
+  a.m_arm = arm.positive("m_arm", "a mass in kg");
+  a.d11 = arm.positive("d11", length);
+  a.d12 = arm.positive("d12", length);
+  a.d21 = arm.positive("d21", length);
+  a.d22 = arm.positive("d22", length);
+  a.x1t = arm.positive("x1t", length);
+  a.x2t = arm.positive("x2t", length);
+  a.x10 = arm.positive("x10", length);
+  a.x20 = arm.positive("x20", length);
+  a.l_arm = arm.positive("l_arm", length);
+  a.d_arm = arm.positive("d_arm", length);
+  a.d_load = arm.positive("d_load", length);
+  a.r_arm = arm.positive("r_arm", length);
+  if (!(a.d22 > a.d21)) {
+    const YAML::Node n = arm.required("d22");
+    arm.fail(n, "d22",
+             fmt::format("must be greater than d21 = {} m (the triceps path, eq. 6, needs "
+                         "sqrt(d22^2 - d21^2)), got {}",
+                         a.d21, n.Scalar()));
+  }
+  return a;
+}
+
+/// Listed J per hand load. Loads are compared as numbers, so "1" and "1.0" are one load.
+std::map<double, double> read_listed_J(const MapReader& arm) {
+  std::map<double, double> J;
+  const YAML::Node n = arm.optional("J");
+  if (!n.IsDefined()) return J;
+  if (!n.IsMap()) {
+    arm.fail(n, "J", fmt::format("expected a map of hand load [kg] to J [kg m^2], got {}", describe(n)));
+  }
+  std::map<double, int> load_line;
+  for (const auto& kv : n) {
+    const YAML::Node& k = kv.first;
+    const YAML::Node& v = kv.second;
+    // The key is read with the value checks, but reported as a key of the J map.
+    double load = 0;
+    try {
+      load = arm.number(k, "J");
+    } catch (const InputError&) {
+      arm.fail(k, "J", fmt::format("load key {} is not a hand load (a finite number of kg, >= 0)",
+                                   describe(k)));
+    }
+    if (load < 0) arm.fail(k, "J", fmt::format("load key {} must be >= 0 kg", k.Scalar()));
+    if (const auto it = load_line.find(load); it != load_line.end()) {
+      arm.fail(k, "J", fmt::format("load {} kg listed twice (first on line {})", load, it->second));
+    }
+    load_line.emplace(load, line_of(k));
+    const std::string field = fmt::format("J.{}", k.Scalar());
+    const double value = arm.number(v, field);
+    if (!(value > 0)) {
+      arm.fail(v, field, fmt::format("must be > 0 (a moment of inertia in kg m^2), got {}", v.Scalar()));
+    }
+    J.emplace(load, value);
+  }
+  return J;
+}
+
+JointLimits<double> read_limits(const MapReader& lim) {
+  JointLimits<double> l{};
+  const YAML::Node n1 = lim.required("theta_lim1");
+  const YAML::Node n2 = lim.required("theta_lim2");
+  l.theta_lim1 = lim.number(n1, "theta_lim1");
+  l.theta_lim2 = lim.number(n2, "theta_lim2");
+  if (l.theta_lim1 > M_PI) {
+    lim.fail(n1, "theta_lim1",
+             fmt::format("must be <= pi (3.14159 rad, the straight arm), got {}", n1.Scalar()));
+  }
+  if (l.theta_lim2 < 0) lim.fail(n2, "theta_lim2", fmt::format("must be >= 0 rad, got {}", n2.Scalar()));
+  if (!(l.theta_lim2 < l.theta_lim1)) {
+    lim.fail(n2, "theta_lim2",
+             fmt::format("must be less than theta_lim1 ({} rad), got {}", l.theta_lim1, n2.Scalar()));
+  }
+  return l;
+}
+
+void read_model_options(const MapReader& model, Subject& s) {
+  model.check_keys({"muscle_torque_sign", "gravity"});
+  if (const YAML::Node n = model.optional("muscle_torque_sign"); n.IsDefined()) {
+    if (!n.IsScalar()) {
+      model.fail(n, "muscle_torque_sign",
+                 fmt::format("expected consistent|as_printed, got {}", describe(n)));
+    }
+    try {
+      s.sign = parse_muscle_torque_sign(n.Scalar());
+    } catch (const std::invalid_argument&) {
+      model.fail(n, "muscle_torque_sign",
+                 fmt::format("unknown value {} (expected consistent|as_printed)", quote_text(n.Scalar())));
+    }
+  }
+  if (const YAML::Node n = model.optional("gravity"); n.IsDefined()) {
+    s.gravity = model.number(n, "gravity");
+    if (!(s.gravity > 0)) {
+      model.fail(n, "gravity", fmt::format("must be > 0 (m/s^2), got {}", n.Scalar()));
+    }
+  }
+}
+
+/// Table 2 of the journal lists J values that eq. 12 does not reproduce; say which are used.
+std::vector<std::string> inertia_warnings(const std::string& file, const Subject& s) {
+  constexpr double tolerance = 0.05;
+  std::vector<std::string> w;
+  for (const auto& [load, J] : s.J_listed) {
+    const double eq12 = inertia_eq12(s.arm, load);
+    const double rel = (J - eq12) / eq12;
+    if (std::abs(rel) > tolerance) {
+      w.push_back(fmt::format(
+          "{}: subject {}, load {} kg: listed J = {} kg m^2 differs from eq. 12 ({:.3g} kg m^2) "
+          "by {:+.0f} %; using the listed value",
+          file, s.name, load, J, eq12, 100 * rel));
+    }
+  }
+  return w;
+}
+
+/// Units and valid range of each parameter, for messages and the written file's comments.
+struct ParamInfo {
+  std::string_view unit;
+  std::string_view range;
+};
+
+ParamInfo param_info(std::string_view name) {
+  const bool spring = name[0] == 'k';
+  std::string_view unit;
+  if (name == "b_arm" || name == "b_lim") unit = "N m s/rad";
+  else if (name == "k_lim") unit = "N m/rad";
+  else if (spring) unit = "N/m";
+  else unit = "N s/m";
+  return {unit, spring ? "[0, 1000]" : "[0, 100]"};
+}
+
+std::string yaml_quoted(const std::string& s) {
+  YAML::Emitter e;
+  e << YAML::DoubleQuoted << s;
+  if (!e.good()) throw std::invalid_argument("cannot write as YAML text: " + e.GetLastError());
+  return e.c_str();
+}
+
+}  // namespace
+
+LoadedSubject load_subject(const std::filesystem::path& file) {
+  const std::string name = file.string();
+  const MapReader top(name, parse_map_document(file), "");
+  top.check_keys({"subject", "body", "arm", "limits", "model", "recordings", "fit"});
+
+  LoadedSubject out;
+  Subject& s = out.subject;
+  s.name = read_subject_name(top);
+
+  const MapReader body = top.section("body");
+  body.check_keys({"height", "mass"});
+  s.height = body.positive("height", "a length in m");
+  s.body_mass = body.positive("mass", "a mass in kg");
+
+  const MapReader arm = top.section("arm");
+  arm.check_keys({"m_arm", "d11", "d12", "d21", "d22", "x1t", "x2t", "x10", "x20", "l_arm",
+                  "d_arm", "d_load", "r_arm", "J"});
+  s.arm = read_arm(arm);
+  s.J_listed = read_listed_J(arm);
+
+  const MapReader limits = top.section("limits");
+  limits.check_keys({"theta_lim1", "theta_lim2"});
+  s.limits = read_limits(limits);
+
+  if (const YAML::Node n = top.optional("model"); n.IsDefined()) {
+    read_model_options(top.as_section(n, "model"), s);
+  }
+
+  out.warnings = inertia_warnings(name, s);
+  return out;
+}
+
+PassiveParams<double> load_params(const std::filesystem::path& file) {
+  const MapReader top(file.string(), parse_map_document(file), "");
+  const auto& names = PassiveParams<double>::names;
+  top.check_keys({"subject", "note", names[0], names[1], names[2], names[3], names[4], names[5],
+                  names[6]});
+  top.text("subject", "");
+  top.text("note", "");
+  std::array<double, PassiveParams<double>::size> v{};
+  for (std::size_t i = 0; i < v.size(); ++i) {
+    const YAML::Node n = top.required(names[i]);
+    v[i] = top.number(n, names[i]);
+    if (v[i] < 0) {
+      const ParamInfo info = param_info(names[i]);
+      top.fail(n, names[i],
+               fmt::format("must be >= 0 (valid range {} {}), got {}", info.range, info.unit, n.Scalar()));
+    }
+  }
+  return PassiveParams<double>::from_array(v);
+}
+
+std::string format_params_yaml(const PassiveParams<double>& p, const std::string& subject,
+                               const std::string& note) {
+  std::string out =
+      "# armfit passive parameters (symbols of Yu & Wilson, Table 3; SI units)\n";
+  if (!subject.empty()) out += fmt::format("subject: {}\n", yaml_quoted(subject));
+  if (!note.empty()) out += fmt::format("note: {}\n", yaml_quoted(note));
+  const auto values = p.as_array();
+  for (std::size_t i = 0; i < values.size(); ++i) {
+    const std::string_view name = PassiveParams<double>::names[i];
+    // "{}" is the shortest text that reads back as the same double.
+    out += fmt::format("{:<7}{:<24} # {}\n", fmt::format("{}:", name), fmt::format("{}", values[i]),
+                       param_info(name).unit);
+  }
+  return out;
+}
+
+MuscleTorqueSign parse_muscle_torque_sign(std::string_view text) {
+  if (text == "consistent") return MuscleTorqueSign::consistent;
+  if (text == "as_printed") return MuscleTorqueSign::as_printed;
+  throw std::invalid_argument(
+      fmt::format("unknown muscle torque sign {} (expected consistent|as_printed)", quote_text(text)));
+}
+
+std::string_view to_string(MuscleTorqueSign s) {
+  switch (s) {
+    case MuscleTorqueSign::consistent: return "consistent";
+    case MuscleTorqueSign::as_printed: return "as_printed";
+  }
+  return "consistent";
+}
+
+}  // namespace armfit

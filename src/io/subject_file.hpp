@@ -1,0 +1,62 @@
+// Subject files (anthropometry of one subject, journal Table 2) and parameters files (the
+// seven passive parameters, journal Table 3): reading with full validation, and writing.
+//
+// Subject file, SI units, keys after the paper's symbols:
+//
+//   subject: P1
+//   body: {height: 1.65, mass: 55}
+//   arm: {m_arm: 0.92, d11: 0.045, d12: 0.269, d21: 0.045, d22: 0.240, x1t: 0.100,
+//         x2t: 0.123, x10: 0.146, x20: 0.155, l_arm: 0.340, d_arm: 0.150, d_load: 0.330,
+//         r_arm: 0.035, J: {0: 0.0279, 1: 0.133, 2: 0.246}}   # J optional, per hand load [kg]
+//   limits: {theta_lim1: 2.618, theta_lim2: 0.873}
+//   model: {muscle_torque_sign: consistent, gravity: 9.81}    # optional, both keys optional
+//
+// Parameters file (flat): optional `subject` and `note`, and b_arm, k_m1, b_m1, k_m2, b_m2,
+// k_lim, b_lim, all required.
+//
+// Unknown keys are errors (with a "did you mean" hint), not silently ignored: a misspelt
+// optional key would otherwise fall back to a default without anyone noticing.
+#pragma once
+
+#include <filesystem>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "armfit/muscle.hpp"
+#include "armfit/parameters.hpp"
+#include "armfit/subject.hpp"
+#include "io/input_error.hpp"
+
+namespace armfit {
+
+struct LoadedSubject {
+  Subject subject;
+  /// Things worth telling the user that are not errors, one line each, e.g. a listed J that
+  /// disagrees with eq. 12 by more than 5 %.
+  std::vector<std::string> warnings;
+};
+
+/// Reads and checks a subject file. Throws InputError on any problem. The top-level keys
+/// `recordings` and `fit` are accepted and ignored (reserved for later sections).
+LoadedSubject load_subject(const std::filesystem::path& file);
+
+/// Reads and checks a parameters file: each of the seven values a finite number >= 0.
+/// Values above the fit's bounds are accepted (they are not physically wrong). Throws
+/// InputError.
+PassiveParams<double> load_params(const std::filesystem::path& file);
+
+/// A parameters file's text in the format load_params reads: a header comment, `subject` and
+/// `note` (each omitted when empty), and the seven keys with their units as comments. Numbers
+/// are written in shortest round-trip form, so load_params of the text gives p bit-exactly.
+std::string format_params_yaml(const PassiveParams<double>& p, const std::string& subject,
+                               const std::string& note);
+
+/// "consistent" or "as_printed"; throws std::invalid_argument naming the accepted values
+/// otherwise.
+MuscleTorqueSign parse_muscle_torque_sign(std::string_view text);
+
+/// "consistent" or "as_printed".
+std::string_view to_string(MuscleTorqueSign s);
+
+}  // namespace armfit

@@ -1,0 +1,30 @@
+find_package(Catch2 2 REQUIRED)
+include(Catch)
+
+# One Catch2 binary for the unit and physics tests; every TEST_CASE becomes a ctest test.
+file(GLOB ARMFIT_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test_*.cpp)
+add_executable(armfit_tests main.cpp ${ARMFIT_TEST_SOURCES})
+target_link_libraries(armfit_tests PRIVATE armfit::engine armfit_warnings Catch2::Catch2 Eigen3::Eigen
+  yaml-cpp)
+target_compile_definitions(armfit_tests PRIVATE
+  ARMFIT_SOURCE_DIR="${PROJECT_SOURCE_DIR}" ARMFIT_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data")
+catch_discover_tests(armfit_tests)
+
+# Allocation counting replaces global operator new, so it has a binary of its own.
+add_executable(armfit_alloc_tests alloc/main.cpp)
+target_link_libraries(armfit_alloc_tests PRIVATE armfit::engine armfit_warnings Catch2::Catch2)
+catch_discover_tests(armfit_alloc_tests TEST_PREFIX "alloc: ")
+
+if(ARMFIT_BUILD_APPS)
+  include(${CMAKE_CURRENT_SOURCE_DIR}/apps_smoke.cmake)
+endif()
+
+# An outside project builds against the installed package (find_package(armfit CONFIG)).
+add_test(NAME install_and_consume
+  COMMAND ${CMAKE_COMMAND}
+    -DARMFIT_BINARY_DIR=${PROJECT_BINARY_DIR}
+    -DCONSUMER_SOURCE_DIR=${CMAKE_CURRENT_SOURCE_DIR}/consumer
+    -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/consumer_check
+    -DSUBJECT=${PROJECT_SOURCE_DIR}/data/P1.yaml
+    -DGENERATOR=${CMAKE_GENERATOR}
+    -P ${CMAKE_CURRENT_SOURCE_DIR}/consumer/run_consumer.cmake)

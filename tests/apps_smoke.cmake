@@ -1,0 +1,40 @@
+# Smoke tests of the command-line programs: they run, write what they promise, and fail
+# with the promised status and message on bad input.
+set(ARMFIT_SMOKE_DIR ${CMAKE_CURRENT_BINARY_DIR}/smoke)
+file(MAKE_DIRECTORY ${ARMFIT_SMOKE_DIR})
+
+add_test(NAME "cli: --help lists the simulate subcommand" COMMAND armfit_cli --help)
+set_tests_properties("cli: --help lists the simulate subcommand" PROPERTIES PASS_REGULAR_EXPRESSION "simulate")
+add_test(NAME "cli: simulate --help lists its options" COMMAND armfit_cli simulate --help)
+set_tests_properties("cli: simulate --help lists its options" PROPERTIES
+  PASS_REGULAR_EXPRESSION "--theta0.*--duration.*--rate.*--sign")
+
+add_test(NAME "cli: simulate writes the trajectory CSV"
+  COMMAND ${CMAKE_COMMAND} -DCLI=$<TARGET_FILE:armfit_cli> -DSOURCE=${PROJECT_SOURCE_DIR}
+          -DOUT=${ARMFIT_SMOKE_DIR}/traj.csv -P ${CMAKE_CURRENT_SOURCE_DIR}/smoke_simulate.cmake)
+
+add_test(NAME "cli: unknown experiment fails with its reason"
+  COMMAND armfit_cli simulate --subject ${PROJECT_SOURCE_DIR}/data/P1.yaml
+          --params ${PROJECT_SOURCE_DIR}/data/P1.table3.yaml --experiment 4 --out ${ARMFIT_SMOKE_DIR}/x.csv)
+set_tests_properties("cli: unknown experiment fails with its reason" PROPERTIES
+  PASS_REGULAR_EXPRESSION "unknown experiment 4 \\(expected 1, 2 or 3\\)")
+add_test(NAME "cli: unknown experiment exits 1"
+  COMMAND ${CMAKE_COMMAND} "-DARGS=$<TARGET_FILE:armfit_cli>|simulate|--subject|${PROJECT_SOURCE_DIR}/data/P1.yaml|--params|${PROJECT_SOURCE_DIR}/data/P1.table3.yaml|--experiment|4|--out|${ARMFIT_SMOKE_DIR}/x.csv"
+          -DEXPECT_RC=1 "-DEXPECT_MSG=unknown experiment 4" -P ${CMAKE_CURRENT_SOURCE_DIR}/expect_exit.cmake)
+add_test(NAME "cli: a command-line error exits 2"
+  COMMAND ${CMAKE_COMMAND} "-DARGS=$<TARGET_FILE:armfit_cli>|simulate|--experiment|2"
+          -DEXPECT_RC=2 "-DEXPECT_MSG=required" -P ${CMAKE_CURRENT_SOURCE_DIR}/expect_exit.cmake)
+add_test(NAME "cli: missing subject file is named"
+  COMMAND armfit_cli simulate --subject ${ARMFIT_SMOKE_DIR}/no_such.yaml
+          --params ${PROJECT_SOURCE_DIR}/data/P1.table3.yaml --experiment 2 --out ${ARMFIT_SMOKE_DIR}/x.csv)
+set_tests_properties("cli: missing subject file is named" PROPERTIES PASS_REGULAR_EXPRESSION "no_such.yaml")
+add_test(NAME "cli: bad sign option is rejected"
+  COMMAND armfit_cli simulate --subject ${PROJECT_SOURCE_DIR}/data/P1.yaml
+          --params ${PROJECT_SOURCE_DIR}/data/P1.table3.yaml --experiment 2 --sign upside_down
+          --out ${ARMFIT_SMOKE_DIR}/x.csv)
+set_tests_properties("cli: bad sign option is rejected" PROPERTIES PASS_REGULAR_EXPRESSION "--sign.*consistent")
+
+add_test(NAME "bench: runs one short batch"
+  COMMAND armfit_bench --subject ${PROJECT_SOURCE_DIR}/data/P1.yaml
+          --params ${PROJECT_SOURCE_DIR}/data/P1.table3.yaml --batches 1 --reps 1)
+set_tests_properties("bench: runs one short batch" PROPERTIES PASS_REGULAR_EXPRESSION "all nine configurations")

@@ -1,0 +1,3 @@
+# a subject file with nothing in it
+
+# still nothing

@@ -1,0 +1,9 @@
+# dampers are >= 0
+subject: X
+b_arm: 0.221
+k_m1: 207
+b_m1: 0.0395
+k_m2: 126
+b_m2: -0.5
+k_lim: 0.0361
+b_lim: 6.00e-3

@@ -1,0 +1,3 @@
+# the top level must be a map
+- subject: X
+- body: {height: 1.65, mass: 55}

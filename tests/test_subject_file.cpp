@@ -1,0 +1,410 @@
+// Subject and parameters files: the shipped data equal the journal's tables, written
+// parameters read back bit-exactly, and every kind of bad input gets its own clear message.
+#include <yaml-cpp/yaml.h>
+
+#include <catch2/catch.hpp>
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <cstdint>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <limits>
+#include <map>
+#include <random>
+#include <set>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "armfit/inertia.hpp"
+#include "io/atomic_file.hpp"
+#include "io/input_error.hpp"
+#include "io/subject_file.hpp"
+
+namespace fs = std::filesystem;
+using armfit::InputError;
+using armfit::MuscleTorqueSign;
+using armfit::PassiveParams;
+
+namespace {
+
+const fs::path source_dir = ARMFIT_SOURCE_DIR;
+const fs::path bad_dir = fs::path(ARMFIT_TEST_DATA) / "bad";
+
+/// A fresh directory, removed with everything in it at scope exit.
+struct ScratchDir {
+  fs::path path;
+  ScratchDir() {
+    std::random_device rd;
+    path = fs::temp_directory_path() / ("armfit_io_test_" + std::to_string(rd()) + std::to_string(rd()));
+    fs::create_directories(path);
+  }
+  ~ScratchDir() {
+    std::error_code ec;
+    fs::remove_all(path, ec);
+  }
+  ScratchDir(const ScratchDir&) = delete;
+  ScratchDir& operator=(const ScratchDir&) = delete;
+};
+
+std::string slurp(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+void spit(const fs::path& p, const std::string& text) {
+  std::ofstream out(p, std::ios::binary);
+  out << text;
+}
+
+std::vector<std::string> directory_names(const fs::path& dir) {
+  std::vector<std::string> names;
+  for (const auto& e : fs::directory_iterator(dir)) names.push_back(e.path().filename().string());
+  return names;
+}
+
+/// Table 2 of the journal, lengths converted from mm to m here by hand (independently of the
+/// data files).
+struct Table2 {
+  const char* name;
+  double height, mass, m_arm, d11, d12, d21, d22, x1t, x2t, x10, x20, l_arm, d_arm, d_load, r_arm;
+  std::array<double, 3> J;  // at 0, 1, 2 kg
+};
+
+const std::array<Table2, 4> table2 = {{
+    {"P1", 1.65, 55, 0.92, 0.045, 0.269, 0.045, 0.240, 0.100, 0.123, 0.146, 0.155, 0.340, 0.150,
+     0.330, 0.035, {0.0279, 0.133, 0.246}},
+    {"P2", 1.75, 74, 1.28, 0.050, 0.285, 0.050, 0.255, 0.116, 0.130, 0.150, 0.161, 0.370, 0.163,
+     0.360, 0.039, {0.0589, 0.168, 0.277}},
+    {"P3", 1.80, 75, 1.88, 0.0375, 0.250, 0.055, 0.248, 0.120, 0.135, 0.155, 0.140, 0.380, 0.168,
+     0.330, 0.040, {0.0912, 0.200, 0.309}},
+    {"P4", 1.70, 54, 0.96, 0.045, 0.275, 0.050, 0.248, 0.112, 0.126, 0.145, 0.156, 0.340, 0.152,
+     0.292, 0.035, {0.0373, 0.137, 0.235}},
+}};
+
+/// Table 3 of the journal, order b_arm k_m1 b_m1 k_m2 b_m2 k_lim b_lim.
+const std::map<std::string, std::array<double, 7>> table3 = {
+    {"P1", {0.221, 207, 0.0395, 126, 1.99, 0.0361, 6.00e-3}},
+    {"P2", {0.285, 218, 0.188, 148, 0.192, 0.0436, 0.306}},
+    {"P3", {0.114, 21.4, 0.920, 389, 5.88, 2.33, 0.0733}},
+    {"P4", {0.126, 41.4, 0.110, 0.419, 4.57, 1.13e-6, 0.0106}},
+};
+
+bool same_bits(double a, double b) { return std::memcmp(&a, &b, sizeof a) == 0; }
+
+const char* valid_subject_text =
+    "subject: T\n"
+    "body: {height: 1.7, mass: 60}\n"
+    "arm: {m_arm: 1.0, d11: 0.04, d12: 0.27, d21: 0.05, d22: 0.25, x1t: 0.1, x2t: 0.12,\n"
+    "      x10: 0.15, x20: 0.15, l_arm: 0.35, d_arm: 0.15, d_load: 0.33, r_arm: 0.04}\n"
+    "limits: {theta_lim1: 2.618, theta_lim2: 0.873}\n";
+
+}  // namespace
+
+TEST_CASE("subject file: the shipped subjects equal Table 2", "[io]") {
+  for (const Table2& t : table2) {
+    INFO(t.name);
+    const auto loaded = armfit::load_subject(source_dir / "data" / (std::string(t.name) + ".yaml"));
+    const armfit::Subject& s = loaded.subject;
+    CHECK(s.name == t.name);
+    CHECK(s.height == t.height);
+    CHECK(s.body_mass == t.mass);
+    CHECK(s.arm.m_arm == t.m_arm);
+    CHECK(s.arm.d11 == t.d11);
+    CHECK(s.arm.d12 == t.d12);
+    CHECK(s.arm.d21 == t.d21);
+    CHECK(s.arm.d22 == t.d22);
+    CHECK(s.arm.x1t == t.x1t);
+    CHECK(s.arm.x2t == t.x2t);
+    CHECK(s.arm.x10 == t.x10);
+    CHECK(s.arm.x20 == t.x20);
+    CHECK(s.arm.l_arm == t.l_arm);
+    CHECK(s.arm.d_arm == t.d_arm);
+    CHECK(s.arm.d_load == t.d_load);
+    CHECK(s.arm.r_arm == t.r_arm);
+    CHECK(s.limits.theta_lim1 == 2.618);
+    CHECK(s.limits.theta_lim2 == 0.873);
+    CHECK(s.J_listed == std::map<double, double>{{0.0, t.J[0]}, {1.0, t.J[1]}, {2.0, t.J[2]}});
+    CHECK(s.J(1.0) == t.J[1]);
+    CHECK(s.sign == MuscleTorqueSign::consistent);
+    CHECK(s.gravity == 9.81);
+  }
+}
+
+TEST_CASE("subject file: J warnings exactly where Table 2 disagrees with eq. 12", "[io]") {
+  // Which listed J are more than 5 % off eq. 12, worked out by hand from Table 2; P1 at 2 kg
+  // is -3.0 % and must stay silent.
+  const std::map<std::string, std::vector<std::string>> expected = {
+      {"P1",
+       {"subject P1, load 0 kg: listed J = 0.0279 kg m^2 differs from eq. 12 (0.0357 kg m^2) by "
+        "-22 %; using the listed value",
+        "subject P1, load 1 kg: listed J = 0.133 kg m^2 differs from eq. 12 (0.145 kg m^2) by -8 %"}},
+      {"P2",
+       {"subject P2, load 1 kg: listed J = 0.168 kg m^2 differs from eq. 12 (0.188 kg m^2) by -11 %",
+        "subject P2, load 2 kg: listed J = 0.277 kg m^2 differs from eq. 12 (0.318 kg m^2) by -13 %"}},
+      {"P3", {}},
+      {"P4",
+       {"subject P4, load 1 kg: listed J = 0.137 kg m^2 differs from eq. 12 (0.123 kg m^2) by +12 %",
+        "subject P4, load 2 kg: listed J = 0.235 kg m^2 differs from eq. 12 (0.208 kg m^2) by +13 %"}},
+  };
+  for (const auto& [name, fragments] : expected) {
+    INFO(name);
+    const fs::path file = source_dir / "data" / (name + ".yaml");
+    const auto loaded = armfit::load_subject(file);
+    REQUIRE(loaded.warnings.size() == fragments.size());
+    for (std::size_t i = 0; i < fragments.size(); ++i) {
+      CHECK_THAT(loaded.warnings[i], Catch::Contains(fragments[i]));
+      CHECK_THAT(loaded.warnings[i], Catch::StartsWith(file.string() + ": "));
+      CHECK(loaded.warnings[i].find('\n') == std::string::npos);
+    }
+  }
+  // The borderline case, checked with the numbers rather than trusted to the table above.
+  const armfit::ArmGeometry<double> p1{0.92, 0.045, 0.269, 0.045, 0.240, 0.100, 0.123,
+                                       0.146, 0.155, 0.340, 0.150, 0.330, 0.035};
+  const double rel = (0.246 - armfit::inertia_eq12(p1, 2.0)) / armfit::inertia_eq12(p1, 2.0);
+  CHECK(std::abs(rel) < 0.05);
+  CHECK(std::abs(rel) > 0.02);
+}
+
+TEST_CASE("subject file: optional sections, ignored sections and eq. 12 fallback", "[io]") {
+  ScratchDir dir;
+  const fs::path file = dir.path / "t.yaml";
+  spit(file, std::string(valid_subject_text) +
+                 "model: {muscle_torque_sign: as_printed, gravity: 9.80665}\n"
+                 "recordings: [{file: a.csv}, anything: {goes: here}]\n"
+                 "fit: {whatever: 1}\n");
+  const auto loaded = armfit::load_subject(file);
+  const armfit::Subject& s = loaded.subject;
+  CHECK(loaded.warnings.empty());
+  CHECK(s.sign == MuscleTorqueSign::as_printed);
+  CHECK(s.gravity == 9.80665);
+  CHECK(s.J_listed.empty());
+  CHECK(s.J(2.0) == armfit::inertia_eq12(s.arm, 2.0));
+
+  SECTION("an empty model section keeps the defaults; J keys are numbers") {
+    spit(file, std::string(valid_subject_text) + "model: {}\n");
+    std::string text = slurp(file);
+    text.replace(text.find("r_arm: 0.04}"), 12, "r_arm: 0.04, J: {0.5: 0.07, 1.0: 0.11}}");
+    spit(file, text);
+    const auto l2 = armfit::load_subject(file);
+    CHECK(l2.subject.sign == MuscleTorqueSign::consistent);
+    CHECK(l2.subject.gravity == armfit::standard_gravity);
+    CHECK(l2.subject.J_listed == std::map<double, double>{{0.5, 0.07}, {1.0, 0.11}});
+    CHECK(l2.subject.J(1) == 0.11);
+  }
+}
+
+TEST_CASE("subject file: muscle_torque_sign names", "[io]") {
+  CHECK(armfit::parse_muscle_torque_sign("consistent") == MuscleTorqueSign::consistent);
+  CHECK(armfit::parse_muscle_torque_sign("as_printed") == MuscleTorqueSign::as_printed);
+  CHECK(armfit::to_string(MuscleTorqueSign::consistent) == "consistent");
+  CHECK(armfit::to_string(MuscleTorqueSign::as_printed) == "as_printed");
+  CHECK_THROWS_WITH(armfit::parse_muscle_torque_sign("Consistent"),
+                    Catch::Contains("consistent|as_printed"));
+  CHECK_THROWS_AS(armfit::parse_muscle_torque_sign(""), std::invalid_argument);
+}
+
+TEST_CASE("subject file: InputError message layout", "[io]") {
+  CHECK(std::string(InputError("a.yaml", 5, "arm.d22", "too small").what()) ==
+        "a.yaml:5: arm.d22: too small");
+  CHECK(std::string(InputError("a.yaml", 0, "arm.d22", "too small").what()) ==
+        "a.yaml: arm.d22: too small");
+  CHECK(std::string(InputError("a.yaml", 3, "", "invalid YAML").what()) == "a.yaml:3: invalid YAML");
+  CHECK(std::string(InputError("a.yaml", -1, "", "file not found").what()) == "a.yaml: file not found");
+  const InputError e("f", 7, "x", "r");
+  CHECK(e.file() == "f");
+  CHECK(e.line() == 7);
+  CHECK(e.field() == "x");
+  CHECK(e.reason() == "r");
+}
+
+TEST_CASE("params file: the shipped Table 3 files", "[io]") {
+  for (const auto& [name, v] : table3) {
+    INFO(name);
+    const fs::path file = source_dir / "data" / (name + ".table3.yaml");
+    const PassiveParams<double> p = armfit::load_params(file);
+    CHECK(p.as_array() == v);
+    const YAML::Node doc = YAML::LoadFile(file.string());
+    CHECK(doc["subject"].as<std::string>() == name);
+    CHECK_THAT(doc["note"].as<std::string>(), Catch::Contains("Table 3"));
+  }
+}
+
+TEST_CASE("params file: format_params_yaml round-trips bit-exactly", "[io]") {
+  ScratchDir dir;
+  const fs::path file = dir.path / "p.yaml";
+  std::vector<PassiveParams<double>> cases;
+  for (const auto& [name, v] : table3) cases.push_back(PassiveParams<double>::from_array(v));
+  const double tiny = std::numeric_limits<double>::denorm_min();
+  cases.push_back({0.0, 1000.0, 100.0, std::nextafter(1000.0, 2000.0), 1.0 / 3.0, tiny,
+                   std::numeric_limits<double>::max()});
+  cases.push_back({0.1 + 0.2, 2.0 / 3.0, 1e-300, 123456789.123456789, 5e-324 * 3, 1e22, M_PI});
+  // Random bit patterns of non-negative finite doubles cover what an optimiser may produce.
+  std::mt19937_64 rng(20240611);
+  for (int i = 0; i < 200; ++i) {
+    std::array<double, 7> v{};
+    for (double& x : v) {
+      do {
+        const std::uint64_t bits = rng() & ~(std::uint64_t{1} << 63);
+        std::memcpy(&x, &bits, sizeof x);
+      } while (!std::isfinite(x));
+    }
+    cases.push_back(PassiveParams<double>::from_array(v));
+  }
+  for (const auto& p : cases) {
+    const std::string text = armfit::format_params_yaml(p, "P1", "fit of 2024-06-11");
+    spit(file, text);
+    const auto back = armfit::load_params(file).as_array();
+    const auto orig = p.as_array();
+    for (std::size_t i = 0; i < orig.size(); ++i) {
+      INFO(text);
+      CHECK(same_bits(back[i], orig[i]));
+    }
+  }
+
+  SECTION("layout, and subject and note survive any characters") {
+    const std::string note = "seed \"zeros\": MAE 0.19 rad # not a comment\nsecond line\\";
+    const std::string text = armfit::format_params_yaml(cases[0], "P 1: x", note);
+    CHECK(text.rfind("# ", 0) == 0);
+    CHECK_THAT(text, Catch::Contains("\nb_lim: 0.006"));
+    spit(file, text);
+    const YAML::Node doc = YAML::LoadFile(file.string());
+    CHECK(doc["subject"].as<std::string>() == "P 1: x");
+    CHECK(doc["note"].as<std::string>() == note);
+    CHECK(armfit::load_params(file).as_array() == cases[0].as_array());
+  }
+  SECTION("empty subject and note are left out") {
+    const std::string text = armfit::format_params_yaml(cases[0], "", "");
+    CHECK(text.find("subject") == std::string::npos);
+    CHECK(text.find("note") == std::string::npos);
+    spit(file, text);
+    CHECK(armfit::load_params(file).as_array() == cases[0].as_array());
+  }
+  SECTION("values above the fit bounds are accepted") {
+    spit(file, armfit::format_params_yaml({200, 5000, 0, 0, 0, 0, 1e6}, "", ""));
+    CHECK(armfit::load_params(file).k_m1 == 5000);
+  }
+}
+
+TEST_CASE("params file: write_file_atomically replaces the file and leaves no temporary", "[io]") {
+  ScratchDir dir;
+  const fs::path file = dir.path / "x.yaml";
+  armfit::write_file_atomically(file, "first\n");
+  CHECK(slurp(file) == "first\n");
+  armfit::write_file_atomically(file, "second, longer than the first\n");
+  CHECK(slurp(file) == "second, longer than the first\n");
+  armfit::write_file_atomically(file, "");
+  CHECK(slurp(file).empty());
+  CHECK(directory_names(dir.path) == std::vector<std::string>{"x.yaml"});
+
+  SECTION("a path under a regular file fails with the file name and the OS reason") {
+    const fs::path blocker = dir.path / "some_file";
+    spit(blocker, "not a directory");
+    const fs::path target = blocker / "x.yaml";
+    CHECK_THROWS_AS(armfit::write_file_atomically(target, "data"), std::runtime_error);
+    CHECK_THROWS_WITH(armfit::write_file_atomically(target, "data"),
+                      Catch::Contains(target.string()) && Catch::Contains("Not a directory"));
+  }
+  SECTION("a failed rename removes the temporary") {
+    fs::create_directory(dir.path / "a_dir");
+    fs::create_directory(dir.path / "a_dir" / "inside");  // non-empty: rename(2) cannot replace it
+    CHECK_THROWS_WITH(armfit::write_file_atomically(dir.path / "a_dir", "data"),
+                      Catch::Contains("a_dir") && Catch::Contains("rename"));
+    auto names = directory_names(dir.path);
+    std::sort(names.begin(), names.end());
+    CHECK(names == std::vector<std::string>{"a_dir", "x.yaml"});
+  }
+}
+
+TEST_CASE("subject file: every bad input is rejected with its own message", "[io]") {
+  enum Kind { subject, params };
+  struct Case {
+    const char* file;
+    Kind kind;
+    const char* fragment;
+  };
+  // The fragment includes "name:LINE:" where the line number matters to the user.
+  const std::vector<Case> cases = {
+      {"empty.yaml", subject, "empty.yaml: file is empty"},
+      {"comments_only.yaml", subject, "comments_only.yaml: file is empty (only comments)"},
+      {"invalid_yaml.yaml", subject, "invalid_yaml.yaml:4: invalid YAML: end of map flow not found"},
+      {"top_level_list.yaml", subject, "top_level_list.yaml:2: expected a map of keys at the top level, got a list"},
+      {"two_documents.yaml", subject, "two_documents.yaml:8: more than one YAML document"},
+      {"missing_d12.yaml", subject, "missing_d12.yaml:4: arm.d12: missing key"},
+      {"missing_limits.yaml", subject, ": limits: missing key"},
+      {"missing_subject.yaml", subject, ": subject: missing key"},
+      {"empty_subject.yaml", subject, "empty_subject.yaml:2: subject: must be a non-empty name"},
+      {"misspelt_body_key.yaml", subject, "misspelt_body_key.yaml:3: body.hieght: unknown key (did you mean height?)"},
+      {"misspelt_top_key.yaml", subject, "misspelt_top_key.yaml:6: limit: unknown key (did you mean limits?)"},
+      {"ambiguous_key.yaml", subject, "arm.d23: unknown key (did you mean d21 or d22?)"},
+      {"unknown_key.yaml", subject, "unknown_key.yaml:7: colour: unknown key (known keys: subject, body, arm, limits, model, recordings, fit)"},
+      {"duplicate_key.yaml", subject, "duplicate_key.yaml:6: arm.d11: duplicated key (first given on line 5)"},
+      {"not_a_number.yaml", subject, "arm.d12: expected a number, got \"abc\""},
+      {"number_is_list.yaml", subject, "arm.d12: expected a number, got a list"},
+      {"number_is_map.yaml", subject, "body.mass: expected a number, got a map"},
+      {"number_missing.yaml", subject, "number_missing.yaml:6: body.mass: expected a number, got no value"},
+      {"out_of_range.yaml", subject, "arm.d12: number \"1e400\" is out of range"},
+      {"nan_length.yaml", subject, "nan_length.yaml:5: arm.x10: must be a finite number, got .nan"},
+      {"negative_length.yaml", subject, "arm.r_arm: must be > 0 (a length in m), got -0.035"},
+      {"zero_mass.yaml", subject, "arm.m_arm: must be > 0 (a mass in kg), got 0"},
+      {"zero_height.yaml", subject, "body.height: must be > 0 (a length in m), got 0"},
+      {"bad_d22.yaml", subject, "bad_d22.yaml:5: arm.d22: must be greater than d21 = 0.045 m"},
+      {"limits_swapped.yaml", subject, "limits.theta_lim2: must be less than theta_lim1 (0.873 rad), got 2.618"},
+      {"limit_above_pi.yaml", subject, "limits.theta_lim1: must be <= pi"},
+      {"limit_negative.yaml", subject, "limits.theta_lim2: must be >= 0 rad, got -0.1"},
+      {"section_not_map.yaml", subject, "section_not_map.yaml:3: body: expected a map, got \"1.65\""},
+      {"J_not_map.yaml", subject, "arm.J: expected a map of hand load [kg] to J [kg m^2], got a list"},
+      {"J_bad_key.yaml", subject, "arm.J: load key \"none\" is not a hand load"},
+      {"J_negative_key.yaml", subject, "arm.J: load key -1 must be >= 0 kg"},
+      {"J_duplicate_load.yaml", subject, "J_duplicate_load.yaml:7: arm.J: load 1 kg listed twice (first on line 6)"},
+      {"J_zero_value.yaml", subject, "arm.J.0: must be > 0 (a moment of inertia in kg m^2), got 0"},
+      {"sign_unknown.yaml", subject, "model.muscle_torque_sign: unknown value \"printed\" (expected consistent|as_printed)"},
+      {"gravity_zero.yaml", subject, "model.gravity: must be > 0 (m/s^2), got 0"},
+      {"gravity_inf.yaml", subject, "model.gravity: must be a finite number, got .inf"},
+      {"model_misspelt.yaml", subject, "model.graviti: unknown key (did you mean gravity?)"},
+      {"params_negative_spring.yaml", params, "params_negative_spring.yaml:4: k_m1: must be >= 0 (valid range [0, 1000] N/m), got -1"},
+      {"params_negative_damper.yaml", params, "b_m2: must be >= 0 (valid range [0, 100] N s/m), got -0.5"},
+      {"params_missing.yaml", params, ": b_lim: missing key"},
+      {"params_misspelt.yaml", params, "params_misspelt.yaml:8: k_lin: unknown key (did you mean k_lim?)"},
+      {"params_nan.yaml", params, "b_arm: must be a finite number, got .NaN"},
+      {"params_text.yaml", params, "b_arm: expected a number, got \"fast\""},
+      {"params_duplicate.yaml", params, "params_duplicate.yaml:10: k_m2: duplicated key (first given on line 6)"},
+      {"params_top_scalar.yaml", params, "expected a map of keys at the top level, got \"just some text\""},
+      {"params_note_list.yaml", params, "note: expected text, got a list"},
+      // Not files of their own: a path that does not exist, and the directory itself.
+      {"does_not_exist.yaml", subject, "does_not_exist.yaml: file not found"},
+      {"does_not_exist.yaml", params, "does_not_exist.yaml: file not found"},
+      {"", subject, "bad: is a directory"},
+  };
+
+  std::set<std::string> covered;
+  for (const Case& c : cases) {
+    const fs::path file = c.file[0] ? bad_dir / c.file : bad_dir;
+    INFO(file.string());
+    covered.insert(c.file);
+    try {
+      if (c.kind == subject) {
+        armfit::load_subject(file);
+      } else {
+        armfit::load_params(file);
+      }
+      FAIL("accepted a bad file");
+    } catch (const InputError& e) {
+      const std::string what = e.what();
+      CHECK_THAT(what, Catch::Contains(c.fragment));
+      CHECK_THAT(what, Catch::StartsWith(file.string()));
+      CHECK(what.find('\n') == std::string::npos);
+      CHECK(e.file() == file.string());
+    }
+  }
+  // Every file in bad/ is in the table, so none sits there untested.
+  for (const std::string& name : directory_names(bad_dir)) {
+    INFO(name);
+    CHECK(covered.count(name) == 1);
+  }
+}
