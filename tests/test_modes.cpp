@@ -145,7 +145,7 @@ TEST_CASE("modes: a muscle exactly at its natural length goes taut only if it is
   }
 }
 
-TEST_CASE("modes: the consistent muscle torque opposes stretch; as_printed flips it") {
+TEST_CASE("modes: the consistent muscle torque opposes stretch and as_printed flips it") {
   auto params = armfit_test::table3(1);
   params.b_m1 = params.b_m2 = 0.0;
   const auto mc = armfit_test::model(1, params, 2, 0.0, MuscleTorqueSign::consistent);
