@@ -1,0 +1,25 @@
+// Figures through gnuplot (Debian's gnuplot-nox, pngcairo terminal): armfit writes a script
+// with its data inline and lets an established plotting engine draw it.
+#pragma once
+
+#include <filesystem>
+#include <string>
+#include <vector>
+
+namespace armfit {
+
+/// Data for gnuplot's inline datablock `$name << EOD ... EOD`: one row per sample, columns
+/// as given. Non-finite values are written as NaN, which gnuplot leaves out of the line.
+std::string gnuplot_datablock(const std::string& name, const std::vector<std::vector<double>>& columns);
+
+/// Quotes text for a gnuplot string literal in double quotes.
+std::string gnuplot_quote(const std::string& text);
+
+/// Runs gnuplot on `script` (which must not set the terminal or output: this function sets
+/// a pngcairo terminal of width x height pixels) and writes the PNG atomically to `png`
+/// (drawn to a temporary, renamed into place). Throws std::runtime_error with gnuplot's
+/// own message when gnuplot is missing or fails.
+void render_png(const std::string& script, const std::filesystem::path& png, int width = 1000,
+                int height = 650);
+
+}  // namespace armfit
