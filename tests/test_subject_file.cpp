@@ -13,6 +13,7 @@
 #include <fstream>
 #include <limits>
 #include <map>
+#include <optional>
 #include <random>
 #include <set>
 #include <sstream>
@@ -28,11 +29,14 @@ namespace fs = std::filesystem;
 using armfit::InputError;
 using armfit::MuscleTorqueSign;
 using armfit::PassiveParams;
+using armfit::Experiment;
+using armfit::RecordingEntry;
 
 namespace {
 
 const fs::path source_dir = ARMFIT_SOURCE_DIR;
 const fs::path bad_dir = fs::path(ARMFIT_TEST_DATA) / "bad";
+const fs::path good_dir = fs::path(ARMFIT_TEST_DATA) / "good";
 
 /// A fresh directory, removed with everything in it at scope exit.
 struct ScratchDir {
@@ -176,11 +180,15 @@ TEST_CASE("subject file: optional sections, ignored sections and eq. 12 fallback
   const fs::path file = dir.path / "t.yaml";
   spit(file, std::string(valid_subject_text) +
                  "model: {muscle_torque_sign: as_printed, gravity: 9.80665}\n"
-                 "recordings: [{file: a.csv}, anything: {goes: here}]\n"
-                 "fit: {whatever: 1}\n");
+                 "recordings: [{file: a.csv, experiment: 2, load: 0}]\n"
+                 "fit: {whatever: 1, anything: [goes, {here: .nan}]}\n");
   const auto loaded = armfit::load_subject(file);
   const armfit::Subject& s = loaded.subject;
   CHECK(loaded.warnings.empty());
+  CHECK(loaded.file == file);
+  REQUIRE(loaded.recordings.size() == 1);
+  CHECK(loaded.recordings[0].file == dir.path / "a.csv");
+  CHECK(loaded.markers.file_name_of.empty());
   CHECK(s.sign == MuscleTorqueSign::as_printed);
   CHECK(s.gravity == 9.80665);
   CHECK(s.J_listed.empty());
@@ -196,6 +204,125 @@ TEST_CASE("subject file: optional sections, ignored sections and eq. 12 fallback
     CHECK(l2.subject.gravity == armfit::standard_gravity);
     CHECK(l2.subject.J_listed == std::map<double, double>{{0.5, 0.07}, {1.0, 0.11}});
     CHECK(l2.subject.J(1) == 0.11);
+  }
+}
+
+TEST_CASE("subject file: recordings and markers of a good file", "[io]") {
+  const fs::path file = good_dir / "P9_recordings.yaml";
+  const auto loaded = armfit::load_subject(file);
+  CHECK(loaded.file == file);
+  CHECK(loaded.subject.name == "P9");
+  CHECK(loaded.warnings.empty());
+
+  const std::map<std::string, std::string> markers = {
+      {"WriA", "RadStyl"}, {"WriB", "UlnStyl"}, {"ElbOut", "ElbIn"}, {"ElbIn", "ElbOut"},
+      {"TrigA", "Block 1"}};
+  CHECK(loaded.markers.file_name_of == markers);
+  CHECK(loaded.markers.in_file("ElbOut") == "ElbIn");
+  CHECK(loaded.markers.in_file("ShoTop") == "ShoTop");
+
+  struct Expected {
+    fs::path file;
+    std::string as_written;
+    Experiment experiment;
+    double load;
+    std::optional<bool> exclude;
+    std::string note;
+    int line;
+  };
+  const std::vector<Expected> expected = {
+      {good_dir / "trials" / "exp2_0kg_1.csv", "trials/exp2_0kg_1.csv",
+       Experiment::flexion_horizontal, 0.0, std::nullopt, "", 15},
+      {good_dir / "trials" / "exp2_0kg_2.csv", "trials/../trials/exp2_0kg_2.csv",
+       Experiment::flexion_horizontal, 0.0, true, "biceps not relaxed (EMG)", 16},
+      {good_dir / "exp3" / "1kg.csv", "./exp3/1kg.csv", Experiment::extension_leaned, 1.0, false,
+       "kept despite a gap", 21},
+      {"/data/armfit/P9/exp1 2kg.csv", "/data/armfit/P9/exp1 2kg.csv",
+       Experiment::extension_vertical, 2.0, std::nullopt, "", 23},
+  };
+  REQUIRE(loaded.recordings.size() == expected.size());
+  for (std::size_t i = 0; i < expected.size(); ++i) {
+    INFO("recordings[" << i + 1 << "]");
+    const RecordingEntry& r = loaded.recordings[i];
+    const Expected& e = expected[i];
+    CHECK(r.file == e.file);
+    CHECK(r.file.is_absolute());
+    CHECK(r.file_as_written == e.as_written);
+    CHECK(r.experiment == e.experiment);
+    CHECK(r.load_kg == e.load);
+    CHECK(r.exclude == e.exclude);
+    CHECK(r.note == e.note);
+    CHECK(r.line == e.line);
+  }
+}
+
+TEST_CASE("subject file: recording paths, booleans and empty sections", "[io]") {
+  ScratchDir dir;
+  fs::create_directories(dir.path / "sub");
+  const fs::path file = dir.path / "sub" / "t.yaml";
+
+  SECTION("relative to the subject file's folder, absolute as written") {
+    const fs::path abs = dir.path / "elsewhere" / "x.csv";
+    spit(file, std::string(valid_subject_text) + "recordings:\n  - {file: ../up.csv, experiment: 1, load: 0}\n" +
+                   "  - {file: \"" + abs.string() + "\", experiment: 3, load: 2}\n");
+    const auto loaded = armfit::load_subject(file);
+    REQUIRE(loaded.recordings.size() == 2);
+    CHECK(loaded.recordings[0].file == dir.path / "up.csv");
+    CHECK(loaded.recordings[0].file_as_written == "../up.csv");
+    CHECK(loaded.recordings[1].file == abs);
+    // The folder comes from the path as given, so a relative subject path gives relative
+    // recording paths (relative to the same working directory).
+    const fs::path rel = fs::relative(file);
+    if (!rel.empty() && rel.is_relative()) {
+      const auto l2 = armfit::load_subject(rel);
+      CHECK(l2.file == rel);
+      CHECK(l2.recordings[0].file == (rel.parent_path() / "../up.csv").lexically_normal());
+      CHECK(l2.recordings[1].file == abs);
+    }
+  }
+  SECTION("YAML 1.2 spellings of true and false; -0 kg is 0 kg") {
+    spit(file, std::string(valid_subject_text) +
+                   "recordings:\n"
+                   "  - {file: a.csv, experiment: 1, load: -0, exclude: True}\n"
+                   "  - {file: b.csv, experiment: 2, load: 1.0, exclude: FALSE}\n"
+                   "  - {file: c.csv, experiment: 3.0, load: \"2\", exclude: false, note: 42}\n");
+    const auto loaded = armfit::load_subject(file);
+    REQUIRE(loaded.recordings.size() == 3);
+    CHECK(loaded.recordings[0].exclude == true);
+    CHECK(loaded.recordings[0].load_kg == 0.0);
+    CHECK_FALSE(std::signbit(loaded.recordings[0].load_kg));
+    CHECK(loaded.recordings[1].exclude == false);
+    CHECK(loaded.recordings[2].experiment == Experiment::extension_leaned);
+    CHECK(loaded.recordings[2].load_kg == 2.0);
+    CHECK(loaded.recordings[2].note == "42");
+  }
+  SECTION("empty list and map; a swap of two markers; a mapping onto a mapped marker's name") {
+    spit(file, std::string(valid_subject_text) + "recordings: []\nmarkers: {}\n");
+    const auto loaded = armfit::load_subject(file);
+    CHECK(loaded.recordings.empty());
+    CHECK(loaded.markers.file_name_of.empty());
+    spit(file, std::string(valid_subject_text) + "markers: {WriA: WriB, WriB: WriA, Hand: Hand}\n");
+    const auto l2 = armfit::load_subject(file);
+    CHECK(l2.markers.in_file("WriA") == "WriB");
+    CHECK(l2.markers.in_file("WriB") == "WriA");
+    CHECK(l2.markers.in_file("Hand") == "Hand");
+    spit(file, std::string(valid_subject_text) + "markers: {WriA: WriB, WriB: W2}\n");
+    CHECK(armfit::load_subject(file).markers.in_file("WriA") == "WriB");
+  }
+  SECTION("the same file under two spellings, and distinct files of similar names") {
+    spit(file, std::string(valid_subject_text) +
+                   "recordings:\n"
+                   "  - {file: a.csv, experiment: 2, load: 0}\n"
+                   "  - {file: A.csv, experiment: 2, load: 0}\n"
+                   "  - {file: x/a.csv, experiment: 2, load: 0}\n");
+    CHECK(armfit::load_subject(file).recordings.size() == 3);
+    spit(file, std::string(valid_subject_text) +
+                   "recordings:\n"
+                   "  - {file: a.csv, experiment: 2, load: 0}\n"
+                   "  - {file: x/../a.csv, experiment: 3, load: 1}\n");
+    CHECK_THROWS_WITH(armfit::load_subject(file),
+                      Catch::Contains(":8: recordings[2].file: \"x/../a.csv\" listed twice (also "
+                                      "recordings[1] on line 7, written \"a.csv\")"));
   }
 }
 
@@ -342,7 +469,7 @@ TEST_CASE("subject file: every bad input is rejected with its own message", "[io
       {"misspelt_body_key.yaml", subject, "misspelt_body_key.yaml:3: body.hieght: unknown key (did you mean height?)"},
       {"misspelt_top_key.yaml", subject, "misspelt_top_key.yaml:6: limit: unknown key (did you mean limits?)"},
       {"ambiguous_key.yaml", subject, "arm.d23: unknown key (did you mean d21 or d22?)"},
-      {"unknown_key.yaml", subject, "unknown_key.yaml:7: colour: unknown key (known keys: subject, body, arm, limits, model, recordings, fit)"},
+      {"unknown_key.yaml", subject, "unknown_key.yaml:7: colour: unknown key (known keys: subject, body, arm, limits, model, markers, recordings, fit)"},
       {"duplicate_key.yaml", subject, "duplicate_key.yaml:6: arm.d11: duplicated key (first given on line 5)"},
       {"not_a_number.yaml", subject, "arm.d12: expected a number, got \"abc\""},
       {"number_is_list.yaml", subject, "arm.d12: expected a number, got a list"},
@@ -376,6 +503,36 @@ TEST_CASE("subject file: every bad input is rejected with its own message", "[io
       {"params_duplicate.yaml", params, "params_duplicate.yaml:10: k_m2: duplicated key (first given on line 6)"},
       {"params_top_scalar.yaml", params, "expected a map of keys at the top level, got \"just some text\""},
       {"params_note_list.yaml", params, "note: expected text, got a list"},
+      {"recordings_not_list.yaml", subject, "recordings_not_list.yaml:7: recordings: expected a list of entries {file: PATH, experiment: 1|2|3, load: KG}, got a map"},
+      {"recordings_null.yaml", subject, "recordings_null.yaml:8: recordings: expected a list of entries {file: PATH, experiment: 1|2|3, load: KG}, got no value (leave the key out, or write [], for none)"},
+      {"recordings_entry_not_map.yaml", subject, "recordings_entry_not_map.yaml:9: recordings[2]: expected a map {file: PATH, experiment: 1|2|3, load: KG}, got \"trials/e2_0kg_2.csv\""},
+      {"recordings_missing_file.yaml", subject, "recordings_missing_file.yaml:8: recordings[1].file: missing key"},
+      {"recordings_missing_experiment.yaml", subject, "recordings_missing_experiment.yaml:9: recordings[2].experiment: missing key"},
+      {"recordings_missing_load.yaml", subject, "recordings_missing_load.yaml:8: recordings[1].load: missing key"},
+      {"recordings_misspelt_key.yaml", subject, "recordings_misspelt_key.yaml:9: recordings[2].exlude: unknown key (did you mean exclude?)"},
+      {"recordings_unknown_key.yaml", subject, "recordings[1].trial: unknown key (known keys: file, experiment, load, exclude, note)"},
+      {"recordings_duplicate_key.yaml", subject, "recordings_duplicate_key.yaml:11: recordings[1].load: duplicated key (first given on line 10)"},
+      {"recordings_file_empty.yaml", subject, "recordings_file_empty.yaml:8: recordings[1].file: must be a non-empty file path"},
+      {"recordings_file_list.yaml", subject, "recordings[1].file: expected a file path, got a list"},
+      {"recordings_experiment_4.yaml", subject, "recordings_experiment_4.yaml:10: recordings[3].experiment: unknown experiment 4 (expected 1, 2 or 3)"},
+      {"recordings_experiment_fraction.yaml", subject, "recordings[1].experiment: unknown experiment 2.5 (expected 1, 2 or 3)"},
+      {"recordings_experiment_text.yaml", subject, "recordings[1].experiment: expected the experiment number 1, 2 or 3, got \"flexion\""},
+      {"recordings_load_negative.yaml", subject, "recordings_load_negative.yaml:8: recordings[1].load: must be >= 0 (a hand load in kg), got -1"},
+      {"recordings_load_nan.yaml", subject, "recordings[1].load: must be a finite number, got .nan"},
+      {"recordings_load_unit.yaml", subject, "recordings[1].load: expected a number, got \"1kg\""},
+      {"recordings_exclude_yes.yaml", subject, "recordings[1].exclude: expected true or false, got \"yes\" (yes/no/on/off are not accepted as booleans; write true or false)"},
+      {"recordings_exclude_text.yaml", subject, "recordings[1].exclude: expected true or false, got \"maybe\""},
+      {"recordings_note_list.yaml", subject, "recordings[1].note: expected text, got a list"},
+      {"recordings_duplicate_file.yaml", subject, "recordings_duplicate_file.yaml:10: recordings[3].file: \"./trials/e2_0kg_1.csv\" listed twice (also recordings[1] on line 8, written \"trials/e2_0kg_1.csv\")"},
+      {"recordings_duplicate_same_text.yaml", subject, "recordings_duplicate_same_text.yaml:11: recordings[2].file: \"trials/e3_2kg_1.csv\" listed twice (also recordings[1] on line 8)"},
+      {"markers_not_map.yaml", subject, "markers_not_map.yaml:7: markers: expected a map of marker name (ShoTop, ..., TrigB) to the name in the recording files, got a list"},
+      {"markers_unknown.yaml", subject, "markers_unknown.yaml:9: markers.ElbowOut: unknown key (did you mean ElbOut?)"},
+      {"markers_case.yaml", subject, "markers.wria: unknown key (did you mean WriA?)"},
+      {"markers_empty_name.yaml", subject, "markers_empty_name.yaml:8: markers.Hand: must be a non-empty marker name"},
+      {"markers_name_list.yaml", subject, "markers.Hand: expected the marker's name in the recording files, got a list"},
+      {"markers_prefix.yaml", subject, "markers.Hand: \"P1:Knuckle\" contains ':'; give the name without the subject prefix (e.g. \"Knuckle\")"},
+      {"markers_same_name.yaml", subject, "markers_same_name.yaml:9: markers.WriB: \"Wrist\" is already the file name of WriA (line 8); two markers cannot share one name"},
+      {"markers_onto_unlisted.yaml", subject, "markers_onto_unlisted.yaml:8: markers.WriA: \"WriB\" is the file name of marker WriB too, which is not listed and so keeps its own name; map WriB as well (e.g. WriB: WriA for a swap)"},
       // Not files of their own: a path that does not exist, and the directory itself.
       {"does_not_exist.yaml", subject, "does_not_exist.yaml: file not found"},
       {"does_not_exist.yaml", params, "does_not_exist.yaml: file not found"},

@@ -7,6 +7,7 @@
 #include <yaml-cpp/yaml.h>
 
 #include <algorithm>
+#include <cctype>
 #include <charconv>
 #include <cmath>
 #include <cstdio>
@@ -18,6 +19,7 @@
 
 #include <fmt/format.h>
 
+#include "armfit/experiment.hpp"
 #include "armfit/inertia.hpp"
 
 namespace armfit {
@@ -84,6 +86,16 @@ std::size_t edit_distance(std::string_view a, std::string_view b) {
 /// "unknown key (did you mean X?)" when a known key is within two edits (all the nearest ones
 /// when several tie, e.g. d23 -> d21 or d22), else the list of known keys.
 std::string unknown_key_reason(std::string_view key, Keys known) {
+  // A key that differs only in case (wria for WriA) means that key, not every key two
+  // case edits away (WriA and WriB).
+  const auto lower = [](std::string_view s) {
+    std::string out(s);
+    for (char& c : out) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+    return out;
+  };
+  for (std::string_view k : known) {
+    if (lower(k) == lower(key)) return fmt::format("unknown key (did you mean {}?)", k);
+  }
   constexpr std::size_t max_hint_distance = 2;
   std::size_t best = max_hint_distance + 1;
   std::vector<std::string_view> nearest;
@@ -383,6 +395,169 @@ std::vector<std::string> inertia_warnings(const std::string& file, const Subject
   return w;
 }
 
+/// Table 1's markers and the trigger block's two, as the keys of `markers:`.
+const Keys canonical_markers = {"ShoTop", "ShoFro", "ShoRea", "ElbOut", "ElbIn",
+                                "WriA",   "WriB",   "Hand",   "TrigA",  "TrigB"};
+
+bool is_blank(const std::string& s) { return s.find_first_not_of(" \t") == std::string::npos; }
+
+/// `markers:`: canonical name -> name in the recording files. Names are checked against the
+/// names every marker is finally looked up under (MarkerNameMap::in_file), so a marker
+/// mapped onto an unlisted marker's own name is caught too.
+MarkerNameMap read_markers(const MapReader& top) {
+  MarkerNameMap m;
+  const YAML::Node n = top.optional("markers");
+  if (!n.IsDefined()) return m;
+  if (!n.IsMap()) {
+    top.fail(n, "markers",
+             fmt::format("expected a map of marker name (ShoTop, ..., TrigB) to the name in the "
+                         "recording files, got {}{}",
+                         describe(n), n.IsNull() ? " (leave the key out for none)" : ""));
+  }
+  const MapReader markers(top.file(), n, "markers");
+  markers.check_keys(canonical_markers);
+  for (const auto& kv : n) {
+    const std::string& canonical = kv.first.Scalar();
+    const YAML::Node& v = kv.second;
+    if (!v.IsScalar() && !v.IsNull()) {
+      markers.fail(v, canonical,
+                   fmt::format("expected the marker's name in the recording files, got {}", describe(v)));
+    }
+    const std::string name = v.IsNull() ? "" : v.Scalar();
+    if (is_blank(name)) markers.fail(v, canonical, "must be a non-empty marker name");
+    if (const std::size_t colon = name.find(':'); colon != std::string::npos) {
+      markers.fail(v, canonical,
+                   fmt::format("{} contains ':'; give the name without the subject prefix (e.g. {})",
+                               quote_text(name), quote_text(name.substr(colon + 1))));
+    }
+    m.file_name_of.emplace(canonical, name);
+  }
+  std::map<std::string, std::pair<std::string, int>> taken;  // file name -> canonical, line
+  for (const auto& kv : n) {
+    const std::string& canonical = kv.first.Scalar();
+    const YAML::Node& v = kv.second;
+    const std::string& name = v.Scalar();
+    if (const auto it = taken.find(name); it != taken.end()) {
+      markers.fail(v, canonical,
+                   fmt::format("{} is already the file name of {} (line {}); two markers cannot "
+                               "share one name",
+                               quote_text(name), it->second.first, it->second.second));
+    }
+    taken.emplace(name, std::make_pair(canonical, line_of(v)));
+    const bool other_canonical =
+        name != canonical &&
+        std::find(canonical_markers.begin(), canonical_markers.end(), name) != canonical_markers.end();
+    if (other_canonical && m.file_name_of.count(name) == 0) {
+      markers.fail(v, canonical,
+                   fmt::format("{} is the file name of marker {} too, which is not listed and so "
+                               "keeps its own name; map {} as well (e.g. {}: {} for a swap)",
+                               quote_text(name), name, name, name, canonical));
+    }
+  }
+  return m;
+}
+
+/// exclude: only YAML 1.2 booleans. yaml-cpp would also take YAML 1.1's yes/no/on/off, whose
+/// meaning many readers no longer share (and "no" as a country code or a word is common).
+bool read_exclude(const MapReader& entry, const YAML::Node& n) {
+  static const Keys yes = {"true", "True", "TRUE"};
+  static const Keys no = {"false", "False", "FALSE"};
+  static const Keys yaml11 = {"y",   "Y",   "yes", "Yes", "YES", "n",   "N",  "no",
+                              "No",  "NO",  "on",  "On",  "ON",  "off", "Off", "OFF"};
+  const auto in = [](Keys set, const std::string& s) {
+    return std::find(set.begin(), set.end(), s) != set.end();
+  };
+  if (n.IsScalar()) {
+    const std::string& s = n.Scalar();
+    if (in(yes, s)) return true;
+    if (in(no, s)) return false;
+    if (in(yaml11, s)) {
+      entry.fail(n, "exclude",
+                 fmt::format("expected true or false, got {} (yes/no/on/off are not accepted as "
+                             "booleans; write true or false)",
+                             quote_text(s)));
+    }
+  }
+  entry.fail(n, "exclude", fmt::format("expected true or false, got {}", describe(n)));
+}
+
+Experiment read_experiment(const MapReader& entry, const YAML::Node& n) {
+  constexpr std::string_view expected = "expected the experiment number 1, 2 or 3";
+  if (!n.IsScalar()) entry.fail(n, "experiment", fmt::format("{}, got {}", expected, describe(n)));
+  double v = 0;
+  try {
+    v = entry.number(n, "experiment");
+  } catch (const InputError&) {
+    entry.fail(n, "experiment", fmt::format("{}, got {}", expected, quote_text(n.Scalar())));
+  }
+  if (v >= 1 && v <= 3 && v == std::floor(v)) {
+    if (const auto e = experiment_from_number(static_cast<long>(v))) return *e;
+  }
+  entry.fail(n, "experiment", fmt::format("unknown experiment {} (expected 1, 2 or 3)", n.Scalar()));
+}
+
+/// `recordings:`, paths resolved against the subject file's folder. The files are not opened.
+std::vector<RecordingEntry> read_recordings(const MapReader& top, const fs::path& subject_file) {
+  std::vector<RecordingEntry> out;
+  const YAML::Node list = top.optional("recordings");
+  if (!list.IsDefined()) return out;
+  constexpr std::string_view entry_form = "{file: PATH, experiment: 1|2|3, load: KG}";
+  if (!list.IsSequence()) {
+    top.fail(list, "recordings",
+             fmt::format("expected a list of entries {}, got {}{}", entry_form, describe(list),
+                         list.IsNull() ? " (leave the key out, or write [], for none)" : ""));
+  }
+  const fs::path folder = subject_file.parent_path();
+  std::map<fs::path, std::size_t> first_of;  // resolved path -> index into out
+  std::size_t index = 0;
+  for (const YAML::Node& item : list) {
+    ++index;
+    const std::string path = fmt::format("recordings[{}]", index);
+    if (!item.IsMap()) {
+      throw InputError(top.file(), line_of(item), path,
+                       fmt::format("expected a map {}, got {}", entry_form, describe(item)));
+    }
+    const MapReader entry(top.file(), item, path);
+    entry.check_keys({"file", "experiment", "load", "exclude", "note"});
+    RecordingEntry r;
+    r.line = line_of(item);
+
+    const YAML::Node f = entry.required("file");
+    if (!f.IsScalar() && !f.IsNull()) {
+      entry.fail(f, "file", fmt::format("expected a file path, got {}", describe(f)));
+    }
+    r.file_as_written = f.IsNull() ? "" : f.Scalar();
+    if (is_blank(r.file_as_written)) entry.fail(f, "file", "must be a non-empty file path");
+    r.file = (folder / fs::path(r.file_as_written)).lexically_normal();
+
+    r.experiment = read_experiment(entry, entry.required("experiment"));
+
+    const YAML::Node load = entry.required("load");
+    r.load_kg = entry.number(load, "load");
+    if (r.load_kg < 0) {
+      entry.fail(load, "load", fmt::format("must be >= 0 (a hand load in kg), got {}", load.Scalar()));
+    }
+    r.load_kg += 0.0;  // -0 -> +0
+
+    if (const YAML::Node x = entry.optional("exclude"); x.IsDefined()) r.exclude = read_exclude(entry, x);
+    r.note = entry.text("note", "");
+
+    if (const auto it = first_of.find(r.file); it != first_of.end()) {
+      const RecordingEntry& first = out[it->second];
+      const std::string written =
+          first.file_as_written == r.file_as_written
+              ? ""
+              : fmt::format(", written {}", quote_text(first.file_as_written));
+      entry.fail(f, "file",
+                 fmt::format("{} listed twice (also recordings[{}] on line {}{})",
+                             quote_text(r.file_as_written), it->second + 1, first.line, written));
+    }
+    first_of.emplace(r.file, out.size());
+    out.push_back(std::move(r));
+  }
+  return out;
+}
+
 /// Units and valid range of each parameter, for messages and the written file's comments.
 struct ParamInfo {
   std::string_view unit;
@@ -411,9 +586,10 @@ std::string yaml_quoted(const std::string& s) {
 LoadedSubject load_subject(const std::filesystem::path& file) {
   const std::string name = file.string();
   const MapReader top(name, parse_map_document(file), "");
-  top.check_keys({"subject", "body", "arm", "limits", "model", "recordings", "fit"});
+  top.check_keys({"subject", "body", "arm", "limits", "model", "markers", "recordings", "fit"});
 
   LoadedSubject out;
+  out.file = file;
   Subject& s = out.subject;
   s.name = read_subject_name(top);
 
@@ -435,6 +611,10 @@ LoadedSubject load_subject(const std::filesystem::path& file) {
   if (const YAML::Node n = top.optional("model"); n.IsDefined()) {
     read_model_options(top.as_section(n, "model"), s);
   }
+
+  out.markers = read_markers(top);
+  out.recordings = read_recordings(top, file);
+  // `fit` is reserved for a later section and not read.
 
   out.warnings = inertia_warnings(name, s);
   return out;

@@ -10,6 +10,27 @@
 //         r_arm: 0.035, J: {0: 0.0279, 1: 0.133, 2: 0.246}}   # J optional, per hand load [kg]
 //   limits: {theta_lim1: 2.618, theta_lim2: 0.873}
 //   model: {muscle_torque_sign: consistent, gravity: 9.81}    # optional, both keys optional
+//   markers: {WriA: RadStyl, WriB: UlnStyl}                   # optional
+//   recordings:                                                # optional
+//     - {file: trials/exp2_0kg_1.csv, experiment: 2, load: 0}
+//     - {file: trials/exp2_0kg_2.csv, experiment: 2, load: 0, exclude: true,
+//        note: "biceps not relaxed"}
+//   fit: ...                                                   # reserved, ignored for now
+//
+// markers: canonical marker name of the journal's Table 1 (ShoTop, ShoFro, ShoRea, ElbOut,
+// ElbIn, WriA, WriB, Hand, plus the trigger block's TrigA, TrigB) -> the name used in the
+// recording files, without the subject prefix ("P1:"). Markers not listed are looked up under
+// their own name. No two markers may end up with the same file name (an unlisted marker counts
+// with its own name, so {WriA: WriB} alone is an error; {WriA: WriB, WriB: WriA} is a swap).
+//
+// recordings: one entry per trial. file: path relative to the subject file's folder (or
+// absolute), not checked for existence here (the recordings stage reports a missing file per
+// trial); experiment: 1, 2 or 3 (journal sec. 4.2-4.4); load: hand load [kg], >= 0; exclude
+// (optional): true forces the trial out, false forces it in, absent leaves it to the automatic
+// quality control; only true and false (also True/TRUE/False/FALSE, YAML 1.2) are booleans,
+// YAML 1.1's yes/no/on/off are rejected; note (optional): free text. A file may be listed only
+// once (compared after resolving, so "a.csv" and "./a.csv" are the same). Messages name an
+// entry as recordings[N], N counted from 1, with the entry's line.
 //
 // Parameters file (flat): optional `subject` and `note`, and b_arm, k_m1, b_m1, k_m2, b_m2,
 // k_lim, b_lim, all required.
@@ -27,6 +48,8 @@
 #include "armfit/parameters.hpp"
 #include "armfit/subject.hpp"
 #include "io/input_error.hpp"
+#include "io/recording_entry.hpp"
+#include "recordings/marker_names.hpp"
 
 namespace armfit {
 
@@ -35,10 +58,16 @@ struct LoadedSubject {
   /// Things worth telling the user that are not errors, one line each, e.g. a listed J that
   /// disagrees with eq. 12 by more than 5 %.
   std::vector<std::string> warnings;
+  /// The trials of `recordings:` in file order, paths resolved; empty when absent.
+  std::vector<RecordingEntry> recordings;
+  /// Marker names of the recording files (`markers:`); empty when the section is absent.
+  MarkerNameMap markers;
+  /// The subject file as given to load_subject (not made absolute).
+  std::filesystem::path file;
 };
 
-/// Reads and checks a subject file. Throws InputError on any problem. The top-level keys
-/// `recordings` and `fit` are accepted and ignored (reserved for later sections).
+/// Reads and checks a subject file. Throws InputError on any problem. The top-level key `fit`
+/// is accepted and ignored (reserved for a later section). Recording files are not opened.
 LoadedSubject load_subject(const std::filesystem::path& file);
 
 /// Reads and checks a parameters file: each of the seven values a finite number >= 0.
