@@ -9,6 +9,14 @@
 namespace armfit {
 
 namespace {
+// The legend names a left-out trial's reason by its head ("not relaxed", "missing samples of
+// ElbIn in frames 812-815"); the whole reason is in recordings.json.
+std::string short_reason(const std::string& reason) {
+  std::string head = reason.substr(0, reason.find(':'));
+  if (head.size() > 60) head = head.substr(0, 57) + "...";
+  return head;
+}
+
 std::vector<double> degrees(const std::vector<double>& rad) {
   std::vector<double> d(rad.size());
   for (std::size_t i = 0; i < rad.size(); ++i) d[i] = rad[i] * 180.0 / M_PI;
@@ -29,7 +37,7 @@ void plot_configuration(const ConfigurationFigure& fig, const std::filesystem::p
   script += "set title " + gnuplot_quote(fig.title) + " noenhanced\n";
   script +=
       "set xlabel 'time after release [s]'\nset ylabel 'elbow angle [deg]'\n"
-      "set grid\nset key outside right top vertical noenhanced font ',9'\n"
+      "set grid\nset key below left vertical maxrows 4 noenhanced font ',9'\n"
       "set style fill transparent solid 0.25 noborder\n";
   std::string plot = "plot $avg using 1:3:4 with filledcurves lc rgb '#e6a000' title 'mean +- 1 SD'";
   bool first_used = true;
@@ -41,7 +49,7 @@ void plot_configuration(const ConfigurationFigure& fig, const std::filesystem::p
       first_used = false;
     } else {
       plot += fmt::format(", $tr{} using 1:2 with lines lw 2 dt 2 lc rgb '#c0392b' title {}", k,
-                          gnuplot_quote(tr.label + ": " + tr.reason));
+                          gnuplot_quote(tr.label + ": " + short_reason(tr.reason)));
     }
   }
   plot += ", $avg using 1:2 with lines lw 2.5 lc rgb 'black' title 'mean of used trials'\n";
