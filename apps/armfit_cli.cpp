@@ -12,6 +12,8 @@
 #include "io/atomic_file.hpp"
 #include "io/input_error.hpp"
 #include "io/subject_file.hpp"
+#include "recordings/session.hpp"
+#include "report/recordings_report.hpp"
 #include "report/trajectory_csv.hpp"
 #include "simulate/simulator.hpp"
 
@@ -76,6 +78,38 @@ int run_simulate(const SimulateOptions& o) {
   return exit_ok;
 }
 
+struct MainOptions {
+  std::string subject, out;
+  double window = 2.0;
+};
+
+// The main job: the subject's recordings to averaged trajectories, decisions and figures.
+int run_subject(const MainOptions& o) {
+  if (!(o.window > 0) || !std::isfinite(o.window))
+    throw armfit::InputError("--window", 0, "", "window must be a positive number of seconds");
+  const armfit::LoadedSubject loaded = armfit::load_subject(o.subject);
+  for (const auto& w : loaded.warnings) fmt::print(stderr, "warning: {}\n", w);
+  const armfit::RecordingsResult r = armfit::process_recordings(loaded, o.window);
+  const std::string out = o.out.empty() ? "results/" + loaded.subject.name : o.out;
+  armfit::write_recordings_report(out, loaded.subject.name, r);
+
+  fmt::print("{}: {} recordings\n", loaded.subject.name, r.trials.size());
+  for (const auto& t : r.trials)
+    if (!t.used) fmt::print("  left out  {}: {}\n", t.file, t.reason);
+  fmt::print("  {:>4} {:>5} {:>7} {:>12} {:>16}\n", "exp", "load", "trials", "theta0 [deg]",
+             "mean spread [deg]");
+  for (const auto& a : r.averages) {
+    double sd = 0;
+    std::size_t n = 0;
+    for (double v : a.sd)
+      if (std::isfinite(v)) sd += v, ++n;
+    fmt::print("  {:>4} {:>5g} {:>7} {:>12.1f} {:>16.2f}\n", armfit::number(a.experiment), a.load_kg,
+               a.n_trials, a.theta0_mean * 180 / M_PI, n ? sd / static_cast<double>(n) * 180 / M_PI : 0.0);
+  }
+  fmt::print("results in {}/ (recordings.json, measured_*.csv, recordings_*.png)\n", out);
+  return exit_ok;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -83,7 +117,13 @@ int main(int argc, char** argv) {
                "recordings of the forearm.\n"
                "Exit status: 0 success, 1 bad input file or value, 2 bad command line, "
                "3 simulation failed."};
-  app.require_subcommand(1);
+  app.require_subcommand(0, 1);
+  MainOptions mo;
+  app.add_option("--subject", mo.subject,
+                 "Subject file listing its recordings (YAML, e.g. data/P1.yaml): reads, checks and "
+                 "averages the recordings, writes decisions, averages and figures");
+  app.add_option("--out", mo.out, "Results folder (default results/<subject>/)");
+  app.add_option("--window", mo.window, "Analysis window after release [s]")->default_val(2.0);
 
   SimulateOptions so;
   CLI::App* simulate = app.add_subcommand(
@@ -118,6 +158,9 @@ int main(int argc, char** argv) {
   }
   try {
     if (*simulate) return run_simulate(so);
+    if (!mo.subject.empty()) return run_subject(mo);
+    fmt::print(stderr, "armfit_cli: error: give --subject FILE or a subcommand (see --help)\n");
+    return exit_usage;
   } catch (const armfit::InputError& e) {
     fmt::print(stderr, "armfit_cli: error: {}\n", e.what());
     return exit_input;

@@ -1,0 +1,304 @@
+#include "recordings/release.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <optional>
+
+#include <fmt/format.h>
+
+namespace armfit {
+
+namespace {
+
+constexpr double nan_v = std::numeric_limits<double>::quiet_NaN();
+
+double median_of(std::vector<double> v) {
+  if (v.empty()) return nan_v;
+  const std::size_t h = v.size() / 2;
+  std::nth_element(v.begin(), v.begin() + static_cast<std::ptrdiff_t>(h), v.end());
+  const double hi = v[h];
+  if (v.size() % 2) return hi;
+  const double lo = *std::max_element(v.begin(), v.begin() + static_cast<std::ptrdiff_t>(h));
+  return 0.5 * (lo + hi);
+}
+
+/// First index k >= from starting a run of `len` consecutive valid samples (NaN samples
+/// skipped: they neither count nor break the run) all satisfying below(z), and, when
+/// `descending`, with the last sample of the run lower than the first.
+template <typename Pred>
+std::optional<std::size_t> first_run(const std::vector<double>& z, std::size_t from, int len,
+                                     bool descending, Pred below) {
+  std::vector<std::size_t> valid;
+  for (std::size_t k = from; k < z.size(); ++k)
+    if (!std::isnan(z[k])) valid.push_back(k);
+  const std::size_t L = static_cast<std::size_t>(len);
+  for (std::size_t i = 0; i + L <= valid.size(); ++i) {
+    bool ok = true;
+    for (std::size_t j = 0; j < L && ok; ++j) ok = below(z[valid[i + j]]);
+    if (ok && descending) ok = z[valid[i + L - 1]] < z[valid[i]];
+    if (ok) return valid[i];
+  }
+  return std::nullopt;
+}
+
+/// Residual sum of squares of the profile fit at release time tr, and the best a.
+struct Profile {
+  double sse;
+  double a;
+};
+
+Profile profile(const std::vector<double>& t, const std::vector<double>& D, double tr) {
+  double sdq = 0, sqq = 0, sdd = 0;
+  for (std::size_t i = 0; i < t.size(); ++i) {
+    const double u = t[i] > tr ? t[i] - tr : 0.0;
+    const double q = u * u;
+    sdq += D[i] * q;
+    sqq += q * q;
+    sdd += D[i] * D[i];
+  }
+  if (sqq <= 0) return {sdd, 0.0};
+  return {sdd - sdq * sdq / sqq, 2.0 * sdq / sqq};
+}
+
+}  // namespace
+
+Release detect_release_in_height(const std::vector<double>& t, const std::vector<double>& z,
+                                 const ReleaseOptions& o) {
+  Release r;
+  const std::size_t n = std::min(t.size(), z.size());
+  if (n < 3) {
+    r.reason = "too few frames";
+    return r;
+  }
+  const double dt = (t[n - 1] - t[0]) / static_cast<double>(n - 1);  // mean frame spacing
+
+  // 2. Provisional rest level: median of the first 0.25 s of valid samples.
+  std::vector<double> first;
+  for (std::size_t k = 0; k < n && t[k] - t[0] <= 0.25; ++k)
+    if (!std::isnan(z[k])) first.push_back(z[k]);
+  if (first.empty()) {
+    for (std::size_t k = 0; k < n && first.size() < 50; ++k)
+      if (!std::isnan(z[k])) first.push_back(z[k]);
+  }
+  if (first.empty()) {
+    r.reason = "trigger markers missing (never seen in the trial)";
+    return r;
+  }
+  const double z_prov = median_of(first);
+  const auto coarse = first_run(z, 0, o.sustain_frames, false,
+                                [&](double v) { return v < z_prov - o.coarse_drop_m; });
+  if (!coarse) {
+    double lowest = z_prov;
+    for (std::size_t k = 0; k < n; ++k)
+      if (!std::isnan(z[k])) lowest = std::min(lowest, z[k]);
+    r.reason = fmt::format(
+        "trigger block never moved down more than {:.0f} mm (for {} frames; largest drop {:.1f} mm)",
+        o.coarse_drop_m * 1e3, o.sustain_frames, (z_prov - lowest) * 1e3);
+    return r;
+  }
+
+  // 3. Rest statistics from the frames well before the coarse onset.
+  std::vector<double> rest;
+  for (std::size_t k = 0; k < *coarse && t[k] <= t[*coarse] - o.rest_guard_s; ++k)
+    if (!std::isnan(z[k])) rest.push_back(z[k]);
+  if (rest.size() < 5) {
+    rest.clear();  // release very early: use what there is before the coarse onset
+    for (std::size_t k = 0; k + 3 < *coarse; ++k)
+      if (!std::isnan(z[k])) rest.push_back(z[k]);
+  }
+  if (rest.size() < 5) {
+    r.reason = fmt::format("too few frames before the release ({}) to establish the rest level",
+                           rest.size());
+    return r;
+  }
+  const double z0 = median_of(rest);
+  for (double& v : rest) v = std::fabs(v - z0);
+  const double sigma = 1.4826 * median_of(rest);
+  const double sig = std::max(sigma, o.noise_floor_m);
+  r.rest_z = z0;
+  r.noise_sd = sigma;
+
+  // 4. Onset: the first sustained, still-descending run below the fine threshold.
+  const double thr = std::max(o.noise_factor * sig, o.min_drop_m);
+  std::size_t from = 0;
+  {
+    // Search from the end of the rest frames (a noise spike inside them is not a release).
+    const double t_end = t[*coarse] - o.rest_guard_s;
+    while (from < *coarse && t[from] <= t_end) ++from;
+  }
+  auto onset = first_run(z, from, o.sustain_frames, true, [&](double v) { return v < z0 - thr; });
+  if (!onset || *onset > *coarse) onset = coarse;
+  r.onset_frame = *onset;
+
+  // 5a. Start value from the linearisation sqrt(z0 - z) = sqrt(a/2) (t - t_r), weighted by
+  // the drop (the variance of sqrt(D) is sigma^2 / (4 D)).
+  const std::size_t lin_lo = *onset > 10 ? *onset - 10 : 0;
+  const std::size_t lin_hi = std::min(n, *onset + static_cast<std::size_t>(o.fit_after) + 1);
+  double sw = 0, swt = 0, swy = 0, swtt = 0, swty = 0;
+  for (std::size_t k = lin_lo; k < lin_hi; ++k) {
+    if (std::isnan(z[k])) continue;
+    const double D = z0 - z[k];
+    if (D <= 3 * sig) continue;
+    const double y = std::sqrt(D), w = D, tk = t[k] - t[*onset];
+    sw += w;
+    swt += w * tk;
+    swy += w * y;
+    swtt += w * tk * tk;
+    swty += w * tk * y;
+  }
+  double tr = t[*onset] - dt;
+  const double det = sw * swtt - swt * swt;
+  if (sw > 0 && det > 0) {
+    const double beta = (sw * swty - swt * swy) / det;
+    const double alpha = (swy - beta * swt) / sw;
+    if (beta > 0) {
+      const double cand = t[*onset] - alpha / beta;
+      if (std::isfinite(cand) && cand > t[lin_lo] - 5 * dt && cand < t[*onset] + dt) tr = cand;
+    }
+  }
+
+  // 5b. Profile least squares on (t_r, a), fit window centred on the current t_r; twice.
+  std::vector<double> ft, fD;
+  Profile best{0, 0};
+  for (int pass = 0; pass < 2; ++pass) {
+    std::size_t kr = 0;  // last frame at or before tr
+    while (kr + 1 < n && t[kr + 1] <= tr) ++kr;
+    const std::size_t lo = kr >= static_cast<std::size_t>(o.fit_before) ? kr - o.fit_before : 0;
+    const std::size_t hi = std::min(n, kr + static_cast<std::size_t>(o.fit_after) + 1);
+    ft.clear();
+    fD.clear();
+    int after = 0;
+    for (std::size_t k = lo; k < hi; ++k) {
+      if (std::isnan(z[k])) continue;
+      ft.push_back(t[k]);
+      fD.push_back(z0 - z[k]);
+      if (t[k] > tr) ++after;
+    }
+    if (after < 3) {
+      r.reason = fmt::format(
+          "trigger markers missing around the release (fewer than 3 samples in the {} frames "
+          "after the onset)", o.fit_after);
+      return r;
+    }
+    // Scan t_r over +-3 frames at 1/50 frame, then golden-section refinement.
+    const double span = 3 * dt, step = dt / 50;
+    double bt = tr, bs = std::numeric_limits<double>::infinity();
+    for (double c = tr - span; c <= tr + span + 0.5 * step; c += step) {
+      const Profile p = profile(ft, fD, c);
+      if (p.a > 0 && p.sse < bs) {
+        bs = p.sse;
+        bt = c;
+      }
+    }
+    double a = bt - step, b = bt + step;
+    const double gr = 0.5 * (std::sqrt(5.0) - 1);
+    double c1 = b - gr * (b - a), c2 = a + gr * (b - a);
+    double f1 = profile(ft, fD, c1).sse, f2 = profile(ft, fD, c2).sse;
+    for (int it = 0; it < 40; ++it) {
+      if (f1 < f2) {
+        b = c2;
+        c2 = c1;
+        f2 = f1;
+        c1 = b - gr * (b - a);
+        f1 = profile(ft, fD, c1).sse;
+      } else {
+        a = c1;
+        c1 = c2;
+        f1 = f2;
+        c2 = a + gr * (b - a);
+        f2 = profile(ft, fD, c2).sse;
+      }
+    }
+    const double cand = 0.5 * (a + b);
+    const Profile pc = profile(ft, fD, cand);
+    tr = (pc.a > 0 && pc.sse <= bs) ? cand : bt;
+    best = profile(ft, fD, tr);
+  }
+  if (!(best.a > 0)) {
+    r.reason = "trigger block movement does not fit a downward pull";
+    return r;
+  }
+
+  r.found = true;
+  r.t = tr;
+  r.accel = best.a;
+  r.fit_rms = std::sqrt(std::max(0.0, best.sse) / static_cast<double>(ft.size()));
+  std::size_t kr = 0;
+  while (kr + 1 < n && t[kr + 1] <= tr) ++kr;
+  r.frame = kr;
+  const double tc = o.clarity_frames * dt;
+  r.clarity = 0.5 * best.a * tc * tc / sig;
+  return r;
+}
+
+Release detect_release(const MarkerData& data, const MarkerNameMap& names,
+                       const ReleaseOptions& o) {
+  std::vector<std::size_t> cols;
+  for (const char* c : {"TrigA", "TrigB"}) {
+    const std::string& f = names.in_file(c);
+    if (const auto i = data.find(f))
+      cols.push_back(*i);
+  }
+  Release r;
+  if (cols.empty()) {
+    r.reason = fmt::format("trigger markers missing (no column {} or {} in the file)",
+                           names.in_file("TrigA"), names.in_file("TrigB"));
+    return r;
+  }
+  const std::size_t n = data.frames();
+  std::vector<double> t(n);
+  for (std::size_t k = 0; k < n; ++k)
+    t[k] = static_cast<double>(data.frame[k] - data.frame[0]) / data.rate_hz;
+
+  // Step 1: each marker relative to its own rest level, averaged over those seen. The rest
+  // levels are first the medians of the first 0.25 s, then (second pass) of the rest frames
+  // the first pass found.
+  std::vector<double> level(cols.size(), nan_v);
+  for (std::size_t m = 0; m < cols.size(); ++m) {
+    std::vector<double> v;
+    for (std::size_t k = 0; k < n && (t[k] <= 0.25 || v.size() < 5); ++k) {
+      const double zk = data.xyz[cols[m]][k][2];
+      if (!std::isnan(zk)) v.push_back(zk);
+    }
+    level[m] = median_of(v);
+  }
+  auto height = [&]() {
+    std::vector<double> d(n, nan_v);
+    for (std::size_t k = 0; k < n; ++k) {
+      double s = 0;
+      int c = 0;
+      for (std::size_t m = 0; m < cols.size(); ++m) {
+        const double zk = data.xyz[cols[m]][k][2];
+        if (std::isnan(zk) || std::isnan(level[m])) continue;
+        s += zk - level[m];
+        ++c;
+      }
+      if (c) d[k] = s / c;
+    }
+    return d;
+  };
+  r = detect_release_in_height(t, height(), o);
+  if (!r.found) return r;
+  // Second pass with per-marker rest levels from the rest frames before the release.
+  const double rest_end = r.t - o.rest_guard_s;
+  bool changed = false;
+  for (std::size_t m = 0; m < cols.size(); ++m) {
+    std::vector<double> v;
+    for (std::size_t k = 0; k < n && t[k] <= rest_end; ++k) {
+      const double zk = data.xyz[cols[m]][k][2];
+      if (!std::isnan(zk)) v.push_back(zk);
+    }
+    if (v.size() >= 5) {
+      level[m] = median_of(v);
+      changed = true;
+    }
+  }
+  if (changed) {
+    const Release r2 = detect_release_in_height(t, height(), o);
+    if (r2.found) r = r2;
+  }
+  return r;
+}
+
+}  // namespace armfit

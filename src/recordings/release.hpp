@@ -1,0 +1,83 @@
+// The release instant: when the trigger block is pulled away from under the hand (journal
+// sec. 4.5: "The start of each experiment was identified by locating the instant when the
+// trigger block markers moved downward").
+//
+// The block (markers TrigA, TrigB) rests under the hand, then is pulled down. Method:
+//  1. Height signal d(k): for each trigger marker its vertical (Z) position minus its own
+//     rest level, averaged over the markers seen in frame k (a gap in one marker only drops
+//     it from that frame's mean; a gap in both leaves d(k) = NaN, skipped below).
+//  2. Coarse onset: the first run of `sustain_frames` valid frames more than `coarse_drop_m`
+//     below a provisional rest level (median of the first 0.25 s). No such run: not found,
+//     "trigger block never moved down more than 5 mm".
+//  3. Rest statistics from the frames before the motion (all frames up to `rest_guard_s`
+//     before the coarse onset): rest level z0 = median, noise sigma = 1.4826 MAD.
+//  4. Onset: the first run of `sustain_frames` valid frames below z0 by more than
+//     max(noise_factor sigma, min_drop_m) whose last frame is lower than its first (still
+//     descending).
+//  5. Sub-frame release time t_r: least squares fit of the constant-acceleration start
+//         z(t) = z0                            t <= t_r
+//         z(t) = z0 - (a/2) (t - t_r)^2         t >  t_r
+//     to the frames from `fit_before` frames before to `fit_after` frames after t_r.
+//     Start value from the linearisation sqrt(z0 - z) = sqrt(a/2) (t - t_r) (a straight line
+//     in t, fitted to the frames clearly below rest); then the exact profile least squares:
+//     for fixed t_r the best a is linear, a(t_r) = 2 sum(D q) / sum(q^2) with D = z0 - z,
+//     q = max(0, t - t_r)^2, and t_r minimises the residual, by a scan at 1/50 frame and a
+//     golden-section refinement. The fit window is re-centred once on the result.
+//
+// Accuracy (tests/test_release.cpp, 400 random trials, delays 0.5-5 s, pulls 5-40 m/s^2,
+// 0.3 mm noise per coordinate, every 4th with 10 % one-frame dropouts of a trigger marker):
+// all within one frame (5 ms at 200 Hz), RMS error 0.35 ms, largest 1.65 ms. The error
+// scales about as 1/a: RMS 1.0 ms at 5 m/s^2, 0.25 ms at 20 m/s^2, 0.13 ms at 40 m/s^2.
+#pragma once
+
+#include <cstddef>
+#include <string>
+#include <vector>
+
+#include "recordings/marker_data.hpp"
+#include "recordings/marker_names.hpp"
+
+namespace armfit {
+
+struct ReleaseOptions {
+  double coarse_drop_m = 0.005;   ///< a release must take the block this far below rest [m]
+  double min_drop_m = 0.002;      ///< onset threshold floor [m]
+  double noise_factor = 5.0;      ///< onset threshold = max(noise_factor sigma, min_drop_m)
+  int sustain_frames = 5;         ///< consecutive valid frames below the threshold
+  double rest_guard_s = 0.1;      ///< rest frames end this long before the coarse onset [s]
+  int fit_before = 5;             ///< frames before t_r in the fit
+  int fit_after = 15;             ///< frames after t_r in the fit (15 = 75 ms at 200 Hz)
+  int clarity_frames = 10;        ///< frames over which the clarity drop is measured
+  double noise_floor_m = 1e-5;    ///< sigma used when the measured noise is smaller [m]
+};
+
+struct Release {
+  bool found = false;
+  double t = 0;             ///< release time, s from the first frame (sub-frame precision)
+  std::size_t frame = 0;    ///< index (into MarkerData::frame) of the last frame before t
+  /// Fitted drop over the `clarity_frames` frames after the release, (a/2)(10/rate)^2,
+  /// divided by the rest noise SD: how far the start of the pull stands out from the noise
+  /// (dimensionless; ~30-1000 for the pulls of the tests, below ~10 is doubtful). NaN for
+  /// angle recordings, whose release is given.
+  double clarity = 0;
+  std::string reason;       ///< why not found (empty when found)
+  double rest_z = 0;        ///< rest level of the height signal (d of step 1, ~0) [m]
+  double noise_sd = 0;      ///< rest noise SD of the height signal, 1.4826 MAD [m]
+  double accel = 0;         ///< fitted downward acceleration a of the block [m/s^2]
+  double fit_rms = 0;       ///< RMS residual of the onset fit [m]
+  std::size_t onset_frame = 0;  ///< index of the first frame of the detected run (step 4)
+};
+
+/// Step 2-5 on a height signal z (NaN = gap) sampled at times t (strictly increasing) [s].
+/// `z` is the downward-moving coordinate of the block [m].
+Release detect_release_in_height(const std::vector<double>& t, const std::vector<double>& z,
+                                 const ReleaseOptions& options = {});
+
+/// The release of a trial from its trigger markers (TrigA, TrigB through the name map; a
+/// trial with one of them is handled with that one). Trigger markers absent from the file or
+/// never seen: not found, reason "trigger markers missing (...)". Time base as
+/// elbow_angle_trace: (frame - frame[0]) / rate.
+Release detect_release(const MarkerData& data, const MarkerNameMap& names,
+                       const ReleaseOptions& options = {});
+
+}  // namespace armfit

@@ -1,0 +1,114 @@
+#include "recordings/session.hpp"
+
+#include <fmt/format.h>
+
+#include <cmath>
+#include <fstream>
+#include <map>
+#include <set>
+
+#include "io/input_error.hpp"
+#include "recordings/angle_csv.hpp"
+#include "recordings/vicon_csv.hpp"
+
+namespace armfit {
+
+namespace {
+
+// A plain angle recording starts (after optional '#' comments) with the header t,theta.
+bool looks_like_angle_csv(const std::filesystem::path& file) {
+  std::ifstream in(file);
+  std::string line;
+  while (std::getline(in, line)) {
+    if (!line.empty() && line.back() == '\r') line.pop_back();
+    if (line.rfind("\xEF\xBB\xBF", 0) == 0) line.erase(0, 3);
+    if (line.empty() || line[0] == '#') continue;
+    return line.rfind("t,theta", 0) == 0;
+  }
+  return false;
+}
+
+ProcessedTrial left_out(const RecordingEntry& e, double window_s, std::string reason) {
+  ProcessedTrial t;
+  t.file = e.file_as_written;
+  t.experiment = e.experiment;
+  t.load_kg = e.load_kg;
+  t.window_s = window_s;
+  t.exclude = e.exclude;
+  t.used = false;
+  t.reason = std::move(reason);
+  return t;
+}
+
+}  // namespace
+
+RecordingsResult process_recordings(const LoadedSubject& subject, double window_s,
+                                    const QualityOptions& quality) {
+  const std::string subject_file = subject.file.string();
+  if (subject.recordings.empty())
+    throw InputError(subject_file, 0, "recordings", "no recordings listed: nothing to fit");
+
+  // Read and process every trial; a trial that cannot be read is kept aside with its reason.
+  std::vector<ProcessedTrial> processed;
+  std::vector<std::pair<std::size_t, ProcessedTrial>> unreadable;  // entry index, record
+  std::vector<std::size_t> entry_of;                                // processed -> entry index
+  std::map<double, std::size_t> rate_count;
+  for (std::size_t i = 0; i < subject.recordings.size(); ++i) {
+    const RecordingEntry& e = subject.recordings[i];
+    try {
+      ProcessedTrial t;
+      if (looks_like_angle_csv(e.file)) {
+        const AngleRecording a = read_angle_csv(e.file);
+        t = process_angle_trial(a.t, a.theta, e.experiment, e.load_kg, window_s, a.rate_hz,
+                                e.file_as_written);
+        t.exclude = e.exclude;
+      } else {
+        const MarkerData m = read_vicon_csv(e.file);
+        t = process_trial(m, subject.markers, e, window_s);
+      }
+      t.file = e.file_as_written;
+      ++rate_count[t.rate_hz];
+      processed.push_back(std::move(t));
+      entry_of.push_back(i);
+    } catch (const InputError& err) {
+      unreadable.emplace_back(i, left_out(e, window_s, fmt::format("cannot use: {}", err.what())));
+    }
+  }
+
+  // Every trial must share one frame rate: the one most trials have.
+  if (!rate_count.empty()) {
+    double common = rate_count.begin()->first;
+    for (const auto& [rate, n] : rate_count)
+      if (n > rate_count[common]) common = rate;
+    for (std::size_t k = processed.size(); k-- > 0;) {
+      if (processed[k].rate_hz == common) continue;
+      const RecordingEntry& e = subject.recordings[entry_of[k]];
+      unreadable.emplace_back(entry_of[k],
+                              left_out(e, window_s,
+                                       fmt::format("frame rate {} Hz differs from the {} Hz of the "
+                                                   "other trials",
+                                                   processed[k].rate_hz, common)));
+      processed.erase(processed.begin() + static_cast<long>(k));
+      entry_of.erase(entry_of.begin() + static_cast<long>(k));
+    }
+  }
+
+  apply_quality_control(processed, quality);
+
+  // Back into the subject file's order.
+  RecordingsResult r;
+  std::vector<ProcessedTrial*> slot(subject.recordings.size(), nullptr);
+  for (std::size_t k = 0; k < processed.size(); ++k) slot[entry_of[k]] = &processed[k];
+  for (auto& [i, t] : unreadable) slot[i] = &t;
+  for (ProcessedTrial* t : slot) r.trials.push_back(std::move(*t));
+
+  r.averages = average_configurations(r.trials);
+  if (r.averages.empty())
+    throw InputError(subject_file, 0, "recordings",
+                     fmt::format("no usable trial in any experiment ({} listed, all left out; first "
+                                 "reason: {})",
+                                 r.trials.size(), r.trials.front().reason));
+  return r;
+}
+
+}  // namespace armfit

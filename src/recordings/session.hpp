@@ -1,0 +1,28 @@
+// All recordings of one subject, from the files its subject file lists to the averaged
+// trajectory per configuration (journal sec. 4.5 and 5): read, process, check, average.
+#pragma once
+
+#include <vector>
+
+#include "io/subject_file.hpp"
+#include "recordings/averaging.hpp"
+#include "recordings/quality.hpp"
+#include "recordings/trial.hpp"
+
+namespace armfit {
+
+struct RecordingsResult {
+  /// One per entry of the subject file, in its order. A file that cannot be read, lacks a
+  /// marker or has another frame rate than the others is kept here, left out, with the reason.
+  std::vector<ProcessedTrial> trials;
+  std::vector<ConfigurationAverage> averages;  ///< per (experiment, load) with a used trial
+};
+
+/// Reads every listed recording (a Vicon Nexus CSV, or a plain t,theta CSV, told apart by
+/// their first line), processes it (recordings/trial.hpp), applies the quality control and
+/// the subject file's overrides, and averages per configuration. Throws InputError when
+/// nothing sensible can follow: no recordings listed, or no usable trial in any experiment.
+RecordingsResult process_recordings(const LoadedSubject& subject, double window_s,
+                                    const QualityOptions& quality = {});
+
+}  // namespace armfit
