@@ -221,7 +221,7 @@ TEST_CASE("quality: reasons, single trials, gaps, incomplete windows, overrides"
                                           process(spec()), process(nore)};
     armfit::apply_quality_control(v);
     REQUIRE(v[0].quality.check == armfit::QualityCheck::not_relaxed);
-    CHECK(v[0].reason.rfind("not relaxed: initial swing", 0) == 0);
+    CHECK(v[0].reason.rfind("not relaxed: first swing", 0) == 0);
     CHECK(v[0].quality.swing_deficit > 0.12);
     CHECK(v[0].quality.n_compared == 3);
     v[0].exclude = false;  // forced in

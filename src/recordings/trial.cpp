@@ -140,17 +140,19 @@ InitialSwing initial_swing(const std::vector<double>& t, const std::vector<doubl
   InitialSwing s;
   s.window_s = window_s;
   const std::size_t n = std::min(t.size(), theta.size());
-  double sum = 0;
+  double sum = 0, peak = 0;
   bool finite = std::isfinite(theta0);
   for (std::size_t k = 0; k < n; ++k) {
     if (t[k] <= 0 || t[k] > window_s * (1 + 1e-12)) continue;
     if (!std::isfinite(theta[k])) finite = false;
     sum += std::fabs(theta[k] - theta0);
+    peak = std::max(peak, std::fabs(theta[k] - theta0));
     ++s.samples;
   }
   const bool covered = n > 0 && t[n - 1] >= window_s * (1 - 1e-12);
   s.valid = finite && covered && s.samples > 0;
   s.mean_excursion = s.valid ? sum / static_cast<double>(s.samples) : nan_v;
+  s.peak_excursion = s.valid ? peak : nan_v;
   const double deg20 = 20.0 * M_PI / 180.0;
   for (std::size_t k = 1; k < n && std::isfinite(theta0); ++k) {
     const double a = std::fabs(theta[k - 1] - theta0), b = std::fabs(theta[k] - theta0);

@@ -48,6 +48,10 @@ struct InitialSwing {
   /// from rest with initial acceleration alpha0, S ~ alpha0 W^2 / 6: proportional to the net
   /// torque at the release, which a resisting muscle tone lowers.
   double mean_excursion = std::numeric_limits<double>::quiet_NaN();
+  /// P = max of |theta(t_k) - theta0| over (0, W] [rad]: with W past the first turning
+  /// point, the amplitude of the first swing, which a resisting tone lowers over the whole
+  /// swing (the statistic of the relaxation check).
+  double peak_excursion = std::numeric_limits<double>::quiet_NaN();
   /// Time at which |theta - theta0| first reaches 20 deg [s] (linear between samples);
   /// NaN if not reached in the trajectory. Reported, not used by the check.
   double time_to_20deg = std::numeric_limits<double>::quiet_NaN();

@@ -1,0 +1,28 @@
+# HIDDEN TRUTH of the synthetic-recording generator (armfit_synth) for subject P4.
+# The synthetic recordings of data/synthetic/P4/ are simulated with these values; the fit
+# must NEVER read this file (it is what a fit of those recordings should find). Not
+# measured data: tuned so that the model reproduces the journal's qualitative observations
+# (exp. 1 peaks a little inside the extension limit at about 0.4 s and rebounds; exp. 2 is
+# a damped pendulum with >= 2 cycles in 2 s; exp. 3 at 0 kg swings to 135-148 deg; still
+# moving at 2 s). Format: src/synth/truth_file.hpp. Checked by tests/test_synth.cpp.
+synthetic: true
+subject: P4
+params:
+  b_arm: 0.15    # N m s/rad
+  k_m1:  320     # N/m, biceps
+  b_m1:  0.4     # N s/m
+  k_m2:  35      # N/m, triceps
+  b_m2:  0.6     # N s/m
+  k_lim: 90      # N m/rad (far above Table 3: with its values the arm swings far past the limit, model-notes.md)
+  b_lim: 2.8     # N m s/rad
+noise:
+  marker_sd_mm: 0.3   # white noise per coordinate, every marker
+  drift_mm: 3.0       # soft-tissue drift of the arm markers: sinusoid amplitudes 1-3 mm per axis
+  theta0_sd_deg: 1.0  # trial-to-trial spread of the resting angle
+# The one trial with muscles not fully relaxed: a constant contractile force [N] in the
+# muscle that resists the motion (biceps in experiments 1 and 3, triceps in experiment 2).
+not_relaxed: {experiment: 1, load: 0, trial: 3, muscle: biceps, force: 8}
+# Random marker gaps of 3-15 frames: 2 inside the analysis window (from 0.25 s before the release to 2 s after it) (the trial
+# is unusable), 1 outside it (harmless).
+gaps: 3
+effects: []   # hidden effects: none implemented yet

@@ -1,0 +1,286 @@
+// Reading and checking truth files of the synthetic-recording generator. The checks are
+// local (the subject-file reader keeps its helpers private) but follow its rules: unknown
+// and duplicated keys are errors, numbers are parsed locale-independently, every message
+// names file, line and dotted key.
+#include "synth/truth_file.hpp"
+
+#include <yaml-cpp/yaml.h>
+
+#include <algorithm>
+#include <charconv>
+#include <cmath>
+#include <fstream>
+#include <initializer_list>
+#include <map>
+#include <sstream>
+#include <stdexcept>
+
+#include <fmt/format.h>
+
+#include "synth/marker_kinematics.hpp"
+
+namespace armfit {
+
+double protocol_trial_load(int trial) {
+  if (trial >= 1 && trial <= 5) return 0.0;
+  if (trial >= 6 && trial <= 10) return 1.0;
+  if (trial >= 11 && trial <= 13) return 2.0;
+  if (trial >= 14 && trial <= 16) return 0.0;
+  throw std::out_of_range(fmt::format("trial number {} is not in 1-{}", trial, trials_per_experiment));
+}
+
+namespace {
+
+using Keys = std::initializer_list<std::string_view>;
+
+int line_of(const YAML::Node& n) {
+  const YAML::Mark m = n.Mark();
+  return m.is_null() ? 0 : m.line + 1;
+}
+
+std::string describe(const YAML::Node& n) {
+  switch (n.Type()) {
+    case YAML::NodeType::Null: return "no value";
+    case YAML::NodeType::Sequence: return "a list";
+    case YAML::NodeType::Map: return "a map";
+    case YAML::NodeType::Scalar: {
+      std::string s = n.Scalar();
+      if (s.size() > 40) s = s.substr(0, 40) + "...";
+      return "\"" + s + "\"";
+    }
+    case YAML::NodeType::Undefined: break;
+  }
+  return "nothing";
+}
+
+/// One map of the truth file with its dotted path.
+class Reader {
+ public:
+  Reader(std::string file, YAML::Node map, std::string path)
+      : file_(std::move(file)), map_(std::move(map)), path_(std::move(path)) {}
+
+  std::string field(std::string_view key) const {
+    if (key.empty()) return path_;
+    return path_.empty() ? std::string(key) : fmt::format("{}.{}", path_, key);
+  }
+
+  [[noreturn]] void fail(const YAML::Node& at, std::string_view key, const std::string& reason) const {
+    throw InputError(file_, line_of(at), field(key), reason);
+  }
+
+  void check_keys(Keys known) const {
+    std::map<std::string, int> seen;
+    for (const auto& kv : map_) {
+      const YAML::Node& k = kv.first;
+      if (!k.IsScalar()) fail(k, "", fmt::format("a key must be a plain name, got {}", describe(k)));
+      const std::string& name = k.Scalar();
+      if (const auto it = seen.find(name); it != seen.end())
+        fail(k, name, fmt::format("duplicated key (first given on line {})", it->second));
+      seen.emplace(name, line_of(k));
+      if (std::find(known.begin(), known.end(), name) == known.end())
+        fail(k, name, fmt::format("unknown key (known keys: {})", fmt::join(known, ", ")));
+    }
+  }
+
+  YAML::Node optional(std::string_view key) const { return map_[std::string(key)]; }
+
+  YAML::Node required(std::string_view key) const {
+    const YAML::Node n = optional(key);
+    if (!n.IsDefined()) fail(map_, key, "missing key");
+    return n;
+  }
+
+  Reader section(std::string_view key) const {
+    const YAML::Node n = required(key);
+    if (!n.IsMap()) fail(n, key, fmt::format("expected a map, got {}", describe(n)));
+    return Reader(file_, n, field(key));
+  }
+
+  double number(const YAML::Node& n, std::string_view key) const {
+    if (!n.IsScalar()) fail(n, key, fmt::format("expected a number, got {}", describe(n)));
+    std::string_view t = n.Scalar();
+    if (t.size() > 1 && t[0] == '+' && t[1] != '-') t.remove_prefix(1);
+    double v = 0;
+    const auto [end, ec] = std::from_chars(t.data(), t.data() + t.size(), v);
+    if (ec != std::errc() || end != t.data() + t.size() || !std::isfinite(v))
+      fail(n, key, fmt::format("expected a finite number, got {}", describe(n)));
+    return v;
+  }
+
+  double non_negative(std::string_view key, std::string_view unit) const {
+    const YAML::Node n = required(key);
+    const double v = number(n, key);
+    if (v < 0) fail(n, key, fmt::format("must be >= 0 ({}), got {}", unit, n.Scalar()));
+    return v;
+  }
+
+  long integer(const YAML::Node& n, std::string_view key, long lo, long hi) const {
+    if (!n.IsScalar()) fail(n, key, fmt::format("expected a whole number, got {}", describe(n)));
+    const std::string& s = n.Scalar();
+    long v = 0;
+    const auto [end, ec] = std::from_chars(s.data(), s.data() + s.size(), v);
+    if (ec != std::errc() || end != s.data() + s.size())
+      fail(n, key, fmt::format("expected a whole number, got {}", describe(n)));
+    if (v < lo || v > hi) fail(n, key, fmt::format("must be in {}-{}, got {}", lo, hi, s));
+    return v;
+  }
+
+  long integer(std::string_view key, long lo, long hi) const { return integer(required(key), key, lo, hi); }
+
+  const YAML::Node& node() const { return map_; }
+  const std::string& file() const { return file_; }
+
+ private:
+  std::string file_;
+  YAML::Node map_;
+  std::string path_;
+};
+
+Experiment read_experiment(const Reader& r) {
+  return static_cast<Experiment>(r.integer("experiment", 1, 3));
+}
+
+int read_trial(const Reader& r) { return static_cast<int>(r.integer("trial", 1, trials_per_experiment)); }
+
+NotRelaxedTrial read_not_relaxed(const Reader& r) {
+  r.check_keys({"experiment", "load", "trial", "muscle", "force"});
+  NotRelaxedTrial n;
+  n.experiment = read_experiment(r);
+  n.trial = read_trial(r);
+  const YAML::Node load = r.required("load");
+  n.load_kg = r.number(load, "load");
+  const double expected = protocol_trial_load(n.trial);
+  if (n.load_kg != expected)
+    r.fail(load, "load",
+           fmt::format("trial {} of the protocol is a {} kg trial, got {} (trials 1-5 and 14-16: "
+                       "0 kg, 6-10: 1 kg, 11-13: 2 kg)",
+                       n.trial, expected, load.Scalar()));
+  const YAML::Node muscle = r.required("muscle");
+  if (!muscle.IsScalar() || (muscle.Scalar() != "biceps" && muscle.Scalar() != "triceps"))
+    r.fail(muscle, "muscle", fmt::format("expected biceps or triceps, got {}", describe(muscle)));
+  n.muscle = muscle.Scalar() == "biceps" ? Muscle::biceps : Muscle::triceps;
+  n.force = r.non_negative("force", "a contractile force in N");
+  return n;
+}
+
+GapSpec read_gap(const Reader& r) {
+  r.check_keys({"experiment", "trial", "marker", "start", "frames"});
+  GapSpec g;
+  g.experiment = read_experiment(r);
+  g.trial = read_trial(r);
+  const YAML::Node m = r.required("marker");
+  const auto& names = canonical_marker_names();
+  if (!m.IsScalar() || std::find(names.begin(), names.end(), m.Scalar()) == names.end())
+    r.fail(m, "marker", fmt::format("expected one of {}, got {}", fmt::join(names, " "), describe(m)));
+  g.marker = m.Scalar();
+  g.start = r.number(r.required("start"), "start");
+  g.frames = static_cast<int>(r.integer("frames", 1, 100000));
+  return g;
+}
+
+void read_gaps(const Reader& top, SyntheticTruth& t) {
+  const YAML::Node n = top.required("gaps");
+  if (n.IsScalar()) {
+    t.gaps_explicit = false;
+    t.gap_count = static_cast<int>(top.integer(n, "gaps", 0, 3 * trials_per_experiment));
+    return;
+  }
+  if (!n.IsSequence())
+    top.fail(n, "gaps", fmt::format("expected a count or a list of gaps, got {}", describe(n)));
+  t.gaps_explicit = true;
+  for (std::size_t i = 0; i < n.size(); ++i) {
+    const YAML::Node e = n[i];
+    const std::string key = fmt::format("gaps[{}]", i);
+    if (!e.IsMap()) top.fail(e, key, fmt::format("expected a map, got {}", describe(e)));
+    t.gap_list.push_back(read_gap(Reader(top.file(), e, key)));
+  }
+}
+
+YAML::Node parse_document(std::string_view text, const std::string& file) {
+  if (text.find_first_not_of(" \t\r\n") == std::string_view::npos)
+    throw InputError(file, 0, "", "file is empty");
+  std::vector<YAML::Node> docs;
+  try {
+    docs = YAML::LoadAll(std::string(text));
+  } catch (const YAML::ParserException& e) {
+    throw InputError(file, e.mark.is_null() ? 0 : e.mark.line + 1, "", "invalid YAML: " + e.msg);
+  } catch (const YAML::Exception& e) {
+    throw InputError(file, 0, "", std::string("invalid YAML: ") + e.what());
+  }
+  if (docs.empty() || (docs.size() == 1 && docs[0].IsNull()))
+    throw InputError(file, 0, "", "file is empty (only comments)");
+  if (docs.size() > 1) throw InputError(file, line_of(docs[1]), "", "more than one YAML document");
+  if (!docs[0].IsMap())
+    throw InputError(file, line_of(docs[0]), "",
+                     fmt::format("expected a map of keys at the top level, got {}", describe(docs[0])));
+  return docs[0];
+}
+
+}  // namespace
+
+SyntheticTruth parse_truth(std::string_view text, const std::string& file) {
+  const Reader top(file, parse_document(text, file), "");
+  top.check_keys({"synthetic", "subject", "params", "noise", "not_relaxed", "gaps", "effects"});
+  SyntheticTruth t;
+  t.file = file;
+
+  const YAML::Node syn = top.required("synthetic");
+  if (!syn.IsScalar() || syn.Scalar() != "true")
+    top.fail(syn, "synthetic",
+             fmt::format("must be true (a truth file of the synthetic generator says so), got {}",
+                         describe(syn)));
+
+  const YAML::Node subject = top.required("subject");
+  if (!subject.IsScalar() || subject.Scalar().find_first_not_of(" \t") == std::string::npos)
+    top.fail(subject, "subject", fmt::format("expected a subject name, got {}", describe(subject)));
+  t.subject = subject.Scalar();
+
+  const Reader params = top.section("params");
+  const auto& names = PassiveParams<double>::names;
+  params.check_keys({names[0], names[1], names[2], names[3], names[4], names[5], names[6]});
+  std::array<double, PassiveParams<double>::size> v{};
+  for (std::size_t i = 0; i < v.size(); ++i) v[i] = params.non_negative(names[i], "a passive parameter");
+  t.params = PassiveParams<double>::from_array(v);
+
+  const Reader noise = top.section("noise");
+  noise.check_keys({"marker_sd_mm", "drift_mm", "theta0_sd_deg"});
+  t.marker_sd = noise.non_negative("marker_sd_mm", "mm") * 1e-3;
+  t.drift = noise.non_negative("drift_mm", "mm") * 1e-3;
+  t.theta0_sd = noise.non_negative("theta0_sd_deg", "deg") * M_PI / 180;
+
+  const YAML::Node nr = top.required("not_relaxed");
+  if (!nr.IsNull()) {
+    if (!nr.IsMap())
+      top.fail(nr, "not_relaxed", fmt::format("expected a map or null, got {}", describe(nr)));
+    t.not_relaxed = read_not_relaxed(Reader(file, nr, "not_relaxed"));
+  }
+
+  read_gaps(top, t);
+
+  const YAML::Node effects = top.required("effects");
+  if (!effects.IsSequence())
+    top.fail(effects, "effects", fmt::format("expected a list (empty: []), got {}", describe(effects)));
+  if (effects.size() != 0)
+    top.fail(effects[0], "effects",
+             fmt::format("{} hidden effect(s) listed, but no hidden effect is implemented yet; the "
+                         "list must be empty ([])",
+                         effects.size()));
+  return t;
+}
+
+SyntheticTruth load_truth(const std::filesystem::path& file) {
+  const std::string name = file.string();
+  std::error_code ec;
+  const auto st = std::filesystem::status(file, ec);
+  if (st.type() == std::filesystem::file_type::not_found) throw InputError(name, 0, "", "file not found");
+  if (st.type() == std::filesystem::file_type::directory)
+    throw InputError(name, 0, "", "is a directory, not a file");
+  std::ifstream in(file, std::ios::binary);
+  if (!in) throw InputError(name, 0, "", "cannot read");
+  std::ostringstream ss;
+  ss << in.rdbuf();
+  if (in.bad()) throw InputError(name, 0, "", "cannot read");
+  return parse_truth(ss.str(), name);
+}
+
+}  // namespace armfit
