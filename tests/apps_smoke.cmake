@@ -38,3 +38,19 @@ add_test(NAME "bench: runs one short batch"
   COMMAND armfit_bench --subject ${PROJECT_SOURCE_DIR}/data/P1.yaml
           --params ${PROJECT_SOURCE_DIR}/data/P1.table3.yaml --batches 1 --reps 1)
 set_tests_properties("bench: runs one short batch" PROPERTIES PASS_REGULAR_EXPRESSION "all nine configurations")
+
+# The main job on the shipped subject: recordings to decisions, averages and figures.
+add_test(NAME "cli: --subject data/P1.yaml writes the recordings results"
+  COMMAND ${CMAKE_COMMAND} -DCLI=$<TARGET_FILE:armfit_cli> -DSOURCE=${PROJECT_SOURCE_DIR}
+          -DOUT=${ARMFIT_SMOKE_DIR}/results_P1 -P ${CMAKE_CURRENT_SOURCE_DIR}/smoke_subject.cmake)
+add_test(NAME "cli: a subject with no usable recording exits 1"
+  COMMAND ${CMAKE_COMMAND} "-DARGS=$<TARGET_FILE:armfit_cli>|--subject|${PROJECT_SOURCE_DIR}/data/P2.yaml|--out|${ARMFIT_SMOKE_DIR}/results_P2"
+          -DEXPECT_RC=1 "-DEXPECT_MSG=no recordings listed" -P ${CMAKE_CURRENT_SOURCE_DIR}/expect_exit.cmake)
+
+# The generator reproduces the shipped synthetic protocol byte for byte (seeded, portable
+# random numbers), and says what it wrote.
+add_test(NAME "synth: regenerating P1 gives the shipped files"
+  COMMAND ${CMAKE_COMMAND} -DSYNTH=$<TARGET_FILE:armfit_synth> -DSOURCE=${PROJECT_SOURCE_DIR}
+          -DOUT=${ARMFIT_SMOKE_DIR}/synth_P1 -P ${CMAKE_CURRENT_SOURCE_DIR}/smoke_synth.cmake)
+add_test(NAME "synth: --help" COMMAND armfit_synth --help)
+set_tests_properties("synth: --help" PROPERTIES PASS_REGULAR_EXPRESSION "--truth.*--seed.*--out")

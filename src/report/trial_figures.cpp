@@ -13,7 +13,7 @@ namespace {
 // ElbIn in frames 812-815"); the whole reason is in recordings.json.
 std::string short_reason(const std::string& reason) {
   std::string head = reason.substr(0, reason.find(':'));
-  if (head.size() > 60) head = head.substr(0, 57) + "...";
+  if (head.size() > 90) head = head.substr(0, 87) + "...";
   return head;
 }
 
