@@ -49,7 +49,7 @@
 #include "armfit/subject.hpp"
 #include "io/input_error.hpp"
 #include "io/recording_entry.hpp"
-#include "recordings/marker_names.hpp"
+#include "io/marker_names.hpp"
 
 namespace armfit {
 

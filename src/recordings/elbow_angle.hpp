@@ -18,7 +18,7 @@
 #include <vector>
 
 #include "recordings/marker_data.hpp"
-#include "recordings/marker_names.hpp"
+#include "io/marker_names.hpp"
 
 namespace armfit {
 

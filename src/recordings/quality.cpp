@@ -5,18 +5,11 @@
 
 #include <fmt/format.h>
 
+#include "recordings/median.hpp"
+
 namespace armfit {
 
 namespace {
-
-double median_of(std::vector<double> v) {
-  const std::size_t h = v.size() / 2;
-  std::nth_element(v.begin(), v.begin() + static_cast<std::ptrdiff_t>(h), v.end());
-  const double hi = v[h];
-  if (v.size() % 2) return hi;
-  const double lo = *std::max_element(v.begin(), v.begin() + static_cast<std::ptrdiff_t>(h));
-  return 0.5 * (lo + hi);
-}
 
 std::string configuration_name(const ProcessedTrial& p) {
   return fmt::format("experiment {}, {:g} kg", number(p.experiment), p.load_kg);

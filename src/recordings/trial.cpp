@@ -6,21 +6,13 @@
 
 #include <fmt/format.h>
 
+#include "recordings/median.hpp"
+
 namespace armfit {
 
 namespace {
 
 constexpr double nan_v = std::numeric_limits<double>::quiet_NaN();
-
-double median_of(std::vector<double> v) {
-  if (v.empty()) return nan_v;
-  const std::size_t h = v.size() / 2;
-  std::nth_element(v.begin(), v.begin() + static_cast<std::ptrdiff_t>(h), v.end());
-  const double hi = v[h];
-  if (v.size() % 2) return hi;
-  const double lo = *std::max_element(v.begin(), v.begin() + static_cast<std::ptrdiff_t>(h));
-  return 0.5 * (lo + hi);
-}
 
 /// Slope at the middle knot of the parabola through three knots.
 double slope_mid(double x0, double y0, double x1, double y1, double x2, double y2) {

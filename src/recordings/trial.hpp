@@ -28,7 +28,7 @@
 #include "io/recording_entry.hpp"
 #include "recordings/elbow_angle.hpp"
 #include "recordings/marker_data.hpp"
-#include "recordings/marker_names.hpp"
+#include "io/marker_names.hpp"
 #include "recordings/release.hpp"
 
 namespace armfit {
