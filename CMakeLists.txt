@@ -19,6 +19,14 @@ find_package(SUNDIALS 6 REQUIRED)
 find_package(yaml-cpp REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(fmt REQUIRED)
+find_package(NLopt CONFIG REQUIRED)
+find_package(Threads REQUIRED)
+# libnlopt-dev and libnlopt-cxx-dev both install a package "NLopt"; either carries the C API.
+if(TARGET NLopt::nlopt)
+  set(ARMFIT_NLOPT NLopt::nlopt)
+else()
+  set(ARMFIT_NLOPT NLopt::nlopt_cxx)
+endif()
 
 # Warnings, as an INTERFACE target that in-tree targets link privately.
 add_library(armfit_warnings INTERFACE)
@@ -45,12 +53,13 @@ target_include_directories(armfit_engine PUBLIC
   $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/src>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/armfit>)
 target_link_libraries(armfit_engine
-  PUBLIC armfit::dynamics
-  PRIVATE $<BUILD_INTERFACE:armfit_warnings> SUNDIALS::cvode_shared SUNDIALS::nvecserial_shared
+  PUBLIC armfit::dynamics Threads::Threads
+  PRIVATE ${ARMFIT_NLOPT} Eigen3::Eigen $<BUILD_INTERFACE:armfit_warnings> SUNDIALS::cvode_shared SUNDIALS::nvecserial_shared
           SUNDIALS::sunlinsoldense_shared SUNDIALS::sunmatrixdense_shared
           SUNDIALS::sunnonlinsolfixedpoint_shared SUNDIALS::sunnonlinsolnewton_shared
           yaml-cpp nlohmann_json::nlohmann_json fmt::fmt)
-target_compile_definitions(armfit_engine PRIVATE ARMFIT_VERSION="${PROJECT_VERSION}")
+target_compile_definitions(armfit_engine PRIVATE ARMFIT_VERSION="${PROJECT_VERSION}"
+  ARMFIT_YAML_CPP_VERSION="${yaml-cpp_VERSION}")
 
 if(ARMFIT_BUILD_APPS)
   add_subdirectory(apps)

@@ -1,10 +1,13 @@
 // armfit_cli: the command-line front end. It parses options and calls into the engine.
 #include <CLI/CLI.hpp>
+#include <signal.h>
 #include <fmt/format.h>
 
 #include <cmath>
 #include <cstdio>
+#include <atomic>
 #include <exception>
+#include <iostream>
 #include <optional>
 #include <string>
 
@@ -12,8 +15,7 @@
 #include "io/atomic_file.hpp"
 #include "io/input_error.hpp"
 #include "io/subject_file.hpp"
-#include "recordings/session.hpp"
-#include "report/recordings_report.hpp"
+#include "pipeline/subject_fit.hpp"
 #include "report/trajectory_csv.hpp"
 #include "simulate/simulator.hpp"
 
@@ -24,6 +26,7 @@ constexpr int exit_ok = 0;
 constexpr int exit_input = 1;       // a file or an option value is wrong
 constexpr int exit_usage = 2;       // the command line itself is wrong
 constexpr int exit_simulation = 3;  // the solver could not simulate
+constexpr int exit_interrupted = 130;  // Ctrl-C: partial results written, marked interrupted
 
 struct SimulateOptions {
   std::string subject, params, out;
@@ -80,33 +83,35 @@ int run_simulate(const SimulateOptions& o) {
 
 struct MainOptions {
   std::string subject, out;
-  double window = 2.0;
+  unsigned threads = 0;
+  bool no_surfaces = false;
 };
 
-// The main job: the subject's recordings to averaged trajectories, decisions and figures.
-int run_subject(const MainOptions& o) {
-  if (!(o.window > 0) || !std::isfinite(o.window))
-    throw armfit::InputError("--window", 0, "", "window must be a positive number of seconds");
-  const armfit::LoadedSubject loaded = armfit::load_subject(o.subject);
-  for (const auto& w : loaded.warnings) fmt::print(stderr, "warning: {}\n", w);
-  const armfit::RecordingsResult r = armfit::process_recordings(loaded, o.window);
-  const std::string out = o.out.empty() ? "results/" + loaded.subject.name : o.out;
-  armfit::write_recordings_report(out, loaded.subject.name, r);
+std::atomic<bool> interrupt_requested{false};
 
-  fmt::print("{}: {} recordings\n", loaded.subject.name, r.trials.size());
-  for (const auto& t : r.trials)
-    if (!t.used) fmt::print("  left out  {}: {}\n", t.file, t.reason);
-  fmt::print("  {:>4} {:>5} {:>7} {:>12} {:>16}\n", "exp", "load", "trials", "theta0 [deg]",
-             "mean spread [deg]");
-  for (const auto& a : r.averages) {
-    double sd = 0;
-    std::size_t n = 0;
-    for (double v : a.sd)
-      if (std::isfinite(v)) sd += v, ++n;
-    fmt::print("  {:>4} {:>5g} {:>7} {:>12.1f} {:>16.2f}\n", armfit::number(a.experiment), a.load_kg,
-               a.n_trials, a.theta0_mean * 180 / M_PI, n ? sd / static_cast<double>(n) * 180 / M_PI : 0.0);
+extern "C" void on_sigint(int) { interrupt_requested.store(true); }
+
+// The main job: recordings, fit, held-out prediction, results folder. Ctrl-C stops the fit
+// at the next evaluation; what was reached is written, marked as interrupted.
+int run_subject(const MainOptions& o) {
+  struct sigaction sa {};
+  sa.sa_handler = on_sigint;
+  sigemptyset(&sa.sa_mask);
+  sigaction(SIGINT, &sa, nullptr);
+  sigaction(SIGTERM, &sa, nullptr);
+  armfit::SubjectRunOptions ro;
+  ro.subject_file = o.subject;
+  ro.out_dir = o.out;
+  ro.threads = o.threads;
+  ro.surfaces = !o.no_surfaces;
+  ro.stop = &interrupt_requested;
+  ro.progress = &std::cout;
+  const armfit::SubjectRunSummary s = armfit::run_subject_fit(ro);
+  if (s.interrupted) {
+    fmt::print(stderr, "armfit_cli: interrupted; the best parameters reached are in {}/ (marked interrupted)\n",
+               s.out_dir.string());
+    return exit_interrupted;
   }
-  fmt::print("results in {}/ (recordings.json, measured_*.csv, recordings_*.png)\n", out);
   return exit_ok;
 }
 
@@ -116,14 +121,16 @@ int main(int argc, char** argv) {
   CLI::App app{"armfit: fits a passive musculoskeletal elbow model (Yu & Wilson) to free-fall "
                "recordings of the forearm.\n"
                "Exit status: 0 success, 1 bad input file or value, 2 bad command line, "
-               "3 simulation failed."};
+               "3 simulation failed, 130 interrupted (Ctrl-C; partial results written)."};
   app.require_subcommand(0, 1);
   MainOptions mo;
   app.add_option("--subject", mo.subject,
-                 "Subject file listing its recordings (YAML, e.g. data/P1.yaml): reads, checks and "
-                 "averages the recordings, writes decisions, averages and figures");
+                 "Subject file listing its recordings (YAML, e.g. data/P1.yaml): processes the "
+                 "recordings, fits the seven passive parameters, predicts the held-out experiment "
+                 "and writes params.yaml, result.json, CSVs and figures");
   app.add_option("--out", mo.out, "Results folder (default results/<subject>/)");
-  app.add_option("--window", mo.window, "Analysis window after release [s]")->default_val(2.0);
+  app.add_option("--threads", mo.threads, "Threads for the objective (default: the hardware's)");
+  app.add_flag("--no-surfaces", mo.no_surfaces, "Skip the MAE surfaces (21 pairs of parameters)");
 
   SimulateOptions so;
   CLI::App* simulate = app.add_subcommand(

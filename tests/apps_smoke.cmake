@@ -40,7 +40,7 @@ add_test(NAME "bench: runs one short batch"
 set_tests_properties("bench: runs one short batch" PROPERTIES PASS_REGULAR_EXPRESSION "all nine configurations")
 
 # The main job on the shipped subject: recordings to decisions, averages and figures.
-add_test(NAME "cli: --subject data/P1.yaml writes the recordings results"
+add_test(NAME "cli: --subject data/P1.yaml processes the recordings and fits"
   COMMAND ${CMAKE_COMMAND} -DCLI=$<TARGET_FILE:armfit_cli> -DSOURCE=${PROJECT_SOURCE_DIR}
           -DOUT=${ARMFIT_SMOKE_DIR}/results_P1 -P ${CMAKE_CURRENT_SOURCE_DIR}/smoke_subject.cmake)
 add_test(NAME "cli: a subject with no usable recording exits 1"
@@ -54,3 +54,7 @@ add_test(NAME "synth: regenerating P1 gives the shipped files"
           -DOUT=${ARMFIT_SMOKE_DIR}/synth_P1 -P ${CMAKE_CURRENT_SOURCE_DIR}/smoke_synth.cmake)
 add_test(NAME "synth: --help" COMMAND armfit_synth --help)
 set_tests_properties("synth: --help" PROPERTIES PASS_REGULAR_EXPRESSION "--truth.*--seed.*--out")
+
+add_test(NAME "cli: Ctrl-C during a fit writes what was reached, marked interrupted"
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/smoke_interrupt.sh $<TARGET_FILE:armfit_cli>
+          ${PROJECT_SOURCE_DIR}/data/P1.yaml ${ARMFIT_SMOKE_DIR}/interrupted)

@@ -1,11 +1,11 @@
 # Runs `armfit_cli --subject data/P1.yaml --out OUT` and checks what it writes.
 file(REMOVE_RECURSE ${OUT})
-execute_process(COMMAND ${CLI} --subject ${SOURCE}/data/P1.yaml --out ${OUT}
+execute_process(COMMAND ${CLI} --subject ${SOURCE}/data/P1.yaml --out ${OUT} --no-surfaces
   RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
 if(NOT rc EQUAL 0)
   message(FATAL_ERROR "armfit_cli --subject failed (${rc}): ${out} ${err}")
 endif()
-foreach(f recordings.json measured_exp2_1kg.csv recordings_exp1_0kg.png recordings_exp3_2kg.png)
+foreach(f recordings.json measured_exp2_1kg.csv recordings_exp1_0kg.png recordings_exp3_2kg.png params.yaml result.json fit.png fit_exp2_1kg.csv fit_exp1_0kg.csv)
   if(NOT EXISTS ${OUT}/${f})
     message(FATAL_ERROR "missing ${OUT}/${f}")
   endif()

@@ -175,13 +175,13 @@ TEST_CASE("subject file: J warnings exactly where Table 2 disagrees with eq. 12"
   CHECK(std::abs(rel) > 0.02);
 }
 
-TEST_CASE("subject file: optional sections, ignored sections and eq. 12 fallback", "[io]") {
+TEST_CASE("subject file: optional sections and eq. 12 fallback", "[io]") {
   ScratchDir dir;
   const fs::path file = dir.path / "t.yaml";
   spit(file, std::string(valid_subject_text) +
                  "model: {muscle_torque_sign: as_printed, gravity: 9.80665}\n"
                  "recordings: [{file: a.csv, experiment: 2, load: 0}]\n"
-                 "fit: {whatever: 1, anything: [goes, {here: .nan}]}\n");
+                 "fit: {window: 1}\n");
   const auto loaded = armfit::load_subject(file);
   const armfit::Subject& s = loaded.subject;
   CHECK(loaded.warnings.empty());
@@ -193,6 +193,8 @@ TEST_CASE("subject file: optional sections, ignored sections and eq. 12 fallback
   CHECK(s.gravity == 9.80665);
   CHECK(s.J_listed.empty());
   CHECK(s.J(2.0) == armfit::inertia_eq12(s.arm, 2.0));
+  CHECK(loaded.fit.window_s == 1.0);
+  CHECK_FALSE(loaded.fit.muscle_torque_sign.has_value());  // model's sign is not copied here
 
   SECTION("an empty model section keeps the defaults; J keys are numbers") {
     spit(file, std::string(valid_subject_text) + "model: {}\n");
@@ -323,6 +325,110 @@ TEST_CASE("subject file: recording paths, booleans and empty sections", "[io]") 
     CHECK_THROWS_WITH(armfit::load_subject(file),
                       Catch::Contains(":8: recordings[2].file: \"x/../a.csv\" listed twice (also "
                                       "recordings[1] on line 7, written \"a.csv\")"));
+  }
+}
+
+TEST_CASE("subject file: a fit section with every key", "[io]") {
+  const fs::path file = good_dir / "P9_fit.yaml";
+  const auto loaded = armfit::load_subject(file);
+  const armfit::FitSettings& f = loaded.fit;
+  CHECK(f.experiments == std::vector<Experiment>{Experiment::extension_leaned, Experiment::extension_vertical});
+  CHECK(f.loads == std::vector<double>{2.0, 0.5, 0.0});
+  CHECK_FALSE(std::signbit(f.loads[2]));
+  CHECK(f.window_s == 1.5);
+  CHECK(f.weight_by_spread == true);
+  CHECK(f.validation_experiments == std::vector<Experiment>{Experiment::flexion_horizontal});
+  CHECK(f.validation_window_s == 0.25);
+  REQUIRE(f.earlier_fit.has_value());
+  CHECK(*f.earlier_fit == (good_dir.parent_path() / "fits" / "P9.table3.yaml").lexically_normal());
+  CHECK(f.earlier_fit->is_absolute());
+  CHECK(f.algorithm == armfit::FitAlgorithm::subplex);
+  CHECK(f.muscle_torque_sign == MuscleTorqueSign::as_printed);
+  // The fit's sign overrides the model's only in the fit; the subject keeps its own.
+  CHECK(loaded.subject.sign == MuscleTorqueSign::consistent);
+  CHECK(loaded.warnings.empty());
+}
+
+TEST_CASE("subject file: fit defaults, and the keys one at a time", "[io]") {
+  const auto check_journal_defaults = [](const armfit::FitSettings& f) {
+    CHECK(f.experiments == std::vector<Experiment>{Experiment::flexion_horizontal, Experiment::extension_leaned});
+    CHECK(f.loads == std::vector<double>{0.0, 1.0, 2.0});
+    CHECK(f.window_s == 2.0);
+    CHECK(f.weight_by_spread == false);
+    CHECK(f.validation_experiments == std::vector<Experiment>{Experiment::extension_vertical});
+    CHECK(f.validation_window_s == 0.4);
+    CHECK_FALSE(f.earlier_fit.has_value());
+    CHECK(f.algorithm == armfit::FitAlgorithm::nelder_mead);
+    CHECK_FALSE(f.muscle_torque_sign.has_value());
+  };
+  ScratchDir dir;
+  fs::create_directories(dir.path / "sub");
+  const fs::path file = dir.path / "sub" / "t.yaml";
+
+  SECTION("no fit section, and an empty one") {
+    spit(file, valid_subject_text);
+    check_journal_defaults(armfit::load_subject(file).fit);
+    spit(file, std::string(valid_subject_text) + "fit: {}\n");
+    check_journal_defaults(armfit::load_subject(file).fit);
+    spit(file, std::string(valid_subject_text) + "fit: {validation: {}}\n");
+    check_journal_defaults(armfit::load_subject(file).fit);
+    // The shipped subjects without a fit section, and the recordings file with an empty one.
+    check_journal_defaults(armfit::load_subject(good_dir / "P9_recordings.yaml").fit);
+  }
+  SECTION("a key given leaves the others at their defaults") {
+    spit(file, std::string(valid_subject_text) + "fit: {loads: [1]}\n");
+    armfit::FitSettings f = armfit::load_subject(file).fit;
+    CHECK(f.loads == std::vector<double>{1.0});
+    f.loads = armfit::FitSettings{}.loads;
+    check_journal_defaults(f);
+
+    spit(file, std::string(valid_subject_text) + "fit: {validation: {window: 1.2}}\n");
+    f = armfit::load_subject(file).fit;
+    CHECK(f.validation_window_s == 1.2);
+    CHECK(f.validation_experiments == std::vector<Experiment>{Experiment::extension_vertical});
+
+    spit(file, std::string(valid_subject_text) + "fit: {algorithm: nelder_mead, weight_by_spread: FALSE}\n");
+    check_journal_defaults(armfit::load_subject(file).fit);
+
+    spit(file, std::string(valid_subject_text) + "fit: {muscle_torque_sign: consistent, window: 10}\n");
+    f = armfit::load_subject(file).fit;
+    CHECK(f.muscle_torque_sign == MuscleTorqueSign::consistent);
+    CHECK(f.window_s == 10.0);
+  }
+  SECTION("every experiment fitted, none held out; numbers written as text") {
+    spit(file, std::string(valid_subject_text) +
+                   "fit: {experiments: [1, \"2\", 3.0], validation: {experiments: []}}\n");
+    const armfit::FitSettings f = armfit::load_subject(file).fit;
+    CHECK(f.experiments == std::vector<Experiment>{Experiment::extension_vertical,
+                                                   Experiment::flexion_horizontal,
+                                                   Experiment::extension_leaned});
+    CHECK(f.validation_experiments.empty());
+    // Held-out 2 and 3 while fitting 1 only.
+    spit(file, std::string(valid_subject_text) +
+                   "fit: {experiments: [1], validation: {experiments: [3, 2]}}\n");
+    CHECK(armfit::load_subject(file).fit.validation_experiments ==
+          std::vector<Experiment>{Experiment::extension_leaned, Experiment::flexion_horizontal});
+  }
+  SECTION("earlier_fit: relative to the subject file's folder, or absolute") {
+    spit(file, std::string(valid_subject_text) + "fit: {earlier_fit: ../P1.table3.yaml}\n");
+    CHECK(armfit::load_subject(file).fit.earlier_fit == dir.path / "P1.table3.yaml");
+    spit(file, std::string(valid_subject_text) + "fit: {earlier_fit: P1.table3.yaml}\n");
+    CHECK(armfit::load_subject(file).fit.earlier_fit == dir.path / "sub" / "P1.table3.yaml");
+    const fs::path abs = dir.path / "elsewhere" / "p.yaml";
+    spit(file, std::string(valid_subject_text) + "fit: {earlier_fit: \"" + abs.string() + "\"}\n");
+    CHECK(armfit::load_subject(file).fit.earlier_fit == abs);
+    // A relative subject path gives an earlier_fit relative to the same working directory.
+    spit(file, std::string(valid_subject_text) + "fit: {earlier_fit: P1.table3.yaml}\n");
+    const fs::path rel = fs::relative(file);
+    if (!rel.empty() && rel.is_relative()) {
+      CHECK(armfit::load_subject(rel).fit.earlier_fit ==
+            (rel.parent_path() / "P1.table3.yaml").lexically_normal());
+    }
+  }
+  SECTION("the lines of list entries are their own") {
+    spit(file, std::string(valid_subject_text) + "fit:\n  loads:\n    - 0\n    - 1\n    - .nan\n");
+    CHECK_THROWS_WITH(armfit::load_subject(file),
+                      Catch::Contains("t.yaml:10: fit.loads[3]: must be a finite number, got .nan"));
   }
 }
 
@@ -533,6 +639,33 @@ TEST_CASE("subject file: every bad input is rejected with its own message", "[io
       {"markers_prefix.yaml", subject, "markers.Hand: \"P1:Knuckle\" contains ':'; give the name without the subject prefix (e.g. \"Knuckle\")"},
       {"markers_same_name.yaml", subject, "markers_same_name.yaml:9: markers.WriB: \"Wrist\" is already the file name of WriA (line 8); two markers cannot share one name"},
       {"markers_onto_unlisted.yaml", subject, "markers_onto_unlisted.yaml:8: markers.WriA: \"WriB\" is the file name of marker WriB too, which is not listed and so keeps its own name; map WriB as well (e.g. WriB: WriA for a swap)"},
+      {"fit_not_map.yaml", subject, "fit_not_map.yaml:7: fit: expected a map of fit settings, got a list"},
+      {"fit_null.yaml", subject, "fit: expected a map of fit settings, got no value (leave the key out, or write {}, for the defaults)"},
+      {"fit_misspelt_key.yaml", subject, "fit_misspelt_key.yaml:9: fit.experiment: unknown key (did you mean experiments?)"},
+      {"fit_duplicate_key.yaml", subject, "fit_duplicate_key.yaml:10: fit.window: duplicated key (first given on line 8)"},
+      {"fit_experiment_4.yaml", subject, "fit_experiment_4.yaml:8: fit.experiments[2]: unknown experiment 4 (expected 1, 2 or 3)"},
+      {"fit_experiments_scalar.yaml", subject, "fit.experiments: expected a list of experiment numbers 1, 2 or 3, e.g. [2, 3], got \"2\""},
+      {"fit_experiments_empty.yaml", subject, "fit_experiments_empty.yaml:8: fit.experiments: must list at least one entry (experiment numbers 1, 2 or 3, e.g. [2, 3])"},
+      {"fit_experiments_duplicate.yaml", subject, "fit_experiments_duplicate.yaml:11: fit.experiments[3]: experiment 2 listed twice (also fit.experiments[1])"},
+      {"fit_held_out_fitted.yaml", subject, "fit_held_out_fitted.yaml:8: fit.validation.experiments[2]: experiment 2 is both fitted and held out (fit.experiments is [2, 3] by default)"},
+      {"fit_fitted_held_out_default.yaml", subject, "fit_fitted_held_out_default.yaml:9: fit.experiments[1]: experiment 1 is both fitted and held out (fit.validation.experiments is [1] by default; write validation: {experiments: []} to hold none out)"},
+      {"fit_loads_empty.yaml", subject, "fit.loads: must list at least one entry (hand loads in kg, e.g. [0, 1, 2])"},
+      {"fit_loads_duplicate.yaml", subject, "fit_loads_duplicate.yaml:11: fit.loads[3]: load 1 kg listed twice (also fit.loads[2])"},
+      {"fit_load_negative.yaml", subject, "fit.loads[2]: must be >= 0 (a hand load in kg), got -1"},
+      {"fit_load_unit.yaml", subject, "fit.loads[2]: expected a number, got \"1kg\""},
+      {"fit_window_zero.yaml", subject, "fit_window_zero.yaml:8: fit.window: must be > 0 and <= 10 (a time window in s), got 0"},
+      {"fit_window_ms.yaml", subject, "fit.window: must be > 0 and <= 10 (a time window in s), got 2000"},
+      {"fit_window_inf.yaml", subject, "fit.window: must be a finite number, got .inf"},
+      {"fit_weight_yes.yaml", subject, "fit.weight_by_spread: expected true or false, got \"yes\" (yes/no/on/off are not accepted as booleans; write true or false)"},
+      {"fit_weight_number.yaml", subject, "fit.weight_by_spread: expected true or false, got \"1\""},
+      {"fit_validation_not_map.yaml", subject, "fit.validation: expected a map {experiments: [1], window: S}, got a list"},
+      {"fit_validation_misspelt.yaml", subject, "fit_validation_misspelt.yaml:10: fit.validation.experiment: unknown key (did you mean experiments?)"},
+      {"fit_validation_window_negative.yaml", subject, "fit.validation.window: must be > 0 (a time window in s), got -0.4"},
+      {"fit_validation_duplicate.yaml", subject, "fit.validation.experiments[2]: experiment 1 listed twice (also fit.validation.experiments[1])"},
+      {"fit_earlier_fit_empty.yaml", subject, "fit_earlier_fit_empty.yaml:8: fit.earlier_fit: must be a non-empty file path (leave the key out for no earlier fit)"},
+      {"fit_earlier_fit_list.yaml", subject, "fit.earlier_fit: expected the path of a parameters file, got a list"},
+      {"fit_algorithm_unknown.yaml", subject, "fit_algorithm_unknown.yaml:8: fit.algorithm: unknown algorithm \"bobyqa\" (expected subplex|nelder_mead)"},
+      {"fit_sign_unknown.yaml", subject, "fit.muscle_torque_sign: unknown value \"printed\" (expected consistent|as_printed)"},
       // Not files of their own: a path that does not exist, and the directory itself.
       {"does_not_exist.yaml", subject, "does_not_exist.yaml: file not found"},
       {"does_not_exist.yaml", params, "does_not_exist.yaml: file not found"},

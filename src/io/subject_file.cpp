@@ -14,6 +14,7 @@
 #include <cerrno>
 #include <initializer_list>
 #include <map>
+#include <optional>
 #include <stdexcept>
 #include <system_error>
 
@@ -356,19 +357,21 @@ JointLimits<double> read_limits(const MapReader& lim) {
   return l;
 }
 
+MuscleTorqueSign read_muscle_torque_sign(const MapReader& map, const YAML::Node& n) {
+  constexpr std::string_view key = "muscle_torque_sign";
+  if (!n.IsScalar()) map.fail(n, key, fmt::format("expected consistent|as_printed, got {}", describe(n)));
+  try {
+    return parse_muscle_torque_sign(n.Scalar());
+  } catch (const std::invalid_argument&) {
+    map.fail(n, key,
+             fmt::format("unknown value {} (expected consistent|as_printed)", quote_text(n.Scalar())));
+  }
+}
+
 void read_model_options(const MapReader& model, Subject& s) {
   model.check_keys({"muscle_torque_sign", "gravity"});
   if (const YAML::Node n = model.optional("muscle_torque_sign"); n.IsDefined()) {
-    if (!n.IsScalar()) {
-      model.fail(n, "muscle_torque_sign",
-                 fmt::format("expected consistent|as_printed, got {}", describe(n)));
-    }
-    try {
-      s.sign = parse_muscle_torque_sign(n.Scalar());
-    } catch (const std::invalid_argument&) {
-      model.fail(n, "muscle_torque_sign",
-                 fmt::format("unknown value {} (expected consistent|as_printed)", quote_text(n.Scalar())));
-    }
+    s.sign = read_muscle_torque_sign(model, n);
   }
   if (const YAML::Node n = model.optional("gravity"); n.IsDefined()) {
     s.gravity = model.number(n, "gravity");
@@ -457,9 +460,10 @@ MarkerNameMap read_markers(const MapReader& top) {
   return m;
 }
 
-/// exclude: only YAML 1.2 booleans. yaml-cpp would also take YAML 1.1's yes/no/on/off, whose
-/// meaning many readers no longer share (and "no" as a country code or a word is common).
-bool read_exclude(const MapReader& entry, const YAML::Node& n) {
+/// A boolean (recordings' exclude, fit.weight_by_spread): only YAML 1.2 booleans. yaml-cpp
+/// would also take YAML 1.1's yes/no/on/off, whose meaning many readers no longer share (and
+/// "no" as a country code or a word is common).
+bool read_boolean(const MapReader& entry, const YAML::Node& n, std::string_view key) {
   static const Keys yes = {"true", "True", "TRUE"};
   static const Keys no = {"false", "False", "FALSE"};
   static const Keys yaml11 = {"y",   "Y",   "yes", "Yes", "YES", "n",   "N",  "no",
@@ -472,28 +476,30 @@ bool read_exclude(const MapReader& entry, const YAML::Node& n) {
     if (in(yes, s)) return true;
     if (in(no, s)) return false;
     if (in(yaml11, s)) {
-      entry.fail(n, "exclude",
+      entry.fail(n, key,
                  fmt::format("expected true or false, got {} (yes/no/on/off are not accepted as "
                              "booleans; write true or false)",
                              quote_text(s)));
     }
   }
-  entry.fail(n, "exclude", fmt::format("expected true or false, got {}", describe(n)));
+  entry.fail(n, key, fmt::format("expected true or false, got {}", describe(n)));
 }
 
-Experiment read_experiment(const MapReader& entry, const YAML::Node& n) {
+/// An experiment number, 1, 2 or 3 (also written 2.0 or "2"); `key` names it in messages.
+Experiment read_experiment(const MapReader& entry, const YAML::Node& n,
+                           std::string_view key = "experiment") {
   constexpr std::string_view expected = "expected the experiment number 1, 2 or 3";
-  if (!n.IsScalar()) entry.fail(n, "experiment", fmt::format("{}, got {}", expected, describe(n)));
+  if (!n.IsScalar()) entry.fail(n, key, fmt::format("{}, got {}", expected, describe(n)));
   double v = 0;
   try {
-    v = entry.number(n, "experiment");
+    v = entry.number(n, key);
   } catch (const InputError&) {
-    entry.fail(n, "experiment", fmt::format("{}, got {}", expected, quote_text(n.Scalar())));
+    entry.fail(n, key, fmt::format("{}, got {}", expected, quote_text(n.Scalar())));
   }
   if (v >= 1 && v <= 3 && v == std::floor(v)) {
     if (const auto e = experiment_from_number(static_cast<long>(v))) return *e;
   }
-  entry.fail(n, "experiment", fmt::format("unknown experiment {} (expected 1, 2 or 3)", n.Scalar()));
+  entry.fail(n, key, fmt::format("unknown experiment {} (expected 1, 2 or 3)", n.Scalar()));
 }
 
 /// `recordings:`, paths resolved against the subject file's folder. The files are not opened.
@@ -539,7 +545,7 @@ std::vector<RecordingEntry> read_recordings(const MapReader& top, const fs::path
     }
     r.load_kg += 0.0;  // -0 -> +0
 
-    if (const YAML::Node x = entry.optional("exclude"); x.IsDefined()) r.exclude = read_exclude(entry, x);
+    if (const YAML::Node x = entry.optional("exclude"); x.IsDefined()) r.exclude = read_boolean(entry, x, "exclude");
     r.note = entry.text("note", "");
 
     if (const auto it = first_of.find(r.file); it != first_of.end()) {
@@ -556,6 +562,177 @@ std::vector<RecordingEntry> read_recordings(const MapReader& top, const fs::path
     out.push_back(std::move(r));
   }
   return out;
+}
+
+/// A list of `fit:`, checked for its form: a sequence, non-empty unless `may_be_empty`.
+/// `items` describes the entries, e.g. "experiment numbers 1, 2 or 3, e.g. [2, 3]".
+void check_list(const MapReader& map, const YAML::Node& n, std::string_view key,
+                std::string_view items, bool may_be_empty) {
+  if (!n.IsSequence()) {
+    map.fail(n, key, fmt::format("expected a list of {}, got {}{}", items, describe(n),
+                                 n.IsNull() ? " (leave the key out for the default)" : ""));
+  }
+  if (n.size() == 0 && !may_be_empty) map.fail(n, key, fmt::format("must list at least one entry ({})", items));
+}
+
+/// "[2, 3]", for messages about the default lists.
+std::string experiment_list_text(const std::vector<Experiment>& list) {
+  std::vector<int> numbers;
+  for (const Experiment e : list) numbers.push_back(number(e));
+  return fmt::format("[{}]", fmt::join(numbers, ", "));
+}
+
+/// A list of distinct experiments; entries named key[N], N counted from 1.
+std::vector<Experiment> read_experiment_list(const MapReader& map, const YAML::Node& list,
+                                             std::string_view key, bool may_be_empty) {
+  check_list(map, list, key, "experiment numbers 1, 2 or 3, e.g. [2, 3]", may_be_empty);
+  std::vector<Experiment> out;
+  std::size_t index = 0;
+  for (const YAML::Node& item : list) {
+    ++index;
+    const std::string field = fmt::format("{}[{}]", key, index);
+    const Experiment e = read_experiment(map, item, field);
+    if (const auto it = std::find(out.begin(), out.end(), e); it != out.end()) {
+      map.fail(item, field,
+               fmt::format("experiment {} listed twice (also {}[{}])", number(e), map.field(key),
+                           it - out.begin() + 1));
+    }
+    out.push_back(e);
+  }
+  return out;
+}
+
+/// A time window [s] of `fit:`, > 0 and, when `max_s` is given, <= max_s.
+double read_window(const MapReader& map, const YAML::Node& n, std::string_view key,
+                   std::optional<double> max_s) {
+  const double v = map.number(n, key);
+  if (!(v > 0) || (max_s && v > *max_s)) {
+    const std::string range = max_s ? fmt::format("> 0 and <= {}", *max_s) : "> 0";
+    map.fail(n, key, fmt::format("must be {} (a time window in s), got {}", range, n.Scalar()));
+  }
+  return v;
+}
+
+/// Longest MAE window accepted [s]: the free swings are over well before; a larger value is
+/// more likely ms than s.
+constexpr double max_fit_window_s = 10.0;
+
+/// `fit:`, every key optional (FitSettings' defaults otherwise); earlier_fit resolved against
+/// the subject file's folder, not opened.
+FitSettings read_fit(const MapReader& top, const fs::path& subject_file) {
+  FitSettings fit;
+  const YAML::Node n = top.optional("fit");
+  if (!n.IsDefined()) return fit;
+  if (!n.IsMap()) {
+    top.fail(n, "fit",
+             fmt::format("expected a map of fit settings, got {}{}", describe(n),
+                         n.IsNull() ? " (leave the key out, or write {}, for the defaults)" : ""));
+  }
+  const MapReader map(top.file(), n, "fit");
+  map.check_keys({"experiments", "loads", "window", "weight_by_spread", "validation", "earlier_fit",
+                  "algorithm", "muscle_torque_sign"});
+
+  const YAML::Node experiments = map.optional("experiments");
+  if (experiments.IsDefined()) {
+    fit.experiments = read_experiment_list(map, experiments, "experiments", false);
+  }
+
+  if (const YAML::Node loads = map.optional("loads"); loads.IsDefined()) {
+    check_list(map, loads, "loads", "hand loads in kg, e.g. [0, 1, 2]", false);
+    fit.loads.clear();
+    std::size_t index = 0;
+    for (const YAML::Node& item : loads) {
+      ++index;
+      const std::string field = fmt::format("loads[{}]", index);
+      double load = map.number(item, field);
+      if (load < 0) {
+        map.fail(item, field, fmt::format("must be >= 0 (a hand load in kg), got {}", item.Scalar()));
+      }
+      load += 0.0;  // -0 -> +0
+      // Compared as numbers, so 1 and 1.0 are one load.
+      if (const auto it = std::find(fit.loads.begin(), fit.loads.end(), load); it != fit.loads.end()) {
+        map.fail(item, field,
+                 fmt::format("load {} kg listed twice (also fit.loads[{}])", load,
+                             it - fit.loads.begin() + 1));
+      }
+      fit.loads.push_back(load);
+    }
+  }
+
+  if (const YAML::Node w = map.optional("window"); w.IsDefined()) {
+    fit.window_s = read_window(map, w, "window", max_fit_window_s);
+  }
+  if (const YAML::Node b = map.optional("weight_by_spread"); b.IsDefined()) {
+    fit.weight_by_spread = read_boolean(map, b, "weight_by_spread");
+  }
+
+  if (const YAML::Node v = map.optional("validation"); v.IsDefined()) {
+    if (!v.IsMap()) {
+      map.fail(v, "validation",
+               fmt::format("expected a map {{experiments: [1], window: S}}, got {}{}", describe(v),
+                           v.IsNull() ? " (leave the key out, or write {}, for the defaults)" : ""));
+    }
+    const MapReader val = map.as_section(v, "validation");
+    val.check_keys({"experiments", "window"});
+    if (const YAML::Node e = val.optional("experiments"); e.IsDefined()) {
+      fit.validation_experiments = read_experiment_list(val, e, "experiments", true);
+    }
+    if (const YAML::Node w = val.optional("window"); w.IsDefined()) {
+      fit.validation_window_s = read_window(val, w, "window", std::nullopt);
+    }
+  }
+  // A held-out experiment must not also be fitted. The message points at the entry the user
+  // wrote: the held-out one, or the fitted one when the held-out list is the default.
+  const YAML::Node v = map.optional("validation");
+  const bool held_out_given = v.IsDefined() && v["experiments"].IsDefined();
+  for (std::size_t i = 0; i < fit.validation_experiments.size(); ++i) {
+    const Experiment e = fit.validation_experiments[i];
+    const auto fitted = std::find(fit.experiments.begin(), fit.experiments.end(), e);
+    if (fitted == fit.experiments.end()) continue;
+    const std::string reason = fmt::format("experiment {} is both fitted and held out", number(e));
+    if (held_out_given) {
+      const MapReader val(map.file(), v, map.field("validation"));
+      val.fail(v["experiments"][i], fmt::format("experiments[{}]", i + 1),
+               experiments.IsDefined()
+                   ? reason
+                   : fmt::format("{} (fit.experiments is {} by default)", reason,
+                                 experiment_list_text(FitSettings{}.experiments)));
+    }
+    const std::size_t j = static_cast<std::size_t>(fitted - fit.experiments.begin());
+    map.fail(experiments[j], fmt::format("experiments[{}]", j + 1),
+             fmt::format("{} (fit.validation.experiments is {} by default; write "
+                         "validation: {{experiments: []}} to hold none out)",
+                         reason, experiment_list_text(FitSettings{}.validation_experiments)));
+  }
+
+  if (const YAML::Node f = map.optional("earlier_fit"); f.IsDefined()) {
+    if (!f.IsScalar() && !f.IsNull()) {
+      map.fail(f, "earlier_fit", fmt::format("expected the path of a parameters file, got {}", describe(f)));
+    }
+    const std::string written = f.IsNull() ? "" : f.Scalar();
+    if (is_blank(written)) {
+      map.fail(f, "earlier_fit", "must be a non-empty file path (leave the key out for no earlier fit)");
+    }
+    fit.earlier_fit = (subject_file.parent_path() / fs::path(written)).lexically_normal();
+  }
+
+  if (const YAML::Node a = map.optional("algorithm"); a.IsDefined()) {
+    constexpr std::string_view accepted = "subplex|nelder_mead";
+    if (!a.IsScalar()) map.fail(a, "algorithm", fmt::format("expected {}, got {}", accepted, describe(a)));
+    const std::string& name = a.Scalar();
+    if (name == "subplex") {
+      fit.algorithm = FitAlgorithm::subplex;
+    } else if (name == "nelder_mead") {
+      fit.algorithm = FitAlgorithm::nelder_mead;
+    } else {
+      map.fail(a, "algorithm", fmt::format("unknown algorithm {} (expected {})", quote_text(name), accepted));
+    }
+  }
+
+  if (const YAML::Node m = map.optional("muscle_torque_sign"); m.IsDefined()) {
+    fit.muscle_torque_sign = read_muscle_torque_sign(map, m);
+  }
+  return fit;
 }
 
 /// Units and valid range of each parameter, for messages and the written file's comments.
@@ -614,7 +791,7 @@ LoadedSubject load_subject(const std::filesystem::path& file) {
 
   out.markers = read_markers(top);
   out.recordings = read_recordings(top, file);
-  // `fit` is reserved for a later section and not read.
+  out.fit = read_fit(top, file);
 
   out.warnings = inertia_warnings(name, s);
   return out;

@@ -15,7 +15,15 @@
 //     - {file: trials/exp2_0kg_1.csv, experiment: 2, load: 0}
 //     - {file: trials/exp2_0kg_2.csv, experiment: 2, load: 0, exclude: true,
 //        note: "biceps not relaxed"}
-//   fit: ...                                                   # reserved, ignored for now
+//   fit:                                                       # optional, every key optional
+//     experiments: [2, 3]          # fitted experiments (1, 2, 3), non-empty, distinct
+//     loads: [0, 1, 2]             # fitted hand loads [kg], >= 0, non-empty, distinct
+//     window: 2.0                  # MAE window after the release [s], > 0 and <= 10
+//     weight_by_spread: false      # true|false
+//     validation: {experiments: [1], window: 0.4}   # held out; [] for none; window [s] > 0
+//     earlier_fit: P1.table3.yaml  # parameters file of an earlier fit (the first seed)
+//     algorithm: subplex           # subplex|nelder_mead
+//     muscle_torque_sign: consistent   # overrides model.muscle_torque_sign for the fit
 //
 // markers: canonical marker name of the journal's Table 1 (ShoTop, ShoFro, ShoRea, ElbOut,
 // ElbIn, WriA, WriB, Hand, plus the trigger block's TrigA, TrigB) -> the name used in the
@@ -32,6 +40,13 @@
 // once (compared after resolving, so "a.csv" and "./a.csv" are the same). Messages name an
 // entry as recordings[N], N counted from 1, with the entry's line.
 //
+// fit: the defaults are FitSettings' (the journal's protocol). Lists are compared by value
+// (2 and 2.0 are one experiment, 1 and 1.0 one load); entries are named fit.experiments[N],
+// N counted from 1. An experiment may not be both fitted and held out, also when one of the two
+// lists is left at its default (so fitting experiment 1 needs validation: {experiments: []}
+// or another held-out list). earlier_fit is resolved like a recording's file and not opened
+// here; weight_by_spread takes the same booleans as exclude.
+//
 // Parameters file (flat): optional `subject` and `note`, and b_arm, k_m1, b_m1, k_m2, b_m2,
 // k_lim, b_lim, all required.
 //
@@ -47,6 +62,7 @@
 #include "armfit/muscle.hpp"
 #include "armfit/parameters.hpp"
 #include "armfit/subject.hpp"
+#include "io/fit_settings.hpp"
 #include "io/input_error.hpp"
 #include "io/recording_entry.hpp"
 #include "io/marker_names.hpp"
@@ -64,10 +80,12 @@ struct LoadedSubject {
   MarkerNameMap markers;
   /// The subject file as given to load_subject (not made absolute).
   std::filesystem::path file;
+  /// The `fit:` section; FitSettings' defaults for absent keys (all of them when absent).
+  FitSettings fit;
 };
 
-/// Reads and checks a subject file. Throws InputError on any problem. The top-level key `fit`
-/// is accepted and ignored (reserved for a later section). Recording files are not opened.
+/// Reads and checks a subject file. Throws InputError on any problem. Neither the recording
+/// files nor fit.earlier_fit are opened.
 LoadedSubject load_subject(const std::filesystem::path& file);
 
 /// Reads and checks a parameters file: each of the seven values a finite number >= 0.

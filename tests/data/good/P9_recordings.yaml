@@ -24,4 +24,4 @@ recordings:
     experiment: 1
     load: 2
     note:
-fit: {reserved: for later}
+fit: {}

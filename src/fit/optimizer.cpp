@@ -1,0 +1,140 @@
+#include "fit/optimizer.hpp"
+
+#include <nlopt.h>
+
+#include <algorithm>
+#include <cmath>
+#include <exception>
+#include <limits>
+#include <memory>
+#include <stdexcept>
+
+namespace armfit {
+
+std::array<double, PassiveParams<>::size> lower_bounds() { return {0, 0, 0, 0, 0, 0, 0}; }
+
+std::array<double, PassiveParams<>::size> upper_bounds() {
+  // b_arm, k_m1, b_m1, k_m2, b_m2, k_lim, b_lim: dampers 100, springs 1000 (journal sec. 5).
+  return {100, 1000, 100, 1000, 100, 1000, 100};
+}
+
+std::array<double, PassiveParams<>::size> typical_scale() {
+  return {0.2, 100, 1, 100, 1, 10, 1};
+}
+
+namespace {
+
+struct NloptDeleter {
+  void operator()(nlopt_opt o) const { nlopt_destroy(o); }
+};
+using NloptHandle = std::unique_ptr<std::remove_pointer_t<nlopt_opt>, NloptDeleter>;
+
+struct CallbackState {
+  Objective* objective = nullptr;
+  nlopt_opt opt = nullptr;
+  const std::atomic<bool>* stop = nullptr;
+  const ProgressFunction* progress = nullptr;
+  std::size_t evaluations = 0;
+  double best = std::numeric_limits<double>::infinity();
+  std::array<double, PassiveParams<>::size> best_x{};
+  std::exception_ptr error;
+  bool interrupted = false;
+};
+
+// NLopt's C callback: no exception leaves it; a stop request or an error ends the run.
+double nlopt_objective(unsigned n, const double* x, double* /*grad*/, void* data) noexcept {
+  auto* s = static_cast<CallbackState*>(data);
+  try {
+    if (s->stop && s->stop->load(std::memory_order_relaxed)) {
+      s->interrupted = true;
+      nlopt_force_stop(s->opt);
+      return s->best;
+    }
+    std::array<double, PassiveParams<>::size> v{};
+    std::copy(x, x + n, v.begin());
+    const double f = (*s->objective)(PassiveParams<double>::from_array(v));
+    ++s->evaluations;
+    if (f < s->best) {
+      s->best = f;
+      s->best_x = v;
+    }
+    if (s->progress && *s->progress) (*s->progress)(s->best, s->evaluations);
+    return f;
+  } catch (...) {
+    s->error = std::current_exception();
+    nlopt_force_stop(s->opt);
+    return std::numeric_limits<double>::infinity();
+  }
+}
+
+const char* describe(nlopt_result r) {
+  switch (r) {
+    case NLOPT_SUCCESS: return "success";
+    case NLOPT_STOPVAL_REACHED: return "stopval reached";
+    case NLOPT_FTOL_REACHED: return "ftol_rel reached";
+    case NLOPT_XTOL_REACHED: return "xtol_rel reached";
+    case NLOPT_MAXEVAL_REACHED: return "maxeval reached";
+    case NLOPT_MAXTIME_REACHED: return "maxtime reached";
+    case NLOPT_FAILURE: return "NLopt failure";
+    case NLOPT_INVALID_ARGS: return "NLopt: invalid arguments";
+    case NLOPT_OUT_OF_MEMORY: return "NLopt: out of memory";
+    case NLOPT_ROUNDOFF_LIMITED: return "roundoff limited";
+    case NLOPT_FORCED_STOP: return "stopped";
+    default: break;
+  }
+  return "unknown NLopt result";
+}
+
+void check(nlopt_result r, const char* what) {
+  if (r < 0) throw std::runtime_error(std::string("NLopt setup failed: ") + what + ": " + describe(r));
+}
+
+}  // namespace
+
+LocalRunResult minimise(Objective& objective, const PassiveParams<double>& start,
+                        const LocalRunOptions& options, const std::atomic<bool>* stop,
+                        const ProgressFunction& progress) {
+  constexpr unsigned n = PassiveParams<>::size;
+  const auto lo = lower_bounds(), hi = upper_bounds(), scale = typical_scale();
+  const nlopt_algorithm algorithm =
+      options.algorithm == FitAlgorithm::subplex ? NLOPT_LN_SBPLX : NLOPT_LN_NELDERMEAD;
+  NloptHandle opt(nlopt_create(algorithm, n));
+  if (!opt) throw std::runtime_error("NLopt: nlopt_create failed");
+
+  std::array<double, n> x = start.as_array(), step{};
+  for (unsigned i = 0; i < n; ++i) {
+    x[i] = std::clamp(x[i], lo[i], hi[i]);
+    step[i] = std::min(std::max(0.25 * std::abs(x[i]), 0.25 * scale[i]), 0.5 * (hi[i] - lo[i]));
+  }
+  check(nlopt_set_lower_bounds(opt.get(), lo.data()), "lower bounds");
+  check(nlopt_set_upper_bounds(opt.get(), hi.data()), "upper bounds");
+  check(nlopt_set_initial_step(opt.get(), step.data()), "initial step");
+  check(nlopt_set_ftol_rel(opt.get(), options.ftol_rel), "ftol_rel");
+  check(nlopt_set_xtol_rel(opt.get(), options.xtol_rel), "xtol_rel");
+  check(nlopt_set_maxeval(opt.get(), static_cast<int>(options.max_evaluations)), "maxeval");
+
+  CallbackState state;
+  state.objective = &objective;
+  state.opt = opt.get();
+  state.stop = stop;
+  state.progress = &progress;
+  state.best_x = x;
+  check(nlopt_set_min_objective(opt.get(), &nlopt_objective, &state), "objective");
+  double f = 0;
+  const nlopt_result r = nlopt_optimize(opt.get(), x.data(), &f);
+  if (state.error) std::rethrow_exception(state.error);
+
+  LocalRunResult out;
+  out.start = start;
+  out.evaluations = state.evaluations;
+  out.interrupted = state.interrupted;
+  out.stop_reason = describe(r);
+  if (r < 0 && r != NLOPT_FORCED_STOP && r != NLOPT_ROUNDOFF_LIMITED)
+    throw std::runtime_error(std::string("NLopt failed: ") + describe(r));
+  // The best point evaluated (NLopt's x is the same except after a forced stop).
+  out.params = PassiveParams<double>::from_array(state.best_x);
+  out.mae = state.best;
+  return out;
+}
+
+}  // namespace armfit

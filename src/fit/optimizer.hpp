@@ -1,0 +1,52 @@
+// One local minimisation of the objective with NLopt's derivative-free Subplex or
+// Nelder-Mead, within the journal's bounds (sec. 5: springs 0-1000, dampers 0-100).
+#pragma once
+
+#include <array>
+#include <atomic>
+#include <cstddef>
+#include <functional>
+#include <string>
+
+#include "armfit/parameters.hpp"
+#include "fit/objective.hpp"
+#include "io/fit_settings.hpp"
+
+namespace armfit {
+
+/// Lower and upper bounds of the seven parameters, in PassiveParams order.
+std::array<double, PassiveParams<>::size> lower_bounds();
+std::array<double, PassiveParams<>::size> upper_bounds();
+
+/// A typical magnitude of each parameter, for initial simplex steps and finite differences.
+std::array<double, PassiveParams<>::size> typical_scale();
+
+struct LocalRunOptions {
+  FitAlgorithm algorithm = FitAlgorithm::subplex;
+  double ftol_rel = 1e-6;              ///< stop when the MAE changes relatively less than this
+  double xtol_rel = 1e-6;              ///< ... or every parameter relatively less than this
+  std::size_t max_evaluations = 20000; ///< per run
+};
+
+struct LocalRunResult {
+  PassiveParams<double> start{};
+  PassiveParams<double> params{};
+  double mae = 0;                 ///< [rad]
+  std::size_t evaluations = 0;
+  std::string stop_reason;        ///< NLopt's: "ftol_rel reached", "maxeval reached", ...
+  bool interrupted = false;       ///< stopped by the stop flag (Ctrl-C)
+};
+
+/// Called after every evaluation with the best MAE of the run so far and the evaluations.
+using ProgressFunction = std::function<void(double best_mae, std::size_t evaluations)>;
+
+/// Minimises objective(p) from `start` (clamped into the bounds). The initial simplex step of
+/// each parameter is a quarter of its value or of its typical scale, whichever is larger.
+/// When `stop` becomes true the run ends at once, returning the best point found. An
+/// exception thrown by the objective stops NLopt and is rethrown here (it never crosses
+/// NLopt's C callback).
+LocalRunResult minimise(Objective& objective, const PassiveParams<double>& start,
+                        const LocalRunOptions& options, const std::atomic<bool>* stop = nullptr,
+                        const ProgressFunction& progress = {});
+
+}  // namespace armfit

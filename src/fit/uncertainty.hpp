@@ -1,0 +1,42 @@
+// How well the recordings determine each fitted parameter: a Gauss-Newton approximation of
+// the parameters' covariance from the sensitivity of the simulated trajectories, with the
+// residual noise corrected for the strong correlation of samples 5 ms apart.
+#pragma once
+
+#include <array>
+#include <vector>
+
+#include "fit/objective.hpp"
+
+namespace armfit {
+
+struct ParameterUncertainty {
+  static constexpr std::size_t n = PassiveParams<>::size;
+  std::array<double, n> se{};          ///< standard error: the larger of the two below
+  std::array<double, n> se_residuals{}; ///< from the residuals (a)
+  std::array<double, n> se_trials{};    ///< from the trial-to-trial scatter (b); NaN without trials
+  std::array<bool, n> determined{};    ///< se <= 25 % of max(|p|, 0.1 typical scale)
+  std::array<std::array<double, n>, n> correlation{};  ///< NaN where undefined
+  double residual_sd = 0;              ///< SD of the residuals [rad]
+  double lag1_correlation = 0;         ///< of the residuals at adjacent samples
+  double effective_fraction = 1;       ///< effective / actual sample count, (1 - rho) / (1 + rho)
+  std::size_t samples = 0;
+};
+
+/// Two estimates, of which the larger counts:
+/// (a) Cov(p) ~= s^2 (J^T J)^+ (1 + rho) / (1 - rho): J the central-difference Jacobian of all
+/// fitted samples' simulated angles (one-sided at a bound), s^2 the residual variance with
+/// N - 7 degrees of freedom, rho the residuals' lag-1 autocorrelation (an AR(1) correction:
+/// N correlated samples carry the information of about N (1 - rho) / (1 + rho) independent
+/// ones). The pseudo-inverse drops directions the data do not see; a parameter with no
+/// effect on the trajectories gets an infinite SE.
+/// (b) A sandwich estimate from the repeated trials (FitTarget::trials): the averaged
+/// trajectory is the mean of n trials, so its noise covariance is the trials' covariance / n,
+/// whatever its correlation in time (soft-tissue drift, resting-angle spread):
+/// Cov(p) ~= A^+ J^T Sigma J A^+ with A = J^T J.
+/// Costs 14 objective evaluations.
+/// Approximation: the fit minimises absolute, not squared errors; near the optimum of data
+/// with Gaussian noise the two curvatures differ by a constant factor only.
+ParameterUncertainty estimate_uncertainty(Objective& objective, const PassiveParams<double>& p);
+
+}  // namespace armfit

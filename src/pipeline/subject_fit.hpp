@@ -1,0 +1,35 @@
+// The main job for one subject: recordings -> averaged trajectories -> fit -> held-out
+// prediction -> uncertainty and MAE surfaces -> results folder. Every stage lives in its own
+// room; this one only runs them in order and reports progress.
+#pragma once
+
+#include <atomic>
+#include <filesystem>
+#include <ostream>
+
+#include "simulate/simulator.hpp"
+
+namespace armfit {
+
+struct SubjectRunOptions {
+  std::filesystem::path subject_file;
+  std::filesystem::path out_dir;      ///< empty: results/<subject>
+  unsigned threads = 0;               ///< 0: the hardware's
+  bool surfaces = true;               ///< compute and draw the MAE surfaces
+  int surface_points = 11;            ///< per axis
+  SolverOptions solver{};
+  const std::atomic<bool>* stop = nullptr;  ///< set by Ctrl-C: finish cleanly with what was reached
+  std::ostream* progress = nullptr;   ///< progress and the summary table; null: silent
+};
+
+struct SubjectRunSummary {
+  bool interrupted = false;
+  double mae = 0;
+  std::filesystem::path out_dir;
+};
+
+/// Runs everything and writes the results (see README "armfit_cli --subject"). Throws
+/// InputError for bad input (before any work is done where it can be detected up front).
+SubjectRunSummary run_subject_fit(const SubjectRunOptions& options);
+
+}  // namespace armfit

@@ -1,0 +1,203 @@
+#include "report/fit_report.hpp"
+
+#include <Eigen/Core>
+#include <fmt/format.h>
+#include <nlopt.h>
+#include <sundials/sundials_config.h>
+
+#include <cmath>
+#include <nlohmann/json.hpp>
+
+#include "io/atomic_file.hpp"
+#include "io/subject_file.hpp"
+#include "report/fit_figures.hpp"
+#include "report/recordings_report.hpp"
+
+#ifndef ARMFIT_VERSION
+#define ARMFIT_VERSION "unknown"
+#endif
+#ifndef ARMFIT_YAML_CPP_VERSION
+#define ARMFIT_YAML_CPP_VERSION "unknown"
+#endif
+
+namespace armfit {
+
+namespace {
+
+using json = nlohmann::json;
+
+json finite_or_null(double v) { return std::isfinite(v) ? json(v) : json(); }
+
+json params_json(const PassiveParams<double>& p) {
+  json j = json::object();
+  const auto v = p.as_array();
+  for (std::size_t i = 0; i < v.size(); ++i) j[std::string(PassiveParams<>::names[i])] = v[i];
+  return j;
+}
+
+json configs_json(const ConfigurationResults& g) {
+  json a = json::array();
+  for (std::size_t i = 0; i < g.targets.size(); ++i) {
+    const FitTarget& t = g.targets[i];
+    const ConfigurationFit& f = g.fits[i];
+    a.push_back({{"experiment", number(t.experiment)},
+                 {"load_kg", t.load_kg},
+                 {"mae", f.mae},
+                 {"n_trials", t.n_trials},
+                 {"theta0", t.theta0},
+                 {"simulation", to_string(f.sim.status)},
+                 {"csv", "fit_" + configuration_stem(t.experiment, t.load_kg) + ".csv"}});
+  }
+  return a;
+}
+
+json run_json(const LocalRunResult& r) {
+  return {{"start", params_json(r.start)},   {"params", params_json(r.params)},
+          {"mae", r.mae},                     {"evaluations", r.evaluations},
+          {"stop_reason", r.stop_reason},     {"interrupted", r.interrupted}};
+}
+
+std::string fit_csv(const FitTarget& t, const ConfigurationFit& f) {
+  fmt::memory_buffer out;
+  fmt::format_to(std::back_inserter(out), "t,theta_mean,theta_sd,theta_sim\n");
+  for (std::size_t k = 0; k < t.t.size(); ++k) {
+    const double sim = k < f.trajectory.theta.size() ? f.trajectory.theta[k] : std::nan("");
+    fmt::format_to(std::back_inserter(out), "{},{},{},{}\n", t.t[k], t.mean[k], t.sd[k], sim);
+  }
+  return fmt::to_string(out);
+}
+
+std::string unit_of(std::size_t i) {
+  static const char* units[] = {"N m s/rad", "N/m", "N s/m", "N/m", "N s/m", "N m/rad", "N m s/rad"};
+  return units[i];
+}
+
+}  // namespace
+
+std::string armfit_version() {
+  int maj = 0, min = 0, bug = 0;
+  nlopt_version(&maj, &min, &bug);
+  return fmt::format("armfit {}; SUNDIALS {}; NLopt {}.{}.{}; yaml-cpp {}; Eigen {}.{}.{}; fmt {}; "
+                     "nlohmann_json {}.{}.{}",
+                     ARMFIT_VERSION, SUNDIALS_VERSION, maj, min, bug, ARMFIT_YAML_CPP_VERSION,
+                     EIGEN_WORLD_VERSION, EIGEN_MAJOR_VERSION, EIGEN_MINOR_VERSION, FMT_VERSION,
+                     NLOHMANN_JSON_VERSION_MAJOR, NLOHMANN_JSON_VERSION_MINOR, NLOHMANN_JSON_VERSION_PATCH);
+}
+
+std::string format_result_json(const FitReport& r) {
+  json j;
+  j["subject"] = r.subject;
+  j["subject_file"] = r.subject_file;
+  j["interrupted"] = r.outcome.interrupted;
+  j["params"] = params_json(r.outcome.params);
+  json unc = json::object();
+  const auto p = r.outcome.params.as_array();
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    const double se = r.uncertainty.se[i];
+    unc[std::string(PassiveParams<>::names[i])] = {
+        {"se", finite_or_null(se)},
+        {"ci95", std::isfinite(se) ? json::array({p[i] - 1.96 * se, p[i] + 1.96 * se}) : json()},
+        {"determined", r.uncertainty.determined[i]}};
+  }
+  j["uncertainty"] = {{"parameters", unc},
+                      {"residual_sd", r.uncertainty.residual_sd},
+                      {"lag1_correlation", r.uncertainty.lag1_correlation},
+                      {"effective_sample_fraction", r.uncertainty.effective_fraction},
+                      {"samples", r.uncertainty.samples},
+                      {"method", "Gauss-Newton covariance with AR(1) correction for correlated samples"}};
+  j["mae"] = {{"overall", r.fitted.mae}, {"configs", configs_json(r.fitted)}};
+  j["validation"] = {{"window_s", r.settings.validation_window_s},
+                     {"mae", finite_or_null(r.validation.mae)},
+                     {"configs", configs_json(r.validation)}};
+  json trials = json::array();
+  if (r.recordings)
+    for (const ProcessedTrial& t : r.recordings->trials)
+      trials.push_back({{"file", t.file},
+                        {"experiment", number(t.experiment)},
+                        {"load_kg", t.load_kg},
+                        {"used", t.used},
+                        {"reason", t.reason}});
+  j["trials"] = trials;
+  json seeds = json::array();
+  for (const SeedOutcome& s : r.outcome.seeds) {
+    json sj = run_json(s.run);
+    sj["name"] = s.seed.name;
+    sj["local_minimum"] = s.local_minimum;
+    seeds.push_back(sj);
+  }
+  j["seeds"] = seeds;
+  json restarts = json::array();
+  for (const LocalRunResult& rr : r.outcome.restarts) restarts.push_back(run_json(rr));
+  j["restarts"] = restarts;
+  j["journal_rule_restart"] = r.outcome.journal_rule_restart;
+  j["fit"] = {{"experiments", json::array()},
+              {"loads", r.settings.loads},
+              {"window_s", r.settings.window_s},
+              {"weight_by_spread", r.settings.weight_by_spread},
+              {"algorithm", r.settings.algorithm == FitAlgorithm::subplex ? "subplex" : "nelder_mead"},
+              {"muscle_torque_sign", std::string(to_string(r.sign))},
+              {"rtol", r.solver.rtol},
+              {"atol", r.solver.atol}};
+  for (Experiment e : r.settings.experiments) j["fit"]["experiments"].push_back(number(e));
+  j["timing"] = {{"fit_wall_s", r.timing.wall_s},
+                 {"total_wall_s", r.timing.total_s},
+                 {"objective_evaluations", r.timing.evaluations},
+                 {"simulations", r.timing.simulations},
+                 {"failed_simulations", r.timing.failures},
+                 {"threads", r.timing.threads}};
+  j["versions"] = armfit_version();
+  return j.dump(2) + "\n";
+}
+
+void write_fit_report(const std::filesystem::path& dir, const FitReport& r) {
+  std::filesystem::create_directories(dir);
+  write_file_atomically(dir / "params.yaml",
+                        format_params_yaml(r.outcome.params, r.subject,
+                                           fmt::format("fitted by armfit{} to {}, overall MAE {:.6g} rad",
+                                                       r.outcome.interrupted ? " (INTERRUPTED)" : "",
+                                                       r.subject_file, r.fitted.mae)));
+  FitFigure fig;
+  fig.title = fmt::format("{}: measured (mean +- SD) and simulated with the fitted parameters{}", r.subject,
+                          r.outcome.interrupted ? " (interrupted)" : "");
+  fig.label = "simulated (fitted)";
+  for (const ConfigurationResults* g : {&r.fitted, &r.validation}) {
+    for (std::size_t i = 0; i < g->targets.size(); ++i) {
+      const FitTarget& t = g->targets[i];
+      const ConfigurationFit& f = g->fits[i];
+      write_file_atomically(dir / ("fit_" + configuration_stem(t.experiment, t.load_kg) + ".csv"), fit_csv(t, f));
+      FitPanel panel;
+      panel.experiment = number(t.experiment);
+      panel.load_kg = t.load_kg;
+      panel.t = t.t;
+      panel.mean = t.mean;
+      panel.sd = t.sd;
+      panel.simulated = f.trajectory.theta;
+      if (panel.simulated.size() != panel.t.size()) panel.simulated.clear();
+      panel.mae = f.mae;
+      panel.held_out = g == &r.validation;
+      fig.panels.push_back(std::move(panel));
+    }
+  }
+  plot_fit(fig, dir / "fit.png");
+  if (!r.surfaces.empty()) {
+    std::vector<MaeSurface> surfaces;
+    const auto p = r.outcome.params.as_array();
+    for (const MaeGrid& g : r.surfaces) {
+      MaeSurface s;
+      s.x_name = fmt::format("{} [{}]", PassiveParams<>::names[g.x_param], unit_of(g.x_param));
+      s.y_name = fmt::format("{} [{}]", PassiveParams<>::names[g.y_param], unit_of(g.y_param));
+      s.xs = g.xs;
+      s.ys = g.ys;
+      s.values = g.values;
+      s.x_opt = p[g.x_param];
+      s.y_opt = p[g.y_param];
+      s.mae_opt = r.fitted.mae;
+      surfaces.push_back(std::move(s));
+    }
+    plot_mae_surfaces(fmt::format("{}: MAE over pairs of parameters, the others at the optimum", r.subject),
+                      surfaces, dir / "mae_surfaces.png");
+  }
+  write_file_atomically(dir / "result.json", format_result_json(r));
+}
+
+}  // namespace armfit

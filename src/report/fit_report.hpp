@@ -1,0 +1,57 @@
+// What a fit writes into the results folder: params.yaml, result.json, one CSV per
+// configuration (measured mean, spread, simulated) and the figures (measured against
+// simulated, MAE surfaces).
+#pragma once
+
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "fit/fit_procedure.hpp"
+#include "fit/mae_surfaces.hpp"
+#include "fit/uncertainty.hpp"
+#include "io/fit_settings.hpp"
+#include "recordings/session.hpp"
+
+namespace armfit {
+
+/// The targets of one group (fitted or held out) with the simulation at the fitted values.
+struct ConfigurationResults {
+  std::vector<FitTarget> targets;
+  std::vector<ConfigurationFit> fits;
+  double mae = 0;  ///< mean over the group's configurations [rad]; NaN when the group is empty
+};
+
+struct FitTiming {
+  double wall_s = 0;          ///< the fit (both stages)
+  double total_s = 0;         ///< the whole run
+  std::size_t evaluations = 0, simulations = 0, failures = 0;
+  unsigned threads = 1;
+};
+
+struct FitReport {
+  std::string subject;
+  std::string subject_file;
+  FitSettings settings;
+  MuscleTorqueSign sign = MuscleTorqueSign::consistent;
+  SolverOptions solver;
+  const RecordingsResult* recordings = nullptr;
+  FitOutcome outcome;
+  ConfigurationResults fitted, validation;
+  ParameterUncertainty uncertainty;
+  std::vector<MaeGrid> surfaces;
+  FitTiming timing;
+};
+
+/// The versions of armfit and the libraries it was built with, for result.json.
+std::string armfit_version();
+
+/// result.json as text (also used by the tests).
+std::string format_result_json(const FitReport& r);
+
+/// Writes params.yaml, result.json, fit_<config>.csv, fit.png and (when surfaces were computed)
+/// mae_surfaces.png into `dir`, each atomically. result.json is written last, so its presence
+/// means the rest is complete.
+void write_fit_report(const std::filesystem::path& dir, const FitReport& r);
+
+}  // namespace armfit

@@ -1,0 +1,22 @@
+#!/usr/bin/env bash
+# Ctrl-C during a fit: armfit_cli stops cleanly, exits 130 and writes what it reached, marked
+# as interrupted, with no temporary file left behind. Arguments: CLI SUBJECT OUT
+set -u
+cli=$1 subject=$2 out=$3
+rm -rf "$out"
+"$cli" --subject "$subject" --out "$out" --no-surfaces > "$out.log" 2>&1 &
+pid=$!
+# Wait until the fit is under way (the recordings report is written before it starts).
+for _ in $(seq 1 100); do
+  [ -f "$out/recordings.json" ] && break
+  sleep 0.1
+done
+sleep 0.5
+kill -INT "$pid"
+wait "$pid"
+rc=$?
+if [ "$rc" -ne 130 ]; then echo "exit status $rc, expected 130"; cat "$out.log"; exit 1; fi
+grep -q '"interrupted": true' "$out/result.json" || { echo "result.json not marked interrupted"; exit 1; }
+grep -q 'INTERRUPTED' "$out/params.yaml" || { echo "params.yaml not marked interrupted"; exit 1; }
+if ls -a "$out" | grep -q '\.tmp'; then echo "temporary files left: $(ls -a "$out")"; exit 1; fi
+echo "interrupted cleanly: $(grep -c . "$out/result.json") lines of result.json"
