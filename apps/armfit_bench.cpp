@@ -3,19 +3,23 @@
 // Per experiment and load: the median wall time of a 2-s simulation on the 200 Hz grid over
 // several batches, with CVODE's step, right-hand-side and root-function counts and the
 // switching events, at the tolerance the fit uses; then the same totals for each
-// integration method, so the choice of method rests on a measurement.
+// integration method, so the choice of method rests on a measurement, and the accuracy
+// bought: the largest angle error against a reference at rtol 1e-12 (Adams, same grid).
 #include <CLI/CLI.hpp>
 #include <fmt/format.h>
 
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <ctime>
 #include <fstream>
+#include <stdexcept>
 #include <string>
 #include <thread>
 #include <vector>
 
 #include "armfit/model.hpp"
+#include "bench_fit.hpp"
 #include "io/subject_file.hpp"
 #include "simulate/simulator.hpp"
 
@@ -86,6 +90,10 @@ int main(int argc, char** argv) {
   app.add_option("--reps", reps, "Simulations per batch")->capture_default_str();
   app.add_option("--rtol", rtol, "Relative tolerance")->capture_default_str();
   app.add_option("--atol", atol, "Absolute tolerance")->capture_default_str();
+  bool fit = false, fit_full = false;
+  app.add_flag("--fit", fit, "Also the fitting benchmarks: objective with 1 and 2 threads, full fits, peak memory");
+  app.add_flag("--fit-full", fit_full,
+               "--fit plus the optimiser comparison on generated P1-P4 protocols and the tolerance check");
   CLI11_PARSE(app, argc, argv);
 
   try {
@@ -97,6 +105,35 @@ int main(int argc, char** argv) {
                std::thread::hardware_concurrency(), subject_file);
     fmt::print("2-s simulations at 200 Hz, rtol {:g}, atol {:g}, median of {} batches x {} runs\n\n",
                rtol, atol, batches, reps);
+
+    // The nine configurations, and the reference trajectories the accuracy is measured by.
+    struct Config {
+      int experiment;
+      double load;
+      armfit::ArmModel<double> model;
+      double theta0;
+      armfit::Trajectory reference;
+    };
+    std::vector<Config> configs;
+    {
+      armfit::SolverOptions tight;
+      tight.rtol = 1e-12;
+      tight.atol = 1e-14;
+      tight.max_steps = 10000000;
+      armfit::Simulator ref_sim(tight);
+      for (int e = 1; e <= 3; ++e) {
+        for (double load : {0.0, 1.0, 2.0}) {
+          const auto exp = *armfit::experiment_from_number(e);
+          Config c{e, load, armfit::make_model(loaded.subject, params, exp, load),
+                   armfit::nominal_theta0(exp, loaded.subject.limits.theta_lim1), {}};
+          const armfit::SimResult r = ref_sim.simulate(c.model, c.theta0, grid, c.reference);
+          if (!r.ok())
+            throw std::runtime_error(fmt::format("reference simulation of experiment {}, {} kg failed: {}", e,
+                                                 load, r.message));
+          configs.push_back(std::move(c));
+        }
+      }
+    }
 
     const std::vector<armfit::IntegrationMethod> methods = {
         armfit::IntegrationMethod::adams_fixed_point, armfit::IntegrationMethod::adams_newton,
@@ -110,24 +147,38 @@ int main(int argc, char** argv) {
       fmt::print("{}\n", method_name(method));
       fmt::print("  {:>4} {:>5} {:>10} {:>7} {:>8} {:>8} {:>7}  {}\n", "exp", "load", "us/sim", "steps",
                  "rhs", "g evals", "events", "status");
-      double total_us = 0;
-      long total_steps = 0, total_rhs = 0;
-      for (int e = 1; e <= 3; ++e) {
-        for (double load : {0.0, 1.0, 2.0}) {
-          const auto exp = *armfit::experiment_from_number(e);
-          const auto model = armfit::make_model(loaded.subject, params, exp, load);
-          const double theta0 = armfit::nominal_theta0(exp, loaded.subject.limits.theta_lim1);
-          const Timing t = time_simulation(sim, model, theta0, grid, batches, reps);
-          fmt::print("  {:>4} {:>5.0f} {:>10.1f} {:>7} {:>8} {:>8} {:>7}  {}\n", e, load, t.median_us,
-                     t.last.steps, t.last.rhs_evals, t.last.root_evals, t.last.events,
-                     armfit::to_string(t.last.status));
-          total_us += t.median_us;
-          total_steps += t.last.steps;
-          total_rhs += t.last.rhs_evals;
-        }
+      double total_us = 0, max_error = 0;
+      long total_steps = 0, total_rhs = 0, total_events = 0;
+      armfit::Trajectory traj;
+      for (const Config& c : configs) {
+        const Timing t = time_simulation(sim, c.model, c.theta0, grid, batches, reps);
+        fmt::print("  {:>4} {:>5.0f} {:>10.1f} {:>7} {:>8} {:>8} {:>7}  {}\n", c.experiment, c.load,
+                   t.median_us, t.last.steps, t.last.rhs_evals, t.last.root_evals, t.last.events,
+                   armfit::to_string(t.last.status));
+        total_us += t.median_us;
+        total_steps += t.last.steps;
+        total_rhs += t.last.rhs_evals;
+        total_events += t.last.events;
+        if (sim.simulate(c.model, c.theta0, grid, traj).ok())
+          for (std::size_t k = 0; k < grid.size(); ++k)
+            max_error = std::max(max_error, std::fabs(traj.theta[k] - c.reference.theta[k]));
+        else
+          max_error = INFINITY;
       }
-      fmt::print("  all nine configurations: {:.1f} us, {} steps, {} rhs evaluations\n\n", total_us,
+      fmt::print("  all nine configurations: {:.1f} us, {} steps, {} rhs evaluations\n", total_us,
                  total_steps, total_rhs);
+      fmt::print("  mean {:.1f} us per simulation, {:.2f} us per step, {} switching events; "
+                 "max |theta - reference| {:.2g} rad\n\n",
+                 total_us / static_cast<double>(configs.size()),
+                 total_steps > 0 ? total_us / static_cast<double>(total_steps) : 0.0, total_events, max_error);
+    }
+    if (fit || fit_full) {
+      armfit_bench::FitBenchOptions fo;
+      fo.subject_file = subject_file;
+      fo.batches = batches;
+      fo.compare_algorithms = fit_full;
+      fo.tolerance_check = fit_full;
+      armfit_bench::run_fit_benchmarks(fo);
     }
   } catch (const std::exception& e) {
     fmt::print(stderr, "armfit_bench: error: {}\n", e.what());

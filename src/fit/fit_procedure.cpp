@@ -55,10 +55,21 @@ FitOutcome fit_parameters(Objective& objective, const std::vector<Seed>& seeds,
   out.params = out.seeds[best].run.params;
   out.mae = best_seed_mae;
 
-  // Stage 2: restarts from the best point until the MAE stops improving.
+  // Stage 2: restarts from the best point until the MAE stops improving. The restarts
+  // alternate between the chosen algorithm and the other one (Nelder-Mead and Subplex
+  // collapse their simplices differently, so one escapes where the other stalls); the stage
+  // ends when two restarts in a row, one of each, improve by less than restart_rtol.
   double previous_3sf = round_3sf(out.mae);
+  int stalled = 0;
   for (int k = 1; k <= options.max_restarts && !stopped(); ++k) {
-    LocalRunResult r = run_from(2, fmt::format("restart {}", k), out.params);
+    LocalRunOptions local = options.local;
+    if (k % 2 == 0)
+      local.algorithm = local.algorithm == FitAlgorithm::nelder_mead ? FitAlgorithm::subplex : FitAlgorithm::nelder_mead;
+    const ProgressFunction report = [&](double b, std::size_t evals) {
+      if (progress) progress(2, fmt::format("restart {}", k), evals, b);
+    };
+    LocalRunResult r = minimise(objective, out.params, local, stop, report);
+    if (r.interrupted) out.interrupted = true;
     const double before = out.mae;
     out.restarts.push_back(r);
     if (r.mae < out.mae) {
@@ -68,7 +79,8 @@ FitOutcome fit_parameters(Objective& objective, const std::vector<Seed>& seeds,
     const double now_3sf = round_3sf(out.mae);
     if (out.journal_rule_restart < 0 && now_3sf == previous_3sf) out.journal_rule_restart = k;
     previous_3sf = now_3sf;
-    if (before - out.mae <= options.restart_rtol * before) break;
+    stalled = before - out.mae <= options.restart_rtol * before ? stalled + 1 : 0;
+    if (stalled >= 2) break;
   }
   return out;
 }

@@ -68,13 +68,20 @@ Objective::Objective(const Subject& subject, std::vector<FitTarget> targets, Thr
   simulators_.reserve(pool_.size());
   for (unsigned i = 0; i < pool_.size(); ++i) simulators_.emplace_back(solver);
   scratch_.resize(targets_.size());
+  order_.resize(targets_.size());
+  for (std::size_t i = 0; i < order_.size(); ++i) order_[i] = i;
+  cost_.assign(targets_.size(), 0);
 }
 
 double Objective::operator()(const PassiveParams<double>& p) { return evaluate(p, scratch_); }
 
 double Objective::evaluate(const PassiveParams<double>& p, std::vector<ConfigurationFit>& out) {
   out.resize(targets_.size());
-  pool_.parallel_for(targets_.size(), [&](std::size_t i, unsigned worker) {
+  // The pool hands out tasks in order; the costliest simulations go first (largest first),
+  // so that the threads finish together. The values are stored by target: the order does
+  // not change them.
+  pool_.parallel_for(targets_.size(), [&](std::size_t slot, unsigned worker) {
+    const std::size_t i = order_[slot];
     const FitTarget& t = targets_[i];
     ConfigurationFit& r = out[i];
     const ArmModel<double> model = make_model(subject_, p, t.experiment, t.load_kg);
@@ -82,10 +89,12 @@ double Objective::evaluate(const PassiveParams<double>& p, std::vector<Configura
     r.mae = r.sim.ok() ? configuration_mae(t, r.trajectory.theta) : failed_simulation_mae;
   });
   double total = 0;  // in target order: independent of the thread count
-  for (const ConfigurationFit& r : out) {
-    total += r.mae;
-    if (!r.sim.ok()) ++counters_.failures;
+  for (std::size_t i = 0; i < out.size(); ++i) {
+    total += out[i].mae;
+    if (!out[i].sim.ok()) ++counters_.failures;
+    cost_[i] = out[i].sim.rhs_evals + out[i].sim.root_evals;
   }
+  std::stable_sort(order_.begin(), order_.end(), [&](std::size_t a, std::size_t b) { return cost_[a] > cost_[b]; });
   ++counters_.evaluations;
   counters_.simulations += targets_.size();
   return total / static_cast<double>(targets_.size());

@@ -87,6 +87,8 @@ class Objective {
   ThreadPool& pool_;
   std::vector<Simulator> simulators_;     // one per pool thread
   std::vector<ConfigurationFit> scratch_; // reused by operator()
+  std::vector<std::size_t> order_;        // targets, costliest first (balances the threads)
+  std::vector<long> cost_;                // right-hand-side evaluations of each, last time
   ObjectiveCounters counters_;
 };
 

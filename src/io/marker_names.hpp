@@ -12,7 +12,8 @@ namespace armfit {
 struct MarkerNameMap {
   std::map<std::string, std::string> file_name_of;
 
-  const std::string& in_file(const std::string& canonical) const {
+  // By value: the argument may be a temporary.
+  std::string in_file(const std::string& canonical) const {
     const auto it = file_name_of.find(canonical);
     return it == file_name_of.end() ? canonical : it->second;
   }

@@ -1,18 +1,19 @@
 #include "simulate/simulator.hpp"
 
 #include <cvode/cvode.h>
-#include <nvector/nvector_serial.h>
 #include <sundials/sundials_context.h>
-#include <sunlinsol/sunlinsol_dense.h>
 #include <sunmatrix/sunmatrix_dense.h>
-#include <sunnonlinsol/sunnonlinsol_fixedpoint.h>
 #include <sunnonlinsol/sunnonlinsol_newton.h>
 
 #include <algorithm>
+#include <cfloat>
 #include <cmath>
 #include <exception>
 #include <stdexcept>
 #include <string>
+
+#include "simulate/hermite.hpp"
+#include "simulate/sundials_fixed2.hpp"
 
 namespace armfit {
 
@@ -44,7 +45,8 @@ namespace {
 // The SUNDIALS objects, each owned once and released in reverse order of creation.
 struct SundialsHandles {
   SUNContext ctx = nullptr;
-  N_Vector y = nullptr;
+  N_Vector y = nullptr;     // the state CVODE returns
+  N_Vector ytmp = nullptr;  // interpolated states (samples, root search)
   void* cvode = nullptr;
   SUNNonlinearSolver nls = nullptr;
   SUNMatrix A = nullptr;
@@ -58,6 +60,7 @@ struct SundialsHandles {
     if (ls) SUNLinSolFree(ls);
     if (A) SUNMatDestroy(A);
     if (nls) SUNNonlinSolFree(nls);
+    if (ytmp) N_VDestroy(ytmp);
     if (y) N_VDestroy(y);
     if (ctx) SUNContext_Free(&ctx);
   }
@@ -91,11 +94,18 @@ SimStatus status_of_cvode_flag(int flag) {
   }
 }
 
+constexpr int sign_of(double v) { return (v > 0) - (v < 0); }
+
+// SUNDIALS' unit roundoff (UNIT_ROUNDOFF of double precision).
+constexpr double uround = DBL_EPSILON;
+
 }  // namespace
 
 struct Simulator::Impl {
   SolverOptions opt;
   SundialsHandles h;
+  double* y = nullptr;     // N_VGetArrayPointer(h.y)
+  double* ytmp = nullptr;  // N_VGetArrayPointer(h.ytmp)
 
   // Per-simulation workspace, read by the C callbacks through user_data.
   const ArmModel<double>* model = nullptr;
@@ -105,27 +115,95 @@ struct Simulator::Impl {
   std::string last_message;
   std::vector<SwitchEvent> events;
 
+  // Switching-function tracking over the current step [t_lo, t_hi]: values at both ends,
+  // and the sign each function had at t_lo (0: not known yet, a function exactly on its
+  // surface where the motion started; it takes the sign it first has, without an event).
+  using GArray = std::array<double, switch_count>;
+  GArray g_lo{}, g_hi{}, g_mid{};
+  std::array<int, switch_count> s_lo{};
+  double t_lo = 0;
+  long g_evals = 0;
+  // The ends of the current segment's last steps, for sampling the output grid.
+  detail::HermiteHistory hist;
+
+  const double* zn1 = nullptr;  // CVODE's Nordsieck column zn[1] = h y'(t_n)
+
+  // Starts the history of a new segment at the state in y (current mode, active forces).
+  void reset_history(double t) {
+    const double yp[2] = {y[1], acceleration(*model, ws.mode, y[0], y[1], ws.fce)};
+    hist.reset(t, y, yp);
+  }
+
+  // Appends the end t of the step just taken: y and CVODE's y' = zn[1] / h there (the slope
+  // of its polynomial; it equals f(t, y) to the nonlinear solver's tolerance, and costs no
+  // evaluation of the model).
+  bool push_step_end(double t) {
+    double hu = 0;
+    if (CVodeGetLastStep(h.cvode, &hu) != CV_SUCCESS || hu == 0) return false;
+    const double yp[2] = {zn1[0] / hu, zn1[1] / hu};
+    hist.push(t, y, yp);
+    return true;
+  }
+
+  // The state at t inside the step just taken, on CVODE's interpolating polynomial.
+  bool interpolate_cvode(double t, double* out) {
+    if (CVodeGetDky(h.cvode, t, 0, h.ytmp) != CV_SUCCESS) return false;
+    out[0] = ytmp[0];
+    out[1] = ytmp[1];
+    return true;
+  }
+
+  // An output sample at t inside the step just taken: the Hermite polynomial through the
+  // last three step ends of the segment when their steps are comparable (the step before
+  // the last at least half as long), else CVODE's polynomial (the first steps after a
+  // restart).
+  bool sample_at(double t, double* out) {
+    if (hist.usable(0.5)) {
+      hist.eval(t, out);
+      return true;
+    }
+    return interpolate_cvode(t, out);
+  }
+
   explicit Impl(SolverOptions o) : opt(o) {
     check_flag(SUNContext_Create(nullptr, &h.ctx), "SUNContext_Create");
-    h.y = check_ptr(N_VNew_Serial(2, h.ctx), "N_VNew_Serial");
-    N_VConst(0.0, h.y);
+    h.y = check_ptr(detail::new_fixed2_vector(h.ctx), "new_fixed2_vector");
+    h.ytmp = check_ptr(N_VClone(h.y), "N_VClone");
+    y = N_VGetArrayPointer(h.y);
+    ytmp = N_VGetArrayPointer(h.ytmp);
     const bool adams = opt.method != IntegrationMethod::bdf_newton;
     h.cvode = check_ptr(CVodeCreate(adams ? CV_ADAMS : CV_BDF, h.ctx), "CVodeCreate");
     check_flag(CVodeInit(h.cvode, &Impl::rhs, 0.0, h.y), "CVodeInit");
     check_flag(CVodeSetUserData(h.cvode, this), "CVodeSetUserData");
     check_flag(CVodeSetErrHandlerFn(h.cvode, &Impl::error_handler, this), "CVodeSetErrHandlerFn");
-    check_flag(CVodeSStolerances(h.cvode, opt.rtol, opt.atol), "CVodeSStolerances");
+    check_flag(CVodeSStolerances(h.cvode, opt.rtol, opt.atol), "CVodeSStolerances");  // validates
+    // The same weights as those scalar tolerances, 1 / (rtol |y_i| + atol), computed here in
+    // one call instead of five unoptimised vector operations per step.
+    check_flag(CVodeWFtolerances(h.cvode, &Impl::error_weights), "CVodeWFtolerances");
     check_flag(CVodeSetMaxNumSteps(h.cvode, opt.max_steps), "CVodeSetMaxNumSteps");
-    check_flag(CVodeRootInit(h.cvode, switch_count, &Impl::roots), "CVodeRootInit");
-    check_flag(CVodeSetNoInactiveRootWarn(h.cvode), "CVodeSetNoInactiveRootWarn");
+    {
+      realtype tcur = 0, gamma = 0, rl1 = 0;
+      N_Vector ypred = nullptr, yn = nullptr, fn = nullptr, z1 = nullptr;
+      void* ud = nullptr;
+      check_flag(CVodeGetNonlinearSystemData(h.cvode, &tcur, &ypred, &yn, &fn, &gamma, &rl1, &z1, &ud),
+                 "CVodeGetNonlinearSystemData");
+      zn1 = detail::fixed2_data(check_ptr(z1, "CVodeGetNonlinearSystemData (zn[1])"));
+    }
     if (opt.method == IntegrationMethod::adams_fixed_point) {
-      h.nls = check_ptr(SUNNonlinSol_FixedPoint(h.y, 0, h.ctx), "SUNNonlinSol_FixedPoint");
+      h.nls = check_ptr(detail::new_cvode_fixed_point_solver(h.ctx, h.y, &Impl::fp_rhs, this),
+                        "new_cvode_fixed_point_solver");
       check_flag(CVodeSetNonlinearSolver(h.cvode, h.nls), "CVodeSetNonlinearSolver");
+      // CVODE keeps the step size unless it may grow by more than 1.5, which saves Jacobian
+      // updates in Newton iteration; with functional iteration a change costs only a rescale
+      // of the Nordsieck array. Growing from 1.2 on took 9 % fewer steps on the 72 2-s runs
+      // of P1-P4 (Table 3 and synthetic truths, nine configurations each) at rtol 1e-6, and
+      // 10-14 % fewer at rtol 1e-10, with no larger error against rtol-1e-12 references.
+      check_flag(CVodeSetEtaFixedStepBounds(h.cvode, 0.0, 1.2), "CVodeSetEtaFixedStepBounds");
     } else {
       h.nls = check_ptr(SUNNonlinSol_Newton(h.y, h.ctx), "SUNNonlinSol_Newton");
       check_flag(CVodeSetNonlinearSolver(h.cvode, h.nls), "CVodeSetNonlinearSolver");
       h.A = check_ptr(SUNDenseMatrix(2, 2, h.ctx), "SUNDenseMatrix");
-      h.ls = check_ptr(SUNLinSol_Dense(h.y, h.A, h.ctx), "SUNLinSol_Dense");
+      h.ls = check_ptr(detail::new_dense2_solver(h.ctx), "new_dense2_solver");
       check_flag(CVodeSetLinearSolver(h.cvode, h.ls, h.A), "CVodeSetLinearSolver");
       check_flag(CVodeSetJacFn(h.cvode, &Impl::jacobian), "CVodeSetJacFn");
     }
@@ -136,44 +214,152 @@ struct Simulator::Impl {
     ws.fce = active && *active ? (*active)(t) : ActiveForces<double>{};
   }
 
+  // The switching functions of the current mode at (t, state). Runs in simulate(), not in
+  // a CVODE callback: an exception of the active-force function propagates directly.
+  // Returns false (and sets g_nonfinite) if a value is not finite.
+  bool eval_g(double t, const double* state, double* g) {
+    refresh_active_forces(t);
+    switching_functions(*model, ws.mode, state[0], state[1], ws.fce, g);
+    ++g_evals;
+    for (int i = 0; i < switch_count; ++i)
+      if (!std::isfinite(g[i])) g_nonfinite = true;
+    return !g_nonfinite;
+  }
+  bool g_nonfinite = false;
+
+  // The first step after a (re)start, as CVODE's own estimate (cvHin: half the order-1 step
+  // whose local error is the tolerance, at most a tenth of the remaining time) but from the
+  // analytic y'' = (theta'', d theta''/dt) of the model in the current mode. cvHin's further
+  // bound |y|/|y'| / 10 per component made it 1e-11 s whenever theta' = 0 (every start
+  // from rest), which cost several extra steps. 0 (let CVODE estimate) if not finite.
+  double initial_step(double t0, double t_end) const {
+    const double acc = acceleration(*model, ws.mode, y[0], y[1], ws.fce);
+    const auto jac = acceleration_jacobian(*model, ws.mode, y[0], y[1], ws.fce);
+    const double ydd0 = acc / (opt.rtol * std::fabs(y[0]) + opt.atol);
+    const double ydd1 = (jac.dtheta * y[1] + jac.domega * acc) / (opt.rtol * std::fabs(y[1]) + opt.atol);
+    const double yddnrm = std::sqrt(0.5 * (ydd0 * ydd0 + ydd1 * ydd1));
+    const double hub = 0.1 * (t_end - t0);
+    const double hlb = 100 * uround * std::max(std::fabs(t0), std::fabs(t_end));
+    const double hnew = yddnrm * hub * hub > 2.0 ? std::sqrt(2.0 / yddnrm) : hub;
+    const double h0 = std::min(std::max(0.5 * hnew, hlb), hub);
+    return std::isfinite(h0) && h0 > 0 ? h0 : 0.0;
+  }
+
+  // Locates the first root in (t_lo, t_hi] of the functions that change sign there (or
+  // vanish at t_hi), on CVODE's interpolating polynomial of the step just taken: the
+  // Illinois variant of the secant method CVODE's own root finder uses (Hiebert & Shampine),
+  // to the same tolerance, 100 units of roundoff in t. The root returned is the end of the
+  // final bracket past the crossing, as CVODE's. Sets t_root, the state there (in h.y), and
+  // crossing[i] = +1 / -1 for each function crossing up / down there. Returns false if
+  // CVodeGetDky failed or a switching function was not finite (g_nonfinite).
+  bool locate_root(double t_hi, double t_step, double& t_root, std::array<int, switch_count>& crossing) {
+    const double ttol = (std::fabs(t_hi) + std::fabs(t_step)) * uround * 100;
+    double tlo = t_lo, thi = t_hi;
+    GArray glo = g_lo, ghi = g_hi;
+    std::array<int, switch_count> slo = s_lo;
+    double y_root[2] = {y[0], y[1]};
+    // The function with the largest fraction |g_hi / (g_hi - g_lo)| among those that change
+    // sign in (tlo, thi); -1 if none does. `zero` is set if one vanishes at thi.
+    auto pick = [&](const GArray& g, bool& zero) {
+      int imax = -1;
+      double maxfrac = 0;
+      zero = false;
+      for (int i = 0; i < switch_count; ++i) {
+        if (slo[i] == 0) continue;
+        if (g[i] == 0) {
+          zero = true;
+        } else if (sign_of(g[i]) != slo[i]) {
+          const double frac = std::fabs(g[i] / (g[i] - glo[i]));
+          if (imax < 0 || frac > maxfrac) {
+            imax = i;
+            maxfrac = frac;
+          }
+        }
+      }
+      return imax;
+    };
+    bool zero = false;
+    int imax = pick(ghi, zero);
+    if (imax >= 0) {
+      double alpha = 1;
+      int side = 0, side_prev = -1;
+      for (int iter = 0; iter < 400 && std::fabs(thi - tlo) > ttol; ++iter) {
+        alpha = side_prev == side ? (side == 2 ? alpha * 2 : alpha * 0.5) : 1.0;
+        double tmid = thi - (thi - tlo) * ghi[imax] / (ghi[imax] - alpha * glo[imax]);
+        if (std::fabs(tmid - tlo) < 0.5 * ttol) {
+          const double fracint = std::fabs(thi - tlo) / ttol;
+          tmid = tlo + (fracint > 5 ? 0.1 : 0.5 / fracint) * (thi - tlo);
+        }
+        if (std::fabs(thi - tmid) < 0.5 * ttol) {
+          const double fracint = std::fabs(thi - tlo) / ttol;
+          tmid = thi - (fracint > 5 ? 0.1 : 0.5 / fracint) * (thi - tlo);
+        }
+        double ymid[2];
+        if (!interpolate_cvode(tmid, ymid) || !eval_g(tmid, ymid, g_mid.data())) return false;
+        side_prev = side;
+        bool zero_mid = false;
+        const int i_mid = pick(g_mid, zero_mid);
+        if (i_mid >= 0 || zero_mid) {  // the first crossing is in (tlo, tmid]
+          thi = tmid;
+          ghi = g_mid;
+          y_root[0] = ymid[0];
+          y_root[1] = ymid[1];
+          if (i_mid < 0) break;  // a zero exactly at tmid, no sign change before it
+          imax = i_mid;
+          side = 1;
+        } else {  // in (tmid, thi]
+          tlo = tmid;
+          glo = g_mid;
+          for (int i = 0; i < switch_count; ++i)
+            if (slo[i] != 0) slo[i] = sign_of(glo[i]);
+          side = 2;
+        }
+      }
+    }
+    t_root = thi;
+    for (int i = 0; i < switch_count; ++i)
+      crossing[i] = slo[i] != 0 && (ghi[i] == 0 || sign_of(ghi[i]) != slo[i]) ? -slo[i] : 0;
+    g_hi = ghi;
+    y[0] = y_root[0];
+    y[1] = y_root[1];
+    return true;
+  }
+
   // C callbacks: no exception may leave them. An exception is stored and the solver told to
   // stop (negative return); simulate() rethrows it once CVODE has returned.
-  static int rhs(realtype t, N_Vector y, N_Vector ydot, void* user_data) noexcept {
-    auto* self = static_cast<Impl*>(user_data);
+  int eval_rhs(double t, const double* s, double* d) noexcept {
     try {
-      const double* yv = N_VGetArrayPointer(y);
-      double* dv = N_VGetArrayPointer(ydot);
-      self->refresh_active_forces(t);
-      const auto d = state_derivative(*self->model, self->ws, {yv[0], yv[1]});
-      dv[0] = d[0];
-      dv[1] = d[1];
-      return std::isfinite(d[1]) ? 0 : 1;  // recoverable: CVODE retries with a smaller step
+      refresh_active_forces(t);
+      const double acc = acceleration(*model, ws.mode, s[0], s[1], ws.fce);
+      d[0] = s[1];
+      d[1] = acc;
+      if (std::isfinite(acc)) return 0;
+      nonfinite_rhs = true;
+      return 1;  // recoverable: CVODE retries with a smaller step
     } catch (...) {
-      self->callback_error = std::current_exception();
+      callback_error = std::current_exception();
       return -1;
     }
   }
-
-  static int roots(realtype t, N_Vector y, realtype* g, void* user_data) noexcept {
-    auto* self = static_cast<Impl*>(user_data);
-    try {
-      const double* yv = N_VGetArrayPointer(y);
-      self->refresh_active_forces(t);
-      switching_functions(*self->model, self->ws.mode, yv[0], yv[1], self->ws.fce, g);
-      return 0;
-    } catch (...) {
-      self->callback_error = std::current_exception();
-      return -1;
-    }
+  static int rhs(realtype t, N_Vector yv, N_Vector ydot, void* user_data) noexcept {
+    return static_cast<Impl*>(user_data)->eval_rhs(t, detail::fixed2_data(yv), detail::fixed2_data(ydot));
   }
+  // The right-hand side as the fixed-point solver calls it (CVODE does not count these).
+  static int fp_rhs(double t, const double* yv, double* f, void* data) noexcept {
+    auto* self = static_cast<Impl*>(data);
+    ++self->fp_rhs_evals;
+    return self->eval_rhs(t, yv, f);
+  }
+  long fp_rhs_evals = 0;
+  bool nonfinite_rhs = false;  // a right-hand side was not finite in the current step
 
-  static int jacobian(realtype t, N_Vector y, N_Vector /*fy*/, SUNMatrix J, void* user_data,
+  static int jacobian(realtype t, N_Vector yv, N_Vector /*fy*/, SUNMatrix J, void* user_data,
                       N_Vector, N_Vector, N_Vector) noexcept {
     auto* self = static_cast<Impl*>(user_data);
     try {
-      const double* yv = N_VGetArrayPointer(y);
+      const double* s = detail::fixed2_data(yv);
       self->refresh_active_forces(t);
-      const auto jac = acceleration_jacobian(*self->model, self->ws.mode, yv[0], yv[1], self->ws.fce);
+      const auto jac = acceleration_jacobian(*self->model, self->ws.mode, s[0], s[1], self->ws.fce);
       SM_ELEMENT_D(J, 0, 0) = 0.0;
       SM_ELEMENT_D(J, 0, 1) = 1.0;
       SM_ELEMENT_D(J, 1, 0) = jac.dtheta;
@@ -183,6 +369,18 @@ struct Simulator::Impl {
       self->callback_error = std::current_exception();
       return -1;
     }
+  }
+
+  static int error_weights(N_Vector yv, N_Vector ewt, void* user_data) noexcept {
+    const auto* self = static_cast<const Impl*>(user_data);
+    const double* s = detail::fixed2_data(yv);
+    double* w = detail::fixed2_data(ewt);
+    const double d0 = self->opt.rtol * std::fabs(s[0]) + self->opt.atol;
+    const double d1 = self->opt.rtol * std::fabs(s[1]) + self->opt.atol;
+    if (!(d0 > 0) || !(d1 > 0)) return -1;  // as CVODE's own check: a weight would be <= 0
+    w[0] = 1.0 / d0;
+    w[1] = 1.0 / d1;
+    return 0;
   }
 
   static void error_handler(int code, const char* module, const char* function, char* msg,
@@ -215,6 +413,9 @@ SimResult Simulator::simulate(const ArmModel<double>& model, double theta0,
   s.events.clear();
   s.callback_error = nullptr;
   s.last_message.clear();
+  s.g_evals = 0;
+  s.g_nonfinite = false;
+  s.fp_rhs_evals = 0;
   const std::size_t n = t_grid.size();
   out.t.assign(t_grid.begin(), t_grid.end());
   out.theta.assign(n, std::nan(""));
@@ -236,62 +437,138 @@ SimResult Simulator::simulate(const ArmModel<double>& model, double theta0,
 
   s.model = &model;
   s.active = active;
+  double* const y = s.y;
   double t = t_grid.front();
-  double* y = N_VGetArrayPointer(s.h.y);
+  const double t_end = t_grid.back();
   y[0] = theta0;
   y[1] = 0.0;
   s.refresh_active_forces(t);
   s.ws.mode = mode_from_state(model, y[0], y[1], s.ws.fce);
-
-  // Counters restart at every CVodeReInit; add each segment's.
-  auto add_counters = [&] {
-    long v = 0;
-    if (CVodeGetNumSteps(s.h.cvode, &v) == CV_SUCCESS) r.steps += v;
-    if (CVodeGetNumRhsEvals(s.h.cvode, &v) == CV_SUCCESS) r.rhs_evals += v;
-    if (CVodeGetNumGEvals(s.h.cvode, &v) == CV_SUCCESS) r.root_evals += v;
-  };
-
-  int flag = CVodeReInit(s.h.cvode, t, s.h.y);
-  if (flag != CV_SUCCESS) return fail(status_of_cvode_flag(flag), "CVodeReInit failed: " + s.last_message);
   out.theta[0] = y[0];
   out.omega[0] = y[1];
 
+  // CVODE's counters restart at every CVodeReInit; add each segment's once.
+  bool segment_open = false;
+  auto add_counters = [&] {
+    long v = 0;
+    if (segment_open && CVodeGetNumSteps(s.h.cvode, &v) == CV_SUCCESS) r.steps += v;
+    if (segment_open && CVodeGetNumRhsEvals(s.h.cvode, &v) == CV_SUCCESS) r.rhs_evals += v;
+    segment_open = false;
+    r.rhs_evals += s.fp_rhs_evals;
+    s.fp_rhs_evals = 0;
+    r.root_evals = s.g_evals;
+  };
+
+  // (Re)starts CVODE at t0 from the state in y, in the current mode. `crossing` holds the
+  // functions that have just crossed zero there. Each of them has the sign it crossed into,
+  // whatever the rounding of its value at the root says, so the next crossing found is the
+  // opposite one. A function exactly zero at t0 (theta' at a limit-rate root, put on its
+  // surface; a start on a surface) takes its sign from the motion, at the end of the first
+  // step, without an event, as in CVODE's own root finder: at rest inside a limit zone,
+  // theta' and theta'' both vanish, and the noise sign of theta' would otherwise toggle the
+  // damper at each restart, a sequence of events 1e-13 s apart.
   std::array<int, switch_count> crossing{};
+  auto restart = [&](double t0) {
+    if (!s.eval_g(t0, y, s.g_lo.data())) return CV_RTFUNC_FAIL;
+    for (int i = 0; i < switch_count; ++i) {
+      const bool fiat = crossing[i] != 0 && s.g_lo[i] != 0;
+      s.s_lo[i] = fiat ? crossing[i] : sign_of(s.g_lo[i]);
+      if (fiat) s.g_lo[i] = 0;  // the secant steps of a search start from the root itself
+    }
+    s.t_lo = t0;
+    s.reset_history(t0);
+    int f = CVodeReInit(s.h.cvode, t0, s.h.y);
+    segment_open = f == CV_SUCCESS;
+    if (f == CV_SUCCESS) f = CVodeSetInitStep(s.h.cvode, s.initial_step(t0, t_end));
+    if (f == CV_SUCCESS) f = CVodeSetStopTime(s.h.cvode, t_end);  // never step past t_end
+    return f;
+  };
+  const char* const g_failed = "a switching function is not finite (active forces or parameters)";
+  int flag = restart(t);
+  if (flag != CV_SUCCESS)
+    return fail(status_of_cvode_flag(flag), s.g_nonfinite ? std::string(g_failed) : "CVodeReInit failed: " + s.last_message);
+
+  // Sample i at time tk inside the step just taken (HermiteHistory or CVODE's polynomial).
+  auto sample = [&](std::size_t i, double tk) {
+    double v[2] = {0.0, 0.0};
+    const bool ok = s.sample_at(tk, v);
+    out.theta[i] = v[0];
+    out.omega[i] = v[1];
+    return ok;
+  };
+  auto fail_dky = [&] {
+    add_counters();
+    if (s.g_nonfinite) return fail(SimStatus::rhs_failure, g_failed);
+    return fail(SimStatus::solver_error, "CVodeGetDky failed: " + s.last_message);
+  };
+
+  // One CVODE step per call (CV_ONE_STEP). After each step the switching functions are
+  // checked at its end; a sign change is located on the step's polynomial, the mode changed
+  // there and CVODE restarted, so no accepted step is used across a switch. Every grid time
+  // the step covers (up to the root) is sampled inside it.
+  long segment_steps = 0;  // steps since the last (re)start
   std::size_t k = 1;
   while (k < n) {
-    const double tout = t_grid[k];
     double tret = t;
-    flag = CVode(s.h.cvode, tout, s.h.y, &tret, CV_NORMAL);
+    s.nonfinite_rhs = false;
+    flag = CVode(s.h.cvode, t_end, s.h.y, &tret, CV_ONE_STEP);
     if (s.callback_error) {
       add_counters();
       std::rethrow_exception(s.callback_error);
     }
-    if (flag == CV_SUCCESS || flag == CV_TSTOP_RETURN) {
-      // CVODE's own step limit counts per output interval; the budget is per simulation.
-      long segment_steps = 0;
-      if (CVodeGetNumSteps(s.h.cvode, &segment_steps) == CV_SUCCESS &&
-          r.steps + segment_steps > s.opt.max_steps) {
-        add_counters();
-        return fail(SimStatus::too_much_work,
-                    "more than " + std::to_string(s.opt.max_steps) + " steps in one simulation");
+    if (flag < 0) {
+      add_counters();
+      // The fixed-point solver reports a right-hand side that is not finite as a
+      // convergence failure; CVODE's own reported it as repeated rhs errors.
+      const SimStatus st = flag == CV_CONV_FAILURE && s.nonfinite_rhs ? SimStatus::rhs_failure
+                                                                       : status_of_cvode_flag(flag);
+      return fail(st, s.last_message.empty() ? "CVode failed with flag " + std::to_string(flag)
+                                             : s.last_message);
+    }
+    // CVODE's own step limit counts per call; the budget is per simulation.
+    if (r.steps + ++segment_steps > s.opt.max_steps) {
+      add_counters();
+      return fail(SimStatus::too_much_work,
+                  "more than " + std::to_string(s.opt.max_steps) + " steps in one simulation");
+    }
+
+    const double t_step = tret - s.t_lo;
+    if (!s.push_step_end(tret)) {
+      add_counters();
+      return fail(SimStatus::solver_error, "CVodeGetLastStep failed");
+    }
+    if (!s.eval_g(tret, y, s.g_hi.data())) {
+      add_counters();
+      return fail(SimStatus::rhs_failure, g_failed);
+    }
+    bool crossed = false;
+    for (int i = 0; i < switch_count && !crossed; ++i)
+      crossed = s.s_lo[i] != 0 && (s.g_hi[i] == 0 || sign_of(s.g_hi[i]) != s.s_lo[i]);
+    if (!crossed) {
+      for (; k < n && t_grid[k] <= tret; ++k) {
+        if (t_grid[k] == tret) {
+          out.theta[k] = y[0];
+          out.omega[k] = y[1];
+        } else if (!sample(k, t_grid[k])) {
+          return fail_dky();
+        }
       }
-      out.theta[k] = y[0];
-      out.omega[k] = y[1];
+      for (int i = 0; i < switch_count; ++i) {
+        s.g_lo[i] = s.g_hi[i];
+        if (s.g_hi[i] != 0) s.s_lo[i] = sign_of(s.g_hi[i]);
+      }
+      s.t_lo = tret;
       t = tret;
-      ++k;
       continue;
     }
-    if (flag != CV_ROOT_RETURN) {
-      add_counters();
-      return fail(status_of_cvode_flag(flag),
-                  s.last_message.empty() ? "CVode failed with flag " + std::to_string(flag)
-                                         : s.last_message);
-    }
-    // A switching surface was crossed at tret: record it, enter the new mode, restart there.
-    if (CVodeGetRootInfo(s.h.cvode, crossing.data()) != CV_SUCCESS) {
-      add_counters();
-      return fail(SimStatus::solver_error, "CVodeGetRootInfo failed");
-    }
+
+    // A switching surface was crossed in this step: locate the root, take the samples
+    // before it from this step, record the event, enter the new mode, restart there.
+    double t_root = tret;
+    if (!s.locate_root(tret, t_step, t_root, crossing)) return fail_dky();
+    const double root_tol = 1e-12 * std::max(1.0, std::abs(t_root));
+    for (; k < n && t_grid[k] < t_root - root_tol; ++k)
+      if (!sample(k, t_grid[k])) return fail_dky();
     for (int i = 0; i < switch_count; ++i) {
       if (crossing[i] == 0) continue;
       if (static_cast<int>(s.events.size()) >= s.opt.max_events) {
@@ -299,22 +576,27 @@ SimResult Simulator::simulate(const ArmModel<double>& model, double theta0,
         return fail(SimStatus::too_many_events,
                     "more than " + std::to_string(s.opt.max_events) + " switching events");
       }
-      s.events.push_back({tret, i, crossing[i]});
+      s.events.push_back({t_root, i, crossing[i]});
       ++r.events;
     }
-    t = tret;
+    t = t_root;
+    // theta' is zero at a limit-rate root; put the state on that surface rather than keep
+    // the rounding noise of the interpolated value (see restart).
+    if (crossing[switch_limit_rate] != 0) y[1] = 0.0;
     s.refresh_active_forces(t);
     s.ws.mode = mode_from_state(model, y[0], y[1], s.ws.fce, crossing.data());
     add_counters();
+    segment_steps = 0;
     // A root on (or within rounding of) the next output time is that sample.
-    while (k < n && t_grid[k] - t <= 1e-12 * std::max(1.0, std::abs(t_grid[k]))) {
+    for (; k < n && t_grid[k] - t <= root_tol; ++k) {
       out.theta[k] = y[0];
       out.omega[k] = y[1];
-      ++k;
     }
-    flag = CVodeReInit(s.h.cvode, t, s.h.y);
-    if (flag != CV_SUCCESS)
-      return fail(status_of_cvode_flag(flag), "CVodeReInit failed: " + s.last_message);
+    if (k < n) {
+      flag = restart(t);
+      if (flag != CV_SUCCESS)
+        return fail(status_of_cvode_flag(flag), s.g_nonfinite ? std::string(g_failed) : "CVodeReInit failed: " + s.last_message);
+    }
   }
   add_counters();
   return r;

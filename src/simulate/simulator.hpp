@@ -1,9 +1,18 @@
 // Exact-event simulation of the hybrid arm model with SUNDIALS CVODE.
 //
-// Between events the right-hand side of one fixed Mode is integrated; CVODE's root finder
-// locates every zero of the switching functions (armfit/model.hpp), the mode is updated
-// there and the integrator is re-initialised at the root, so no accepted step is used across
-// a switch. Output is interpolated by CVODE onto the caller's time grid.
+// Between events the right-hand side of one fixed Mode is integrated. CVODE takes one step
+// per call (CV_ONE_STEP, stopping exactly at the last grid time); after each step the
+// switching functions (armfit/model.hpp) are checked at its end, and a sign change is
+// located on CVODE's interpolating polynomial of that step with the secant-Illinois
+// iteration CVODE's own root finder uses, to the same tolerance. The mode is updated there
+// and the integrator is re-initialised at the root, so no accepted step is used across a
+// switch. The output grid is sampled inside each step, from the Hermite polynomial through
+// the segment's last three step ends (CVODE's own polynomial in the first steps after a
+// restart); the grid does not change the steps taken.
+//
+// The SUNDIALS objects are of fixed size 2 (sundials_fixed2.hpp): the Debian build of
+// SUNDIALS is unoptimised, and its generic vectors and solver modules cost more than the
+// model on a two-state system.
 //
 // One Simulator owns one CVODE instance and is reused for any number of simulations: after
 // the first, a simulation allocates nothing (CVodeReInit, preallocated buffers). It is not
@@ -59,8 +68,8 @@ struct SimResult {
   SimStatus status = SimStatus::ok;
   std::string message;   ///< human-readable reason when status != ok (SUNDIALS' own text)
   long steps = 0;        ///< internal CVODE steps
-  long rhs_evals = 0;    ///< right-hand-side evaluations
-  long root_evals = 0;   ///< switching-function evaluations
+  long rhs_evals = 0;    ///< right-hand-side evaluations by the integrator
+  long root_evals = 0;   ///< switching-function evaluations (step ends and root searches)
   long events = 0;       ///< switching events located
   bool ok() const { return status == SimStatus::ok; }
 };
