@@ -108,12 +108,16 @@ void run_fit_benchmarks(const FitBenchOptions& o) {
              "worker share {:.2f}\n\n",
              po.pool_us, po.inline_us, po.overhead_us(), po.worker_share);
 
-  // 2. Full fits of the subject (both stages), 2 threads.
+  // 2. Full fits of the subject (both stages) with its own seeds, as armfit_cli runs them.
+  std::vector<armfit::Seed> seeds = journal_seeds();
+  if (loaded.fit.earlier_fit) seeds.insert(seeds.begin(), {"earlier fit", armfit::load_params(*loaded.fit.earlier_fit)});
   for (unsigned threads : {2u, 1u}) {
     armfit::ThreadPool pool(threads);
     armfit::Objective obj(loaded.subject, targets, pool);
     const auto start = clock_type::now();
-    const armfit::FitOutcome f = armfit::fit_parameters(obj, journal_seeds(), {});
+    armfit::FitProcedureOptions fo;
+    fo.local.algorithm = loaded.fit.algorithm;
+    const armfit::FitOutcome f = armfit::fit_parameters(obj, seeds, fo);
     fmt::print("full fit of {} on {} thread{}: {:.2f} s wall, {} evaluations, {} simulations, MAE {:.6g} rad, "
                "peak RSS so far {:.1f} MB\n",
                loaded.subject.name, threads, threads == 1 ? "" : "s", seconds_since(start), obj.counters().evaluations,
@@ -132,7 +136,7 @@ void run_fit_benchmarks(const FitBenchOptions& o) {
         s.atol /= 10;
       }
       armfit::Objective obj(loaded.subject, targets, pool, s);
-      mae[k] = armfit::fit_parameters(obj, journal_seeds(), {}).mae;
+      mae[k] = armfit::fit_parameters(obj, seeds, {}).mae;
       fmt::print("fit at rtol {:g}, atol {:g}: MAE {:.8f} rad\n", s.rtol, s.atol, mae[k]);
     }
     fmt::print("  10x tighter tolerance changes the fitted MAE by {:.2e} rad\n\n", std::abs(mae[1] - mae[0]));

@@ -63,6 +63,7 @@ FitOutcome fit_parameters(Objective& objective, const std::vector<Seed>& seeds,
   int stalled = 0;
   for (int k = 1; k <= options.max_restarts && !stopped(); ++k) {
     LocalRunOptions local = options.local;
+    local.initial_step = options.restart_step;
     if (k % 2 == 0)
       local.algorithm = local.algorithm == FitAlgorithm::nelder_mead ? FitAlgorithm::subplex : FitAlgorithm::nelder_mead;
     const ProgressFunction report = [&](double b, std::size_t evals) {

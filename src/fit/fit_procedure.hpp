@@ -40,6 +40,9 @@ struct FitProcedureOptions {
   LocalRunOptions local;
   double restart_rtol = 1e-5;      ///< stage 2 ends when a restart improves the MAE by less
   int max_restarts = 30;
+  /// Initial simplex step of the restarts (LocalRunOptions::initial_step): a restart searches
+  /// near the best point. (5 %, fminsearch's simplex, ended higher on P1: 0.0081256 vs 0.0081173 rad.)
+  double restart_step = 0.25;
   double local_minimum_margin = 0.01;  ///< relative, for SeedOutcome::local_minimum
 };
 

@@ -104,7 +104,7 @@ LocalRunResult minimise(Objective& objective, const PassiveParams<double>& start
   std::array<double, n> x = start.as_array(), step{};
   for (unsigned i = 0; i < n; ++i) {
     x[i] = std::clamp(x[i], lo[i], hi[i]);
-    step[i] = std::min(std::max(0.25 * std::abs(x[i]), 0.25 * scale[i]), 0.5 * (hi[i] - lo[i]));
+    step[i] = std::min(options.initial_step * std::max(std::abs(x[i]), scale[i]), 0.5 * (hi[i] - lo[i]));
   }
   check(nlopt_set_lower_bounds(opt.get(), lo.data()), "lower bounds");
   check(nlopt_set_upper_bounds(opt.get(), hi.data()), "upper bounds");

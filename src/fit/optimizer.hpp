@@ -26,6 +26,9 @@ struct LocalRunOptions {
   double ftol_rel = 1e-6;              ///< stop when the MAE changes relatively less than this
   double xtol_rel = 1e-6;              ///< ... or every parameter relatively less than this
   std::size_t max_evaluations = 20000; ///< per run
+  /// Initial simplex step of each parameter, as a fraction of its value or of its typical
+  /// scale, whichever is larger (fminsearch uses 5 % of the value).
+  double initial_step = 0.25;
 };
 
 struct LocalRunResult {
@@ -40,8 +43,8 @@ struct LocalRunResult {
 /// Called after every evaluation with the best MAE of the run so far and the evaluations.
 using ProgressFunction = std::function<void(double best_mae, std::size_t evaluations)>;
 
-/// Minimises objective(p) from `start` (clamped into the bounds). The initial simplex step of
-/// each parameter is a quarter of its value or of its typical scale, whichever is larger.
+/// Minimises objective(p) from `start` (clamped into the bounds), the initial simplex step of
+/// each parameter being options.initial_step times its value or its typical scale.
 /// When `stop` becomes true the run ends at once, returning the best point found. An
 /// exception thrown by the objective stops NLopt and is rethrown here (it never crosses
 /// NLopt's C callback).
