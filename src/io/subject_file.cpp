@@ -4,6 +4,8 @@
 // runs for minutes on it.
 #include "io/subject_file.hpp"
 
+#include "io/text_file.hpp"
+
 #include <yaml-cpp/yaml.h>
 
 #include <algorithm>
@@ -112,32 +114,10 @@ std::string unknown_key_reason(std::string_view key, Keys known) {
   return fmt::format("unknown key (known keys: {})", fmt::join(known, ", "));
 }
 
-/// The whole file as text; the distinct reasons a file cannot be read get distinct messages.
-std::string read_text(const fs::path& file) {
-  const std::string name = file.string();
-  std::error_code ec;
-  const fs::file_status st = fs::status(file, ec);
-  if (st.type() == fs::file_type::not_found) throw InputError(name, 0, "", "file not found");
-  if (st.type() == fs::file_type::directory) throw InputError(name, 0, "", "is a directory, not a file");
-  std::FILE* f = std::fopen(file.c_str(), "rb");
-  if (f == nullptr) {
-    throw InputError(name, 0, "", "cannot read: " + std::generic_category().message(errno));
-  }
-  std::string text;
-  char buf[8192];
-  std::size_t n;
-  while ((n = std::fread(buf, 1, sizeof buf, f)) > 0) text.append(buf, n);
-  const bool failed = std::ferror(f) != 0;
-  const int err = errno;
-  std::fclose(f);
-  if (failed) throw InputError(name, 0, "", "cannot read: " + std::generic_category().message(err));
-  return text;
-}
-
 /// The single YAML document of a file, which must be a map.
 YAML::Node parse_map_document(const fs::path& file) {
   const std::string name = file.string();
-  const std::string text = read_text(file);
+  const std::string text = read_text_file(file);
   if (text.find_first_not_of(" \t\r\n") == std::string::npos) {
     throw InputError(name, 0, "", "file is empty");
   }

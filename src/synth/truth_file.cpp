@@ -4,6 +4,8 @@
 // names file, line and dotted key.
 #include "synth/truth_file.hpp"
 
+#include "io/text_file.hpp"
+
 #include <yaml-cpp/yaml.h>
 
 #include <algorithm>
@@ -269,18 +271,7 @@ SyntheticTruth parse_truth(std::string_view text, const std::string& file) {
 }
 
 SyntheticTruth load_truth(const std::filesystem::path& file) {
-  const std::string name = file.string();
-  std::error_code ec;
-  const auto st = std::filesystem::status(file, ec);
-  if (st.type() == std::filesystem::file_type::not_found) throw InputError(name, 0, "", "file not found");
-  if (st.type() == std::filesystem::file_type::directory)
-    throw InputError(name, 0, "", "is a directory, not a file");
-  std::ifstream in(file, std::ios::binary);
-  if (!in) throw InputError(name, 0, "", "cannot read");
-  std::ostringstream ss;
-  ss << in.rdbuf();
-  if (in.bad()) throw InputError(name, 0, "", "cannot read");
-  return parse_truth(ss.str(), name);
+  return parse_truth(read_text_file(file), file.string());
 }
 
 }  // namespace armfit
