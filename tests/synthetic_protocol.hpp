@@ -2,6 +2,8 @@
 // recordings path to averaged configurations, as `armfit_cli --subject` would.
 #pragma once
 
+#include <catch2/catch.hpp>
+
 #include <algorithm>
 #include <string>
 #include <vector>
@@ -37,6 +39,7 @@ inline ProcessedProtocol processed_protocol(const std::string& name, std::uint64
   for (const armfit::TrialRecord& rec : p.protocol.trials) {
     const auto file = std::find_if(p.protocol.files.begin(), p.protocol.files.end(),
                                    [&](const auto& f) { return f.name == rec.plan.file_name; });
+    REQUIRE(file != p.protocol.files.end());
     const armfit::MarkerData m = armfit::parse_vicon_csv(file->text, file->name);
     p.trials.push_back(armfit::process_trial(m, p.subject.markers, rec.plan.experiment, rec.plan.load_kg, window_s));
   }

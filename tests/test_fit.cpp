@@ -2,10 +2,12 @@
 // effects), taken through the recordings path and fitted by the journal's two-stage protocol.
 #include <catch2/catch.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <iostream>
 
 #include "fit/fit_procedure.hpp"
+#include "fit/mae_surfaces.hpp"
 #include "fit/objective.hpp"
 #include "fit/thread_pool.hpp"
 #include "fit/uncertainty.hpp"
@@ -128,4 +130,29 @@ TEST_CASE("fit: a parameter set the solver cannot simulate is penalised and coun
   const armfit::LocalRunResult r = armfit::minimise(objective, p.truth.params, lo);
   CHECK(r.evaluations == 30);
   CHECK(objective.counters().failures > 6);
+}
+
+TEST_CASE("fit: MAE surfaces hold the optimum and stay ordered at the bounds", "[fit]") {
+  const auto p = armfit_test::processed_protocol("P1", 6);
+  armfit::ThreadPool pool(2);
+  armfit::Objective objective(p.subject.subject, journal_targets(p), pool);
+  PassiveParams<double> at = p.truth.params;
+  at.b_m1 = 0;     // on the lower bound
+  at.k_m2 = 1000;  // on the upper bound
+  const auto grids = armfit::mae_surfaces(objective, at, 3);
+  REQUIRE(grids.size() == 21);
+  const double centre = objective(at);
+  const auto x0 = at.as_array();
+  for (const auto& g : grids) {
+    for (const auto* axis : {&g.xs, &g.ys}) {
+      REQUIRE(axis->size() == 3);
+      for (std::size_t k = 1; k < axis->size(); ++k) CHECK((*axis)[k] > (*axis)[k - 1]);
+    }
+    // The optimum is a grid point, and its MAE is the objective there.
+    const auto ix = std::find(g.xs.begin(), g.xs.end(), x0[g.x_param]) - g.xs.begin();
+    const auto iy = std::find(g.ys.begin(), g.ys.end(), x0[g.y_param]) - g.ys.begin();
+    REQUIRE(ix < 3);
+    REQUIRE(iy < 3);
+    CHECK(g.values[static_cast<std::size_t>(iy)][static_cast<std::size_t>(ix)] == centre);
+  }
 }

@@ -9,12 +9,7 @@
 #include <iostream>
 #include <string>
 
-#include "io/subject_file.hpp"
-#include "recordings/quality.hpp"
-#include "recordings/trial.hpp"
-#include "recordings/vicon_csv.hpp"
-#include "synth/protocol.hpp"
-#include "synth/truth_file.hpp"
+#include "synthetic_protocol.hpp"
 
 namespace {
 
@@ -26,31 +21,16 @@ struct Counts {
 };
 
 void run_protocol(const std::string& subject, std::uint64_t seed, Counts& c) {
-  const std::string dir = ARMFIT_SOURCE_DIR;
-  const armfit::LoadedSubject s = armfit::load_subject(dir + "/data/" + subject + ".yaml");
-  const armfit::SyntheticTruth truth =
-      armfit::load_truth(dir + "/data/synthetic/" + subject + ".truth.yaml");
-  armfit::GeneratorRun run;
-  run.seed = seed;
-  const armfit::ProtocolOptions opt = armfit::protocol_options_for(s.subject);
-  const armfit::GeneratedProtocol p = armfit::generate_protocol(s.subject, truth, run, opt);
-
-  std::vector<armfit::ProcessedTrial> trials;
-  for (const armfit::TrialRecord& rec : p.trials) {
-    const auto file = std::find_if(p.files.begin(), p.files.end(),
-                                   [&](const auto& f) { return f.name == rec.plan.file_name; });
-    REQUIRE(file != p.files.end());
-    const armfit::MarkerData m = armfit::parse_vicon_csv(file->text, file->name);
-    trials.push_back(armfit::process_trial(m, s.markers, rec.plan.experiment, rec.plan.load_kg, 2.0));
-  }
-  armfit::apply_quality_control(trials);
+  const armfit_test::ProcessedProtocol p = armfit_test::processed_protocol(subject, seed);
+  const std::vector<armfit::ProcessedTrial>& trials = p.trials;
+  const double rate_hz = armfit::protocol_options_for(p.subject.subject).rate_hz;
 
   for (std::size_t i = 0; i < trials.size(); ++i) {
-    const armfit::TrialRecord& rec = p.trials[i];
+    const armfit::TrialRecord& rec = p.protocol.trials[i];
     const armfit::ProcessedTrial& t = trials[i];
     ++c.trials;
     REQUIRE(t.release_found);
-    if (std::abs(t.t_release - rec.release_time) <= 1.0 / opt.rate_hz) ++c.release_within_frame;
+    if (std::abs(t.t_release - rec.release_time) <= 1.0 / rate_hz) ++c.release_within_frame;
     const bool gap = std::any_of(rec.gaps.begin(), rec.gaps.end(), [](const auto& g) { return g.in_qc_window; });
     CHECK(t.gap_in_window == gap);
     if (gap) {

@@ -32,11 +32,12 @@ FitOutcome fit_parameters(Objective& objective, const std::vector<Seed>& seeds,
   if (seeds.empty()) throw std::invalid_argument("fit_parameters: no seed");
   FitOutcome out;
   auto stopped = [&] { return stop && stop->load(); };
-  auto run_from = [&](int stage, const std::string& name, const PassiveParams<double>& start) {
+  auto run_from = [&](int stage, const std::string& name, const PassiveParams<double>& start,
+                      const LocalRunOptions& local) {
     const ProgressFunction report = [&](double best, std::size_t evals) {
       if (progress) progress(stage, name, evals, best);
     };
-    LocalRunResult r = minimise(objective, start, options.local, stop, report);
+    LocalRunResult r = minimise(objective, start, local, stop, report);
     if (r.interrupted) out.interrupted = true;
     return r;
   };
@@ -44,7 +45,7 @@ FitOutcome fit_parameters(Objective& objective, const std::vector<Seed>& seeds,
   // Stage 1: every seed.
   std::size_t best = 0;
   for (const Seed& s : seeds) {
-    SeedOutcome so{s, run_from(1, s.name, s.params), false};
+    SeedOutcome so{s, run_from(1, s.name, s.params, options.local), false};
     out.seeds.push_back(so);
     if (so.run.mae < out.seeds[best].run.mae) best = out.seeds.size() - 1;
     if (stopped()) break;
@@ -66,11 +67,7 @@ FitOutcome fit_parameters(Objective& objective, const std::vector<Seed>& seeds,
     local.initial_step = options.restart_step;
     if (k % 2 == 0)
       local.algorithm = local.algorithm == FitAlgorithm::nelder_mead ? FitAlgorithm::subplex : FitAlgorithm::nelder_mead;
-    const ProgressFunction report = [&](double b, std::size_t evals) {
-      if (progress) progress(2, fmt::format("restart {}", k), evals, b);
-    };
-    LocalRunResult r = minimise(objective, out.params, local, stop, report);
-    if (r.interrupted) out.interrupted = true;
+    LocalRunResult r = run_from(2, fmt::format("restart {}", k), out.params, local);
     const double before = out.mae;
     out.restarts.push_back(r);
     if (r.mae < out.mae) {

@@ -18,10 +18,13 @@ std::vector<MaeGrid> mae_surfaces(Objective& objective, const PassiveParams<doub
   for (std::size_t i = 0; i < n; ++i) {
     const double d = std::max(std::abs(x0[i]) / 2, scale[i] / 4);
     const double a = std::max(lo[i], x0[i] - d), b = std::min(hi[i], x0[i] + d);
-    // The optimum is a grid point: the middle one, or the first where it sits on a bound.
+    // The optimum is a grid point: the middle one, or an end where it sits on a bound (the
+    // axis then runs to the other side only, so that its values stay strictly increasing).
     const int half = m / 2;
     if (x0[i] - a <= 1e-12 * d) {
       for (int k = 0; k < m; ++k) axis[i].push_back(x0[i] + (b - x0[i]) * k / (m - 1));
+    } else if (b - x0[i] <= 1e-12 * d) {
+      for (int k = 0; k < m; ++k) axis[i].push_back(a + (x0[i] - a) * k / (m - 1));
     } else {
       for (int k = -half; k <= half; ++k)
         axis[i].push_back(k < 0 ? x0[i] + (x0[i] - a) * k / half : x0[i] + (b - x0[i]) * k / half);
