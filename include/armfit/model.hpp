@@ -10,11 +10,16 @@
 // a Workspace. Inside a mode every term is a smooth function of (theta, theta'), extended
 // analytically past its switching surface, so an integrator step that overshoots a surface
 // is still accurate up to the located root.
+//
+// ArmModel::effects adds the candidate terms of armfit/effects.hpp (all zero: the journal's
+// model); the terms that depend on time, the rest angle or delayed velocities read them from
+// EffectInputs, which the simulator fills.
 #pragma once
 
 #include <array>
 #include <cmath>
 
+#include "armfit/effects.hpp"
 #include "armfit/experiment.hpp"
 #include "armfit/inertia.hpp"
 #include "armfit/joint_limits.hpp"
@@ -35,18 +40,19 @@ struct ArmModel {
   T J = T(0);       ///< moment of inertia about the elbow [kg m^2], > 0 (eq. 12 or Table 2)
   T g = T(standard_gravity);  ///< gravitational acceleration [m/s^2], > 0
   MuscleTorqueSign sign = MuscleTorqueSign::consistent;
+  EffectParams<T> effects{};  ///< candidate terms beyond the journal's model (zero: none)
 
   template <typename U>
   ArmModel<U> cast() const {
     return {arm.template cast<U>(), limits.template cast<U>(), params.template cast<U>(),
-            experiment, U(m_load), U(J), U(g), sign};
+            experiment, U(m_load), U(J), U(g), sign, effects.template cast<U>()};
   }
 };
 
 /// The model of one configuration (experiment, hand load) of a subject.
 inline ArmModel<double> make_model(const Subject& s, const PassiveParams<double>& p, Experiment e,
-                                   double m_load) {
-  return {s.arm, s.limits, p, e, m_load, s.J(m_load), s.gravity, s.sign};
+                                   double m_load, const EffectParams<double>& effects = {}) {
+  return {s.arm, s.limits, p, e, m_load, s.J(m_load), s.gravity, s.sign, effects};
 }
 
 /// Optional contractile-element forces F_CE,1(t), F_CE,2(t) [N] (eq. 3); zero when passive.
@@ -85,14 +91,72 @@ struct TorqueTerms {
   T lim2;           ///< tau_lim2 (eq. 9)
   T F1;             ///< biceps tension [N], >= 0 when the muscle is taut
   T F2;             ///< triceps tension [N]
+  // Candidate terms (armfit/effects.hpp); zero in the journal's model. Muscle-force terms
+  // (tone, reflex, exponential passive force) are inside biceps / triceps.
+  T friction = T(0);     ///< Coulomb and quadratic damping torques
+  T stiffening = T(0);   ///< exponential part of a stiffening joint limit
+  T thixotropy = T(0);   ///< short-range stiffness about the rest angle
 
-  T total() const { return gravity + joint_damping + biceps + triceps + lim1 + lim2; }
+  T total() const {
+    return gravity + joint_damping + biceps + triceps + lim1 + lim2 + friction + stiffening +
+           thixotropy;
+  }
 };
 
-/// Gravity lever moment (m_arm d_arm + m_load d_load) [kg m].
+/// Gravity lever moment (m_arm d_arm + dmd + m_load d_load) [kg m] (dmd: gravity_moment_error).
 template <typename T>
 T gravity_moment(const ArmModel<T>& m) {
-  return m.arm.m_arm * m.arm.d_arm + m.m_load * m.arm.d_load;
+  return m.arm.m_arm * m.arm.d_arm + m.effects.dmd + m.m_load * m.arm.d_load;
+}
+
+/// The moment of inertia the dynamics use, J (1 + c_J) [kg m^2] (c_J: inertia_error).
+template <typename T>
+T effective_inertia(const ArmModel<T>& m) {
+  return m.J * (T(1) + m.effects.c_J);
+}
+
+/// Gravity factor at the model's upper-arm orientation, G(theta + phi) (orientation_offset).
+template <typename T>
+T model_gravity_factor(const ArmModel<T>& m, const T& theta) {
+  return gravity_factor(m.experiment, T(theta + m.effects.phi));
+}
+
+/// Muscle i's unclipped tension with the candidate muscle terms: eq. 3 with F_CE,i + F_tone,i
+/// + F_reflex,i as the contractile force, plus the exponential passive force [N]. Its zero
+/// crossing is the slack surface.
+template <typename T>
+T muscle_tension_unclipped(const ArmModel<T>& m, Muscle mu, const MusclePath<T>& path,
+                           const T& omega, const T& F_CE, const EffectInputs<T>& in) {
+  const int i = static_cast<int>(mu);
+  const T tone = i == 0 ? m.effects.F_tone1 : m.effects.F_tone2;
+  const T F_active = F_CE + tone + reflex_force(m.effects.g_r, in.v_delayed[i]);
+  T F = muscle_force_unclipped(mu, m.arm, m.params, path, omega, F_active);
+  const T k_e = i == 0 ? m.effects.k_e1 : m.effects.k_e2;
+  if (k_e != T(0)) {
+    const T x0 = natural_length(mu, m.arm);
+    F += exponential_passive_force(k_e, T(bulk_length(mu, m.arm, path.l) - x0), x0);
+  }
+  return F;
+}
+
+/// Torques of the joint-level candidate terms (friction, stiffening limit, thixotropy).
+template <typename T>
+void add_joint_effects(const ArmModel<T>& m, LimitZone zone, const T& theta, const T& omega,
+                       const EffectInputs<T>& in, TorqueTerms<T>& t) {
+  using std::exp;
+  using std::fabs;
+  const EffectParams<T>& e = m.effects;
+  t.friction = T(0);
+  if (e.tau_c != T(0)) t.friction += coulomb_friction_torque(e.tau_c, omega);
+  if (e.b_q != T(0)) t.friction -= e.b_q * omega * (omega < T(0) ? T(-omega) : omega);
+  t.stiffening = T(0);
+  if (e.k_lim_exp != T(0) && zone != LimitZone::none) {
+    const T edge = zone == LimitZone::extension ? m.limits.theta_lim1 : m.limits.theta_lim2;
+    t.stiffening = limit_stiffening_torque(e.k_lim_exp, T(theta - edge));
+  }
+  t.thixotropy = e.k_thix != T(0)
+                     ? T(-e.k_thix * (theta - in.theta_rest) * exp(-in.t / T(thixotropy_fade)))
+                     : T(0);
 }
 
 /// All torque terms in a given mode. Tensions of taut muscles are their unclipped Hill forces
@@ -100,21 +164,20 @@ T gravity_moment(const ArmModel<T>& m) {
 /// taken from the mode (see limit_torque).
 template <typename T>
 TorqueTerms<T> torque_terms(const ArmModel<T>& m, const Mode& mode, const T& theta, const T& omega,
-                            const ActiveForces<T>& fce = {}) {
+                            const ActiveForces<T>& fce = {}, const EffectInputs<T>& in = {}) {
   const MusclePath<T> p1 = biceps_path(m.arm, theta);
   const MusclePath<T> p2 = triceps_path(m.arm, theta);
   TorqueTerms<T> t;
-  t.gravity = gravity_moment(m) * m.g * gravity_factor(m.experiment, theta);
+  t.gravity = gravity_moment(m) * m.g * model_gravity_factor(m, theta);
   t.joint_damping = -m.params.b_arm * omega;
-  t.F1 = mode.taut[0] ? muscle_force_unclipped(Muscle::biceps, m.arm, m.params, p1, omega, fce.F_CE1)
-                      : T(0);
-  t.F2 = mode.taut[1] ? muscle_force_unclipped(Muscle::triceps, m.arm, m.params, p2, omega, fce.F_CE2)
-                      : T(0);
+  t.F1 = mode.taut[0] ? muscle_tension_unclipped(m, Muscle::biceps, p1, omega, fce.F_CE1, in) : T(0);
+  t.F2 = mode.taut[1] ? muscle_tension_unclipped(m, Muscle::triceps, p2, omega, fce.F_CE2, in) : T(0);
   t.biceps = muscle_torque(m.sign, t.F1, p1.dl);
   t.triceps = muscle_torque(m.sign, t.F2, p2.dl);
   const T tau_lim = limit_torque(mode.zone, mode.limit_damping, m.limits, m.params, theta, omega);
   t.lim1 = mode.zone == LimitZone::extension ? tau_lim : T(0);
   t.lim2 = mode.zone == LimitZone::flexion ? tau_lim : T(0);
+  add_joint_effects(m, mode.zone, theta, omega, in, t);
   return t;
 }
 
@@ -123,14 +186,15 @@ TorqueTerms<T> torque_terms(const ArmModel<T>& m, const Mode& mode, const T& the
 /// mode that mode_from_state gives, away from switching surfaces.
 template <typename T>
 TorqueTerms<T> torque_terms_from_state(const ArmModel<T>& m, const T& theta, const T& omega,
-                                       const ActiveForces<T>& fce = {}) {
+                                       const ActiveForces<T>& fce = {},
+                                       const EffectInputs<T>& in = {}) {
   const MusclePath<T> p1 = biceps_path(m.arm, theta);
   const MusclePath<T> p2 = triceps_path(m.arm, theta);
   TorqueTerms<T> t;
-  t.gravity = gravity_moment(m) * m.g * gravity_factor(m.experiment, theta);
+  t.gravity = gravity_moment(m) * m.g * model_gravity_factor(m, theta);
   t.joint_damping = -m.params.b_arm * omega;
-  const T f1 = muscle_force_unclipped(Muscle::biceps, m.arm, m.params, p1, omega, fce.F_CE1);
-  const T f2 = muscle_force_unclipped(Muscle::triceps, m.arm, m.params, p2, omega, fce.F_CE2);
+  const T f1 = muscle_tension_unclipped(m, Muscle::biceps, p1, omega, fce.F_CE1, in);
+  const T f2 = muscle_tension_unclipped(m, Muscle::triceps, p2, omega, fce.F_CE2, in);
   t.F1 = f1 > T(0) ? f1 : T(0);
   t.F2 = f2 > T(0) ? f2 : T(0);
   t.biceps = muscle_torque(m.sign, t.F1, p1.dl);
@@ -138,14 +202,18 @@ TorqueTerms<T> torque_terms_from_state(const ArmModel<T>& m, const T& theta, con
   const auto lim = limit_torques_eq8_9(m.limits, m.params, theta, omega);
   t.lim1 = lim[0];
   t.lim2 = lim[1];
+  const LimitZone zone = theta > m.limits.theta_lim1   ? LimitZone::extension
+                         : theta < m.limits.theta_lim2 ? LimitZone::flexion
+                                                       : LimitZone::none;
+  add_joint_effects(m, zone, theta, omega, in, t);
   return t;
 }
 
 /// theta'' = (sum of torques) / J in a given mode (eqs. 2, 10, 11) [rad/s^2].
 template <typename T>
 T acceleration(const ArmModel<T>& m, const Mode& mode, const T& theta, const T& omega,
-               const ActiveForces<T>& fce = {}) {
-  return torque_terms(m, mode, theta, omega, fce).total() / m.J;
+               const ActiveForces<T>& fce = {}, const EffectInputs<T>& in = {}) {
+  return torque_terms(m, mode, theta, omega, fce, in).total() / effective_inertia(m);
 }
 
 /// Partial derivatives of theta'' with respect to theta and theta' in a mode; the Jacobian
@@ -163,19 +231,34 @@ struct AccelerationJacobian {
 template <typename T>
 AccelerationJacobian<T> acceleration_jacobian(const ArmModel<T>& m, const Mode& mode,
                                               const T& theta, const T& omega,
-                                              const ActiveForces<T>& fce = {}) {
+                                              const ActiveForces<T>& fce = {},
+                                              const EffectInputs<T>& in = {}) {
+  using std::cosh;
+  using std::exp;
   const T s = m.sign == MuscleTorqueSign::consistent ? T(1) : T(-1);
-  T dth = gravity_moment(m) * m.g * gravity_factor_derivative(m.experiment, theta);
+  const EffectParams<T>& e = m.effects;
+  T dth = gravity_moment(m) * m.g * gravity_factor_derivative(m.experiment, T(theta + e.phi));
   T dom = -m.params.b_arm;
+  if (e.tau_c != T(0)) {
+    const T c = cosh(omega / T(coulomb_smoothing));
+    dom -= e.tau_c / (T(coulomb_smoothing) * c * c);
+  }
+  if (e.b_q != T(0)) dom -= T(2) * e.b_q * (omega < T(0) ? T(-omega) : omega);
+  if (e.k_thix != T(0)) dth -= e.k_thix * exp(-in.t / T(thixotropy_fade));
   const std::array<Muscle, 2> muscles{Muscle::biceps, Muscle::triceps};
   const std::array<T, 2> F_CE{fce.F_CE1, fce.F_CE2};
   for (int i = 0; i < 2; ++i) {
     if (!mode.taut[i]) continue;
     const Muscle mu = muscles[i];
     const MusclePath<T> p = muscle_path(mu, m.arm, theta);
-    const T k = muscle_spring(mu, m.params);
+    T k = muscle_spring(mu, m.params);
     const T b = muscle_damper(mu, m.params);
-    const T F = muscle_force_unclipped(mu, m.arm, m.params, p, omega, F_CE[i]);
+    const T F = muscle_tension_unclipped(m, mu, p, omega, F_CE[i], in);
+    const T k_e = i == 0 ? e.k_e1 : e.k_e2;
+    const T x0 = natural_length(mu, m.arm);
+    const T stretch = bulk_length(mu, m.arm, p.l) - x0;
+    if (k_e != T(0) && stretch > T(0))  // d F_exp / d s = k_e (exp(s/s0) - 1)
+      k += k_e * (exp(stretch / (T(muscle_strain_scale) * x0)) - T(1));
     const T dF_dtheta = b * p.d2l * omega + k * p.dl;
     dth -= s * (dF_dtheta * p.dl + F * p.d2l);
     dom -= s * b * p.dl * p.dl;
@@ -183,8 +266,22 @@ AccelerationJacobian<T> acceleration_jacobian(const ArmModel<T>& m, const Mode& 
   if (mode.zone != LimitZone::none) {
     dth -= m.params.k_lim;
     if (mode.limit_damping) dom -= m.params.b_lim;
+    if (e.k_lim_exp != T(0)) {
+      const T edge = mode.zone == LimitZone::extension ? m.limits.theta_lim1 : m.limits.theta_lim2;
+      const T d = theta - edge;
+      dth -= e.k_lim_exp * (exp((d < T(0) ? T(-d) : d) / T(limit_stiffening_scale)) - T(1));
+    }
   }
-  return {dth / m.J, dom / m.J};
+  const T J = effective_inertia(m);
+  return {dth / J, dom / J};
+}
+
+/// True if no candidate term acts on muscle mu's tension.
+template <typename T>
+bool muscle_effects_inert(const ArmModel<T>& m, Muscle mu) {
+  const EffectParams<T>& e = m.effects;
+  return mu == Muscle::biceps ? e.F_tone1 == T(0) && e.k_e1 == T(0) && e.g_r == T(0)
+                              : e.F_tone2 == T(0) && e.k_e2 == T(0) && e.g_r == T(0);
 }
 
 /// The switching functions of a mode, g[switch_count]; the mode changes where one crosses
@@ -192,7 +289,7 @@ AccelerationJacobian<T> acceleration_jacobian(const ArmModel<T>& m, const Mode& 
 /// there). A muscle with k = b = 0 and no active force never switches (constant 1).
 template <typename T>
 void switching_functions(const ArmModel<T>& m, const Mode& mode, const T& theta, const T& omega,
-                         const ActiveForces<T>& fce, T* g) {
+                         const ActiveForces<T>& fce, T* g, const EffectInputs<T>& in = {}) {
   g[switch_lim1] = theta - m.limits.theta_lim1;
   g[switch_lim2] = theta - m.limits.theta_lim2;
   g[switch_limit_rate] = mode.zone == LimitZone::none ? T(1) : omega;
@@ -201,11 +298,9 @@ void switching_functions(const ArmModel<T>& m, const Mode& mode, const T& theta,
   for (int i = 0; i < 2; ++i) {
     const Muscle mu = muscles[i];
     const bool inert = muscle_spring(mu, m.params) == T(0) && muscle_damper(mu, m.params) == T(0) &&
-                       F_CE[i] == T(0);
+                       F_CE[i] == T(0) && muscle_effects_inert(m, mu);
     g[switch_biceps + i] =
-        inert ? T(1)
-              : muscle_force_unclipped(mu, m.arm, m.params, muscle_path(mu, m.arm, theta), omega,
-                                       F_CE[i]);
+        inert ? T(1) : muscle_tension_unclipped(m, mu, muscle_path(mu, m.arm, theta), omega, F_CE[i], in);
   }
 }
 
@@ -222,7 +317,8 @@ int sign_of(const T& v) { return (v > T(0)) - (v < T(0)); }
 /// starts at theta_lim1) enters the right mode.
 template <typename T>
 Mode mode_from_state(const ArmModel<T>& m, const T& theta, const T& omega,
-                     const ActiveForces<T>& fce = {}, const int* crossing = nullptr) {
+                     const ActiveForces<T>& fce = {}, const int* crossing = nullptr,
+                     const EffectInputs<T>& in = {}) {
   using detail::sign_of;
   // Provisional mode by strict signs; ties resolved below with the acceleration it gives
   // (the tied terms are continuous across their surface, so the tie does not matter there).
@@ -231,11 +327,11 @@ Mode mode_from_state(const ArmModel<T>& m, const T& theta, const T& omega,
               : theta < m.limits.theta_lim2 ? LimitZone::flexion
                                             : LimitZone::none;
   std::array<T, switch_count> g;
-  switching_functions(m, mode, theta, omega, fce, g.data());
+  switching_functions(m, mode, theta, omega, fce, g.data(), in);
   mode.taut = {g[switch_biceps] > T(0), g[switch_triceps] > T(0)};
   mode.limit_damping = (mode.zone == LimitZone::extension && omega > T(0)) ||
                        (mode.zone == LimitZone::flexion && omega < T(0));
-  const T acc = acceleration(m, mode, theta, omega, fce);
+  const T acc = acceleration(m, mode, theta, omega, fce, in);
 
   auto direction = [&](int i, const T& value, const T& rate, const T& second) {
     if (crossing && crossing[i] != 0) return crossing[i];
@@ -301,13 +397,14 @@ template <typename T = double>
 struct Workspace {
   Mode mode;
   ActiveForces<T> fce;
+  EffectInputs<T> in;
 };
 
 /// State derivative of the first-order system y = (theta, theta'):  y' = (theta', theta'').
 template <typename T>
 std::array<T, 2> state_derivative(const ArmModel<T>& m, const Workspace<T>& ws,
                                   const std::array<T, 2>& y) {
-  return {y[1], acceleration(m, ws.mode, y[0], y[1], ws.fce)};
+  return {y[1], acceleration(m, ws.mode, y[0], y[1], ws.fce, ws.in)};
 }
 
 }  // namespace armfit
