@@ -39,7 +39,8 @@ inline constexpr double thixotropy_fade = 0.2;      ///< tau_thix [s]: fade time
 template <typename T = double>
 struct EffectParams {
   T tau_c = T(0);      ///< joint_coulomb_friction: friction torque [N m], [0, 2]
-  T k_lim_exp = T(0);  ///< joint_limit_stiffening: exponential limit stiffness [N m/rad], [0, 1000]
+  T k_lim_exp1 = T(0); ///< joint_limit_stiffening: extension-limit exponential stiffness [N m/rad], [0, 1000]
+  T k_lim_exp2 = T(0); ///< joint_limit_stiffening: flexion-limit exponential stiffness [N m/rad], [0, 1000]
   T k_e1 = T(0);       ///< muscle_passive_nonlinear: biceps exponential stiffness [N/m], [0, 5000]
   T k_e2 = T(0);       ///< muscle_passive_nonlinear: triceps exponential stiffness [N/m], [0, 5000]
   T F_tone1 = T(0);    ///< residual_muscle_tone: biceps contractile force [N], [0, 100]
@@ -52,12 +53,13 @@ struct EffectParams {
   T delta = T(0);      ///< angle_offset: bias of the measured angle [rad], [-0.35, 0.35]
   T k_thix = T(0);     ///< thixotropy: short-range stiffness at release [N m/rad], [0, 50]
 
-  static constexpr std::size_t size = 13;
+  static constexpr std::size_t size = 14;
   std::array<T, size> as_array() const {
-    return {tau_c, k_lim_exp, k_e1, k_e2, F_tone1, F_tone2, c_J, dmd, phi, g_r, b_q, delta, k_thix};
+    return {tau_c, k_lim_exp1, k_lim_exp2, k_e1, k_e2, F_tone1, F_tone2,
+            c_J,   dmd,        phi,        g_r,  b_q,  delta,   k_thix};
   }
   static EffectParams from_array(const std::array<T, size>& v) {
-    return {v[0], v[1], v[2], v[3], v[4], v[5], v[6], v[7], v[8], v[9], v[10], v[11], v[12]};
+    return {v[0], v[1], v[2], v[3], v[4], v[5], v[6], v[7], v[8], v[9], v[10], v[11], v[12], v[13]};
   }
   template <typename U>
   EffectParams<U> cast() const {
@@ -112,45 +114,45 @@ inline const std::array<EffectInfo, effect_count>& effect_catalogue() {
        "a constant-magnitude torque against the motion; swing amplitude decays linearly",
        {{{"tau_c", "N m", 0, 2, 0.05, 0}, {}}}, 1},
       {"joint_limit_stiffening", "the joint limit stiffens with depth (ligaments)",
-       "- k_lim_exp theta_s (exp(|d|/theta_s) - 1 - |d|/theta_s) sign(d) added to eqs. 8-9, d the depth",
+       "- k_lim_exp,j theta_s (exp(|d|/theta_s) - 1 - |d|/theta_s) sign(d) added to eq. 8 (j = 1) or 9 (j = 2), d the depth",
        "a restoring torque that grows steeply beyond a limit angle",
-       {{{"k_lim_exp", "N m/rad", 0, 1000, 20, 1}, {}}}, 1},
+       {{{"k_lim_exp1", "N m/rad", 0, 1000, 20, 1}, {"k_lim_exp2", "N m/rad", 0, 1000, 20, 2}}}, 2},
       {"muscle_passive_nonlinear", "the passive muscle force rises exponentially with stretch",
        "+ k_ei s0 (exp(s/s0) - 1 - s/s0) added to F_i of eq. 3, s = x_i - x_i0 > 0",
        "a muscle torque growing faster than linearly with stretch",
-       {{{"k_e1", "N/m", 0, 5000, 100, 2}, {"k_e2", "N/m", 0, 5000, 100, 3}}}, 2},
+       {{{"k_e1", "N/m", 0, 5000, 100, 3}, {"k_e2", "N/m", 0, 5000, 100, 4}}}, 2},
       {"residual_muscle_tone", "a muscle is not fully relaxed",
        "+ F_tone,i added to F_CE,i of eq. 3",
        "a constant muscle force times its moment arm",
-       {{{"F_tone1", "N", 0, 100, 2, 4}, {"F_tone2", "N", 0, 100, 2, 5}}}, 2},
+       {{{"F_tone1", "N", 0, 100, 2, 5}, {"F_tone2", "N", 0, 100, 2, 6}}}, 2},
       {"inertia_error", "the moment of inertia differs from eq. 12 (cylinder assumption)",
        "J -> J (1 + c_J) in eqs. 2, 10, 11",
        "a torque proportional to the angular acceleration",
-       {{{"c_J", "1", -0.5, 1, 0.05, 6}, {}}}, 1},
+       {{{"c_J", "1", -0.5, 1, 0.05, 7}, {}}}, 1},
       {"gravity_moment_error", "m_arm d_arm differs from the measured values",
        "m_arm d_arm -> m_arm d_arm + dmd in the gravity term",
        "a torque proportional to the gravity factor G(theta)",
-       {{{"dmd", "kg m", -0.3, 0.3, 0.01, 7}, {}}}, 1},
+       {{{"dmd", "kg m", -0.3, 0.3, 0.01, 8}, {}}}, 1},
       {"orientation_offset", "the upper arm was not held at the nominal angle",
        "G(theta) -> G(theta + phi) in eqs. 2, 10, 11",
        "a torque proportional to dG/dtheta, differing between experiments",
-       {{{"phi", "rad", -0.35, 0.35, 0.02, 8}, {}}}, 1},
+       {{{"phi", "rad", -0.35, 0.35, 0.02, 9}, {}}}, 1},
       {"stretch_reflex", "a stretched muscle answers with a delayed reflex force (spasticity)",
        "+ g_r max(0, x_i'(t - 50 ms) - 0.05 m/s) added to F_CE,i of eq. 3",
        "a muscle torque after fast lengthening, delayed by the reflex latency",
-       {{{"g_r", "N s/m", 0, 2000, 20, 9}, {}}}, 1},
+       {{{"g_r", "N s/m", 0, 2000, 20, 10}, {}}}, 1},
       {"quadratic_damping", "the damping grows with speed (fluid-like)",
        "- b_q theta' |theta'| added to the torques of eq. 2",
        "a torque against the motion proportional to the squared speed",
-       {{{"b_q", "N m s^2/rad^2", 0, 2, 0.005, 10}, {}}}, 1},
+       {{{"b_q", "N m s^2/rad^2", 0, 2, 0.005, 11}, {}}}, 1},
       {"angle_offset", "the measured angle is biased (marker placement)",
        "theta_measured = theta + delta",
        "the model's stiffness times a constant angle error",
-       {{{"delta", "rad", -0.35, 0.35, 0.01, 11}, {}}}, 1},
+       {{{"delta", "rad", -0.35, 0.35, 0.01, 12}, {}}}, 1},
       {"thixotropy", "the joint is stiffer just after rest and loosens once it moves",
        "- k_thix (theta - theta_rest) exp(-t/tau_thix) added to the torques of eq. 2",
        "a spring about the rest angle that fades over the first swing",
-       {{{"k_thix", "N m/rad", 0, 50, 0.5, 12}, {}}}, 1},
+       {{{"k_thix", "N m/rad", 0, 50, 0.5, 13}, {}}}, 1},
   }};
   return c;
 }

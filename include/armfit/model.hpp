@@ -150,10 +150,10 @@ void add_joint_effects(const ArmModel<T>& m, LimitZone zone, const T& theta, con
   if (e.tau_c != T(0)) t.friction += coulomb_friction_torque(e.tau_c, omega);
   if (e.b_q != T(0)) t.friction -= e.b_q * omega * (omega < T(0) ? T(-omega) : omega);
   t.stiffening = T(0);
-  if (e.k_lim_exp != T(0) && zone != LimitZone::none) {
-    const T edge = zone == LimitZone::extension ? m.limits.theta_lim1 : m.limits.theta_lim2;
-    t.stiffening = limit_stiffening_torque(e.k_lim_exp, T(theta - edge));
-  }
+  if (zone == LimitZone::extension && e.k_lim_exp1 != T(0))
+    t.stiffening = limit_stiffening_torque(e.k_lim_exp1, T(theta - m.limits.theta_lim1));
+  if (zone == LimitZone::flexion && e.k_lim_exp2 != T(0))
+    t.stiffening = limit_stiffening_torque(e.k_lim_exp2, T(theta - m.limits.theta_lim2));
   t.thixotropy = e.k_thix != T(0)
                      ? T(-e.k_thix * (theta - in.theta_rest) * exp(-in.t / T(thixotropy_fade)))
                      : T(0);
@@ -266,10 +266,11 @@ AccelerationJacobian<T> acceleration_jacobian(const ArmModel<T>& m, const Mode& 
   if (mode.zone != LimitZone::none) {
     dth -= m.params.k_lim;
     if (mode.limit_damping) dom -= m.params.b_lim;
-    if (e.k_lim_exp != T(0)) {
-      const T edge = mode.zone == LimitZone::extension ? m.limits.theta_lim1 : m.limits.theta_lim2;
-      const T d = theta - edge;
-      dth -= e.k_lim_exp * (exp((d < T(0) ? T(-d) : d) / T(limit_stiffening_scale)) - T(1));
+    const bool ext = mode.zone == LimitZone::extension;
+    const T k_exp = ext ? e.k_lim_exp1 : e.k_lim_exp2;
+    if (k_exp != T(0)) {
+      const T d = theta - (ext ? m.limits.theta_lim1 : m.limits.theta_lim2);
+      dth -= k_exp * (exp((d < T(0) ? T(-d) : d) / T(limit_stiffening_scale)) - T(1));
     }
   }
   const T J = effective_inertia(m);
