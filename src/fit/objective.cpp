@@ -37,6 +37,7 @@ std::vector<FitTarget> make_targets(const std::vector<ConfigurationAverage>& ave
           const std::vector<double>& th = (*trials)[i].theta;
           if (th.size() < t.t.size()) continue;
           t.trials.emplace_back(th.begin(), th.begin() + static_cast<std::ptrdiff_t>(t.t.size()));
+          t.trial_theta0.push_back((*trials)[i].theta0);
         }
       t.weight.assign(t.t.size(), 1.0);
       if (weight_by_spread) {
@@ -73,9 +74,18 @@ Objective::Objective(const Subject& subject, std::vector<FitTarget> targets, Thr
   cost_.assign(targets_.size(), 0);
 }
 
-double Objective::operator()(const PassiveParams<double>& p) { return evaluate(p, scratch_); }
+double Objective::operator()(const PassiveParams<double>& p) { return evaluate(p, {}, scratch_); }
+
+double Objective::operator()(const PassiveParams<double>& p, const EffectParams<double>& e) {
+  return evaluate(p, e, scratch_);
+}
 
 double Objective::evaluate(const PassiveParams<double>& p, std::vector<ConfigurationFit>& out) {
+  return evaluate(p, {}, out);
+}
+
+double Objective::evaluate(const PassiveParams<double>& p, const EffectParams<double>& e,
+                           std::vector<ConfigurationFit>& out) {
   out.resize(targets_.size());
   // The pool hands out tasks in order; the costliest simulations go first (largest first),
   // so that the threads finish together. The values are stored by target: the order does
@@ -84,8 +94,10 @@ double Objective::evaluate(const PassiveParams<double>& p, std::vector<Configura
     const std::size_t i = order_[slot];
     const FitTarget& t = targets_[i];
     ConfigurationFit& r = out[i];
-    const ArmModel<double> model = make_model(subject_, p, t.experiment, t.load_kg);
-    r.sim = simulators_[worker].simulate(model, t.theta0, t.t, r.trajectory);
+    const ArmModel<double> model = make_model(subject_, p, t.experiment, t.load_kg, e);
+    r.sim = simulators_[worker].simulate(model, t.theta0 - e.delta, t.t, r.trajectory);
+    if (e.delta != 0)
+      for (double& th : r.trajectory.theta) th += e.delta;
     r.mae = r.sim.ok() ? configuration_mae(t, r.trajectory.theta) : failed_simulation_mae;
   });
   double total = 0;  // in target order: independent of the thread count

@@ -27,6 +27,7 @@ struct FitTarget {
   /// The averaged trials' own trajectories on the same grid (empty when not given): their
   /// scatter about the mean is the measurement noise of the mean (fit/uncertainty.hpp).
   std::vector<std::vector<double>> trials;
+  std::vector<double> trial_theta0;  ///< each of those trials' rest angle [rad]
 };
 
 /// The targets of the given experiments and loads (cut to `window_s`), in the order
@@ -73,9 +74,14 @@ class Objective {
 
   /// Eq. 20 for p; a failed simulation adds failed_simulation_mae for its configuration.
   double operator()(const PassiveParams<double>& p);
+  /// The same with candidate terms added (armfit/effects.hpp). angle_offset (delta) acts on
+  /// the measurement: the simulation starts at theta0 - delta and delta is added to its angles.
+  double operator()(const PassiveParams<double>& p, const EffectParams<double>& e);
 
   /// The same, keeping each configuration's MAE and trajectory in `out` (resized).
   double evaluate(const PassiveParams<double>& p, std::vector<ConfigurationFit>& out);
+  double evaluate(const PassiveParams<double>& p, const EffectParams<double>& e,
+                  std::vector<ConfigurationFit>& out);
 
   const std::vector<FitTarget>& targets() const { return targets_; }
   const ObjectiveCounters& counters() const { return counters_; }

@@ -30,13 +30,13 @@ struct NloptDeleter {
 using NloptHandle = std::unique_ptr<std::remove_pointer_t<nlopt_opt>, NloptDeleter>;
 
 struct CallbackState {
-  Objective* objective = nullptr;
+  const VectorObjective* f = nullptr;
   nlopt_opt opt = nullptr;
   const std::atomic<bool>* stop = nullptr;
   const ProgressFunction* progress = nullptr;
   std::size_t evaluations = 0;
   double best = std::numeric_limits<double>::infinity();
-  std::array<double, PassiveParams<>::size> best_x{};
+  std::vector<double> x, best_x;
   std::exception_ptr error;
   bool interrupted = false;
 };
@@ -50,13 +50,12 @@ double nlopt_objective(unsigned n, const double* x, double* /*grad*/, void* data
       nlopt_force_stop(s->opt);
       return s->best;
     }
-    std::array<double, PassiveParams<>::size> v{};
-    std::copy(x, x + n, v.begin());
-    const double f = (*s->objective)(PassiveParams<double>::from_array(v));
+    std::copy(x, x + n, s->x.begin());
+    const double f = (*s->f)(s->x);
     ++s->evaluations;
     if (f < s->best) {
       s->best = f;
-      s->best_x = v;
+      s->best_x = s->x;
     }
     if (s->progress && *s->progress) (*s->progress)(s->best, s->evaluations);
     return f;
@@ -91,17 +90,19 @@ void check(nlopt_result r, const char* what) {
 
 }  // namespace
 
-LocalRunResult minimise(Objective& objective, const PassiveParams<double>& start,
-                        const LocalRunOptions& options, const std::atomic<bool>* stop,
-                        const ProgressFunction& progress) {
-  constexpr unsigned n = PassiveParams<>::size;
-  const auto lo = lower_bounds(), hi = upper_bounds(), scale = typical_scale();
+VectorRunResult minimise_vector(const VectorObjective& f, std::vector<double> x,
+                                const std::vector<double>& lo, const std::vector<double>& hi,
+                                const std::vector<double>& scale, const LocalRunOptions& options,
+                                const std::atomic<bool>* stop, const ProgressFunction& progress) {
+  const auto n = static_cast<unsigned>(x.size());
+  if (n == 0 || lo.size() != n || hi.size() != n || scale.size() != n)
+    throw std::invalid_argument("minimise_vector: inconsistent dimensions");
   const nlopt_algorithm algorithm =
       options.algorithm == FitAlgorithm::subplex ? NLOPT_LN_SBPLX : NLOPT_LN_NELDERMEAD;
   NloptHandle opt(nlopt_create(algorithm, n));
   if (!opt) throw std::runtime_error("NLopt: nlopt_create failed");
 
-  std::array<double, n> x = start.as_array(), step{};
+  std::vector<double> step(n);
   for (unsigned i = 0; i < n; ++i) {
     x[i] = std::clamp(x[i], lo[i], hi[i]);
     step[i] = std::min(options.initial_step * std::max(std::abs(x[i]), scale[i]), 0.5 * (hi[i] - lo[i]));
@@ -114,26 +115,51 @@ LocalRunResult minimise(Objective& objective, const PassiveParams<double>& start
   check(nlopt_set_maxeval(opt.get(), static_cast<int>(options.max_evaluations)), "maxeval");
 
   CallbackState state;
-  state.objective = &objective;
+  state.f = &f;
   state.opt = opt.get();
   state.stop = stop;
   state.progress = &progress;
+  state.x = x;
   state.best_x = x;
   check(nlopt_set_min_objective(opt.get(), &nlopt_objective, &state), "objective");
-  double f = 0;
-  const nlopt_result r = nlopt_optimize(opt.get(), x.data(), &f);
+  double value = 0;
+  const nlopt_result r = nlopt_optimize(opt.get(), x.data(), &value);
   if (state.error) std::rethrow_exception(state.error);
-
-  LocalRunResult out;
-  out.start = start;
-  out.evaluations = state.evaluations;
-  out.interrupted = state.interrupted;
-  out.stop_reason = describe(r);
   if (r < 0 && r != NLOPT_FORCED_STOP && r != NLOPT_ROUNDOFF_LIMITED)
     throw std::runtime_error(std::string("NLopt failed: ") + describe(r));
-  // The best point evaluated (NLopt's x is the same except after a forced stop).
-  out.params = PassiveParams<double>::from_array(state.best_x);
-  out.mae = state.best;
+
+  VectorRunResult out;
+  out.x = state.best_x;  // the best point evaluated (NLopt's x is the same except after a forced stop)
+  out.value = state.best;
+  out.evaluations = state.evaluations;
+  out.stop_reason = describe(r);
+  out.interrupted = state.interrupted;
+  return out;
+}
+
+LocalRunResult minimise(Objective& objective, const PassiveParams<double>& start,
+                        const LocalRunOptions& options, const std::atomic<bool>* stop,
+                        const ProgressFunction& progress) {
+  constexpr std::size_t n = PassiveParams<>::size;
+  const auto lo = lower_bounds(), hi = upper_bounds(), scale = typical_scale();
+  const auto x0 = start.as_array();
+  const VectorObjective f = [&](const std::vector<double>& x) {
+    std::array<double, n> v{};
+    std::copy(x.begin(), x.end(), v.begin());
+    return objective(PassiveParams<double>::from_array(v));
+  };
+  const VectorRunResult r =
+      minimise_vector(f, {x0.begin(), x0.end()}, {lo.begin(), lo.end()}, {hi.begin(), hi.end()},
+                      {scale.begin(), scale.end()}, options, stop, progress);
+  LocalRunResult out;
+  out.start = start;
+  std::array<double, n> best{};
+  std::copy(r.x.begin(), r.x.end(), best.begin());
+  out.params = PassiveParams<double>::from_array(best);
+  out.mae = r.value;
+  out.evaluations = r.evaluations;
+  out.stop_reason = r.stop_reason;
+  out.interrupted = r.interrupted;
   return out;
 }
 

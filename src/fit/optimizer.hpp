@@ -7,6 +7,7 @@
 #include <cstddef>
 #include <functional>
 #include <string>
+#include <vector>
 
 #include "armfit/parameters.hpp"
 #include "fit/objective.hpp"
@@ -42,6 +43,27 @@ struct LocalRunResult {
 
 /// Called after every evaluation with the best MAE of the run so far and the evaluations.
 using ProgressFunction = std::function<void(double best_mae, std::size_t evaluations)>;
+
+/// A function of a parameter vector to minimise.
+using VectorObjective = std::function<double(const std::vector<double>& x)>;
+
+struct VectorRunResult {
+  std::vector<double> x;          ///< the best point evaluated
+  double value = 0;
+  std::size_t evaluations = 0;
+  std::string stop_reason;
+  bool interrupted = false;
+};
+
+/// One bounded local run of NLopt's Subplex or Nelder-Mead on any number of parameters: the
+/// engine of minimise() below, also used by the diagnosis for models with added terms.
+/// `x0` is clamped into [lower, upper]; the initial step of parameter i is
+/// options.initial_step max(|x0_i|, scale_i), at most half its range.
+VectorRunResult minimise_vector(const VectorObjective& f, std::vector<double> x0,
+                                const std::vector<double>& lower, const std::vector<double>& upper,
+                                const std::vector<double>& scale, const LocalRunOptions& options,
+                                const std::atomic<bool>* stop = nullptr,
+                                const ProgressFunction& progress = {});
 
 /// Minimises objective(p) from `start` (clamped into the bounds), the initial simplex step of
 /// each parameter being options.initial_step times its value or its typical scale.

@@ -1,0 +1,182 @@
+// After the fit: where and how the simulation and the recordings disagree, which physics of
+// the catalogue (armfit/effects.hpp) explains it, and how much the fit improves once that
+// physics is added. The steps live in their own files:
+//   residuals.hpp         locate: residuals against the trials' noise, correlated samples
+//   inverse_dynamics.hpp  the missing torque dM(t) (Wojnicz eq. 11) from the measurements
+//   screening.hpp         name: how well each catalogue term's signature explains dM(t)
+//   statistics.hpp        the distributions of the tests
+//   sparse.hpp            describe what the catalogue cannot: a sparse fit of dM(t)
+//   diagnosis.cpp         the loop: locate, screen, refit, decide, repeat
+#pragma once
+
+#include <atomic>
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "armfit/effects.hpp"
+#include "armfit/parameters.hpp"
+#include "fit/objective.hpp"
+#include "fit/optimizer.hpp"
+#include "fit/thread_pool.hpp"
+#include "simulate/simulator.hpp"
+
+namespace armfit {
+
+/// Residuals of one configuration: the trials against simulations from their own rest angles.
+struct ConfigurationResidual {
+  Experiment experiment = Experiment::flexion_horizontal;
+  double load_kg = 0;
+  bool held_out = false;          ///< not among the configurations fitted
+  std::vector<double> t;          ///< [s] after release
+  std::vector<double> measured;   ///< averaged measured angle [rad]
+  std::vector<double> simulated;  ///< mean of the trials' simulations [rad]
+  std::vector<double> residual;   ///< mean over trials of (trial - its simulation) [rad]
+  std::vector<double> noise;      ///< SD of that mean, from the trials' scatter (smoothed) [rad]
+  std::vector<double> omega;      ///< simulated angular velocity (mean) [rad/s]
+  std::vector<unsigned char> zone;   ///< 0 between limits, 1 extension limit, 2 flexion limit
+  std::vector<unsigned char> taut;   ///< bit 0 biceps, bit 1 triceps taut in the simulation
+  double tau_int = 1;   ///< integrated autocorrelation time of the noise [samples]
+  double n_eff = 0;     ///< effective independent samples = N / tau_int
+  double chi2 = 0;      ///< sum (residual / noise)^2 / tau_int: ~ chi^2(n_eff) under the null
+  double p_value = 1;   ///< of chi2 against chi^2(n_eff)
+  double mae = 0;       ///< mean |measured - simulated| (configuration_mae of the averaged fit) [rad]
+  std::size_t n_trials = 0;
+};
+
+/// A window in which the disagreement is systematic.
+struct Mismatch {
+  Experiment experiment = Experiment::flexion_horizontal;
+  double load_kg = 0;
+  bool held_out = false;
+  double t_start = 0, t_end = 0;        ///< [s] after release
+  double theta_min = 0, theta_max = 0;  ///< measured angle range in the window [rad]
+  std::string direction;   ///< "extending", "flexing" or "both"
+  std::string zone;        ///< "between the limits", "extension limit", "flexion limit", "mixed"
+  std::string taut;        ///< muscles taut in the simulation: "biceps", "triceps", "both", "neither"
+  double size_rad = 0;     ///< mean |residual| over the window [rad]
+  double peak_rad = 0;     ///< largest residual, signed (measured - simulated) [rad]
+  double size_noise = 0;   ///< mean |residual| / noise of the mean
+  double z = 0;            ///< window statistic: sum z_k / sqrt(L tau_int), ~N(0,1) under the null
+  double p_value = 1;      ///< two-sided, Bonferroni-adjusted over the independent blocks of all configurations
+  std::string explained_by;  ///< catalogue term that removed it; empty if none did
+};
+
+/// The moment deviation of one configuration, dM(t) = J theta'' - sum of the model's torques.
+struct MomentDeviation {
+  Experiment experiment = Experiment::flexion_horizontal;
+  double load_kg = 0;
+  bool held_out = false;
+  std::vector<double> t, theta, omega, alpha;  ///< smoothed measured trajectory [s, rad, rad/s, rad/s^2]
+  std::vector<double> dM;        ///< [N m]
+  std::vector<double> dM_noise;  ///< SD of dM from the trials' scatter [N m]
+};
+
+/// One fitted parameter of an accepted term, with its 95 % confidence interval.
+struct EffectParameterEstimate {
+  std::string name, unit;
+  double value = 0, se = 0, ci_low = 0, ci_high = 0;
+};
+
+/// How a candidate fared in one round.
+struct CandidateResult {
+  std::string name;
+  double screening_score = 0;   ///< fraction of the weighted dM variance its signature explains beyond the base model
+  bool refitted = false;
+  double mae = 0;               ///< after the refit, on the fitted configurations [rad]
+  double chi2 = 0;              ///< sum over fitted configurations, after the refit
+  double f_statistic = 0, p_value = 1;
+  double validation_mae = 0;    ///< on the held-out configurations [rad]
+  bool accepted = false;
+  std::string reason;           ///< why it was accepted or not, plainly
+};
+
+/// The evidence that decided an accepted term.
+struct EffectEvidence {
+  double screening_score = 0;
+  double chi2_before = 0, chi2_after = 0;  ///< residual statistic on the fitted configurations
+  double n_eff = 0;                        ///< effective samples of the fitted configurations
+  int added_parameters = 0;
+  double f_statistic = 0, p_value = 1, alpha = 0.05;  ///< F-test; alpha after the correction for the candidates tried
+  double exp1_mae_before = -1, exp1_mae_after = -1;  ///< held-out experiment 1 (-1: it was fitted)
+  double left_out_load_kg = -1;
+  double left_out_mae_before = -1, left_out_mae_after = -1;  ///< predicted from a fit without that load
+};
+
+struct AcceptedEffect {
+  std::string name;
+  std::string physics;
+  std::vector<EffectParameterEstimate> params;
+  double mae_before = 0, mae_after = 0;                       ///< fitted configurations [rad]
+  double validation_mae_before = 0, validation_mae_after = 0; ///< held-out configurations [rad]
+  EffectEvidence evidence;
+  PassiveParams<double> passive_after{};  ///< the refitted passive parameters
+  bool fitted_with_exp1 = false;          ///< experiment 1 joined the fit to determine it
+};
+
+/// One term of the sparse description of dM(t).
+struct SparseTerm {
+  std::string term;        ///< e.g. "theta'^3", "sign(theta')", "exp((theta - theta_lim1)/0.1)"
+  double coefficient = 0;  ///< [N m per unit of the term]
+  double share = 0;        ///< fraction of the weighted dM variance it explains
+};
+
+struct UnexplainedMismatch {
+  Mismatch where;
+  std::vector<SparseTerm> description;  ///< sparse fit of dM(t) over a generic library
+  double explained_fraction = 0;        ///< of the weighted dM variance in the mismatch's configurations
+};
+
+enum class Verdict { none, explained, unexplained };
+const char* to_string(Verdict v);
+
+struct DiagnosisRound {
+  std::vector<Mismatch> mismatches;          ///< located at the start of the round
+  std::vector<CandidateResult> candidates;   ///< screened, best first
+};
+
+struct Diagnosis {
+  Verdict verdict = Verdict::none;
+  std::vector<Mismatch> mismatches;          ///< located with the fitted model (before any term)
+  std::vector<AcceptedEffect> effects;       ///< accepted, in order
+  std::vector<UnexplainedMismatch> unexplained;
+  std::vector<DiagnosisRound> rounds;
+  std::vector<ConfigurationResidual> residuals_before, residuals_after;  ///< all configurations
+  std::vector<MomentDeviation> moment_before, moment_after;
+  PassiveParams<double> passive_after{};
+  EffectParams<double> effects_after{};
+  /// Simulated averaged trajectories (on each configuration's grid) before and after, in
+  /// residuals_before order, for the before/after figure.
+  std::vector<std::vector<double>> simulated_before, simulated_after;
+  std::vector<std::string> summary;          ///< plain sentences for console and report
+  double seconds = 0;
+  bool interrupted = false;
+};
+
+struct DiagnosisOptions {
+  int max_effects = 3;          ///< terms accepted at most
+  int refit_candidates = 3;     ///< best screened candidates refitted per round
+  double alpha = 0.05;          ///< family-wise level of each test
+  double window_s = 2.0;        ///< analysis window after release [s]
+  LocalRunOptions local{};      ///< optimiser runs of the refits
+  int refit_restarts = 2;       ///< restarts after the first run of a refit
+  double left_out_load_kg = 1;  ///< the load left out to check the prediction
+};
+
+/// Everything the diagnosis needs: the subject, its averaged configurations (all
+/// experiments), their trials, which experiments the fit used, and the fitted parameters.
+struct DiagnosisInput {
+  const Subject* subject = nullptr;
+  std::vector<FitTarget> fitted;     ///< the fit's configurations (window 2 s), with trials
+  std::vector<FitTarget> held_out;   ///< the others (experiment 1), with trials
+  PassiveParams<double> params{};    ///< the fit's result
+};
+
+using DiagnosisProgress = std::function<void(const std::string& line)>;
+
+/// Runs the diagnosis. Deterministic for given inputs and independent of the thread count.
+Diagnosis diagnose(const DiagnosisInput& input, ThreadPool& pool, const DiagnosisOptions& options,
+                   SolverOptions solver = {}, const std::atomic<bool>* stop = nullptr,
+                   const DiagnosisProgress& progress = {});
+
+}  // namespace armfit
