@@ -2,6 +2,7 @@
 
 #include <Eigen/Dense>
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 
@@ -26,23 +27,32 @@ bool simulated_samples(Objective& objective, const PassiveParams<double>& p, std
 
 }  // namespace
 
-ParameterUncertainty estimate_uncertainty(Objective& objective, const PassiveParams<double>& p) {
-  constexpr std::size_t n = ParameterUncertainty::n;
+VectorUncertainty estimate_uncertainty_vector(const std::vector<FitTarget>& targets,
+                                              const SampleFunction& simulate,
+                                              const std::vector<double>& x,
+                                              const std::vector<double>& lo,
+                                              const std::vector<double>& hi,
+                                              const std::vector<double>& scale) {
+  const std::size_t n = x.size();
   const double inf = std::numeric_limits<double>::infinity();
   const double nan = std::numeric_limits<double>::quiet_NaN();
-  ParameterUncertainty u;
-  std::vector<ConfigurationFit> scratch;
+  VectorUncertainty u;
+  u.se.assign(n, inf);
+  u.se_residuals.assign(n, inf);
+  u.se_trials.assign(n, nan);
+  u.correlation.assign(n, std::vector<double>(n, nan));
   std::vector<double> base, plus, minus;
-  simulated_samples(objective, p, base, scratch);
+  simulate(x, base);
 
   std::vector<double> measured;
   std::vector<std::size_t> starts;  // first sample of each target
-  for (const FitTarget& t : objective.targets()) {
+  for (const FitTarget& t : targets) {
     starts.push_back(measured.size());
     measured.insert(measured.end(), t.mean.begin(), t.mean.end());
   }
   const std::size_t N = measured.size();
   u.samples = N;
+  if (base.size() != N) return u;
 
   // Residual variance and lag-1 autocorrelation (within each target).
   Eigen::VectorXd r(static_cast<Eigen::Index>(N));
@@ -62,28 +72,25 @@ ParameterUncertainty estimate_uncertainty(Objective& objective, const PassivePar
   u.effective_fraction = (1 - rho) / (1 + rho);
 
   // Central-difference Jacobian of the simulated samples.
-  const auto lo = lower_bounds(), hi = upper_bounds(), scale = typical_scale();
-  const auto x = p.as_array();
   Eigen::MatrixXd J(static_cast<Eigen::Index>(N), static_cast<Eigen::Index>(n));
   for (std::size_t i = 0; i < n; ++i) {
     const double h = std::max(1e-4 * std::abs(x[i]), 1e-4 * scale[i]);
     auto xp = x, xm = x;
     xp[i] = std::min(x[i] + h, hi[i]);
     xm[i] = std::max(x[i] - h, lo[i]);
-    const bool okp = simulated_samples(objective, PassiveParams<double>::from_array(xp), plus, scratch);
-    const bool okm = simulated_samples(objective, PassiveParams<double>::from_array(xm), minus, scratch);
+    const bool okp = simulate(xp, plus) && plus.size() == N;
+    const bool okm = simulate(xm, minus) && minus.size() == N;
     for (std::size_t k = 0; k < N; ++k)
       J(static_cast<Eigen::Index>(k), static_cast<Eigen::Index>(i)) =
           okp && okm ? (plus[k] - minus[k]) / (xp[i] - xm[i]) : 0.0;
   }
-
   // Pseudo-inverse of J^T J through its eigen-decomposition.
   const Eigen::MatrixXd JtJ = J.transpose() * J;
   Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> eig(JtJ);
   const Eigen::VectorXd ev = eig.eigenvalues();
   const double cutoff = ev.maxCoeff() * 1e-12;
   Eigen::MatrixXd inv = Eigen::MatrixXd::Zero(static_cast<Eigen::Index>(n), static_cast<Eigen::Index>(n));
-  std::array<bool, n> seen{};
+  std::vector<bool> seen(n, false);
   for (std::size_t i = 0; i < n; ++i) seen[i] = JtJ(static_cast<Eigen::Index>(i), static_cast<Eigen::Index>(i)) > 0;
   for (Eigen::Index k = 0; k < ev.size(); ++k) {
     if (ev[k] > cutoff) {
@@ -102,7 +109,7 @@ ParameterUncertainty estimate_uncertainty(Objective& objective, const PassivePar
   Eigen::MatrixXd B = Eigen::MatrixXd::Zero(static_cast<Eigen::Index>(n), static_cast<Eigen::Index>(n));
   bool have_trials = false;
   for (std::size_t c = 0; c < starts.size(); ++c) {
-    const FitTarget& t = objective.targets()[c];
+    const FitTarget& t = targets[c];
     const std::size_t nc = t.trials.size();
     if (nc < 2) continue;
     have_trials = true;
@@ -124,13 +131,40 @@ ParameterUncertainty estimate_uncertainty(Objective& objective, const PassivePar
     u.se_residuals[i] = seen[i] ? std::sqrt(s2 * inv(ii, ii)) : inf;
     u.se_trials[i] = seen[i] && have_trials ? std::sqrt(std::max(cov_trials(ii, ii), 0.0)) : (seen[i] ? nan : inf);
     u.se[i] = std::isfinite(u.se_trials[i]) ? std::max(u.se_residuals[i], u.se_trials[i]) : u.se_residuals[i];
-    u.determined[i] = std::isfinite(u.se[i]) && u.se[i] <= 0.25 * std::max(std::abs(x[i]), 0.1 * scale[i]);
     for (std::size_t j = 0; j < n; ++j) {
       const auto jj = static_cast<Eigen::Index>(j);
       const double d = inv(ii, ii) * inv(jj, jj);
       u.correlation[i][j] = seen[i] && seen[j] && d > 0 ? inv(ii, jj) / std::sqrt(d) : nan;
     }
   }
+  return u;
+}
+
+ParameterUncertainty estimate_uncertainty(Objective& objective, const PassiveParams<double>& p) {
+  constexpr std::size_t n = ParameterUncertainty::n;
+  std::vector<ConfigurationFit> scratch;
+  const SampleFunction simulate = [&](const std::vector<double>& x, std::vector<double>& out) {
+    std::array<double, n> v{};
+    std::copy(x.begin(), x.end(), v.begin());
+    return simulated_samples(objective, PassiveParams<double>::from_array(v), out, scratch);
+  };
+  const auto lo = lower_bounds(), hi = upper_bounds(), scale = typical_scale();
+  const auto x = p.as_array();
+  const VectorUncertainty v = estimate_uncertainty_vector(
+      objective.targets(), simulate, {x.begin(), x.end()}, {lo.begin(), lo.end()},
+      {hi.begin(), hi.end()}, {scale.begin(), scale.end()});
+  ParameterUncertainty u;
+  for (std::size_t i = 0; i < n; ++i) {
+    u.se[i] = v.se[i];
+    u.se_residuals[i] = v.se_residuals[i];
+    u.se_trials[i] = v.se_trials[i];
+    u.determined[i] = std::isfinite(u.se[i]) && u.se[i] <= 0.25 * std::max(std::abs(x[i]), 0.1 * scale[i]);
+    for (std::size_t j = 0; j < n; ++j) u.correlation[i][j] = v.correlation[i][j];
+  }
+  u.residual_sd = v.residual_sd;
+  u.lag1_correlation = v.lag1_correlation;
+  u.effective_fraction = v.effective_fraction;
+  u.samples = v.samples;
   return u;
 }
 

@@ -4,6 +4,7 @@
 #pragma once
 
 #include <array>
+#include <functional>
 #include <vector>
 
 #include "fit/objective.hpp"
@@ -38,5 +39,22 @@ struct ParameterUncertainty {
 /// Approximation: the fit minimises absolute, not squared errors; near the optimum of data
 /// with Gaussian noise the two curvatures differ by a constant factor only.
 ParameterUncertainty estimate_uncertainty(Objective& objective, const PassiveParams<double>& p);
+
+/// The same two estimates for any parameter vector x: `simulate(x, samples)` returns the
+/// simulated angles of all `targets`, concatenated in order, and false if a simulation
+/// failed. 2 x.size() + 1 calls. (estimate_uncertainty is this for the seven parameters.)
+using SampleFunction = std::function<bool(const std::vector<double>& x, std::vector<double>& samples)>;
+struct VectorUncertainty {
+  std::vector<double> se, se_residuals, se_trials;  ///< as in ParameterUncertainty
+  std::vector<std::vector<double>> correlation;
+  double residual_sd = 0, lag1_correlation = 0, effective_fraction = 1;
+  std::size_t samples = 0;
+};
+VectorUncertainty estimate_uncertainty_vector(const std::vector<FitTarget>& targets,
+                                              const SampleFunction& simulate,
+                                              const std::vector<double>& x,
+                                              const std::vector<double>& lo,
+                                              const std::vector<double>& hi,
+                                              const std::vector<double>& scale);
 
 }  // namespace armfit

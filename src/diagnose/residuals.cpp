@@ -1,0 +1,251 @@
+#include "diagnose/residuals.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include "diagnose/statistics.hpp"
+
+namespace armfit {
+
+TrialSimulator::TrialSimulator(const Subject& subject, ThreadPool& pool, SolverOptions solver)
+    : subject_(subject), pool_(pool) {
+  simulators_.reserve(pool_.size());
+  for (unsigned i = 0; i < pool_.size(); ++i) simulators_.emplace_back(solver);
+}
+
+std::vector<TargetSimulations> TrialSimulator::run(const std::vector<FitTarget>& targets,
+                                                   const ModelPoint& point) {
+  std::vector<TargetSimulations> out(targets.size());
+  struct Job {
+    std::size_t target;
+    long trial;  // -1: the mean rest angle
+  };
+  std::vector<Job> jobs;
+  for (std::size_t i = 0; i < targets.size(); ++i) {
+    out[i].trials.resize(targets[i].trial_theta0.size());
+    jobs.push_back({i, -1});
+    for (std::size_t j = 0; j < targets[i].trial_theta0.size(); ++j)
+      jobs.push_back({i, static_cast<long>(j)});
+  }
+  std::vector<unsigned char> ok(jobs.size(), 1);
+  const double delta = point.effects.delta;
+  pool_.parallel_for(jobs.size(), [&](std::size_t k, unsigned worker) {
+    const Job& job = jobs[k];
+    const FitTarget& t = targets[job.target];
+    const ArmModel<double> model =
+        make_model(subject_, point.passive, t.experiment, t.load_kg, point.effects);
+    const double theta0 = job.trial < 0 ? t.theta0 : t.trial_theta0[static_cast<std::size_t>(job.trial)];
+    Trajectory& traj = job.trial < 0 ? out[job.target].mean
+                                     : out[job.target].trials[static_cast<std::size_t>(job.trial)];
+    const SimResult r = simulators_[worker].simulate(model, theta0 - delta, t.t, traj);
+    ok[k] = r.ok();
+    if (delta != 0)
+      for (double& th : traj.theta) th += delta;
+  });
+  for (std::size_t k = 0; k < jobs.size(); ++k)
+    if (!ok[k]) out[jobs[k].target].ok = false;
+  return out;
+}
+
+ConfigurationResidual configuration_residual(const Subject& subject, const FitTarget& target,
+                                             const TargetSimulations& sims, const ModelPoint& point,
+                                             bool held_out, double smooth_s) {
+  ConfigurationResidual c;
+  c.experiment = target.experiment;
+  c.load_kg = target.load_kg;
+  c.held_out = held_out;
+  c.t = target.t;
+  c.measured = target.mean;
+  c.n_trials = target.trials.size();
+  const std::size_t N = target.t.size();
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  c.simulated.assign(N, nan);
+  c.omega.assign(N, nan);
+  c.residual.assign(N, nan);
+  c.noise.assign(N, nan);
+  c.zone.assign(N, 0);
+  c.taut.assign(N, 0);
+  if (!sims.ok || sims.mean.theta.size() != N) {
+    c.chi2 = std::numeric_limits<double>::infinity();
+    c.p_value = 0;
+    c.mae = failed_simulation_mae;
+    return c;
+  }
+  c.simulated = sims.mean.theta;
+  c.omega = sims.mean.omega;
+  c.mae = configuration_mae(target, sims.mean.theta);
+  const ArmModel<double> model =
+      make_model(subject, point.passive, target.experiment, target.load_kg, point.effects);
+  for (std::size_t k = 0; k < N; ++k) {
+    const double th = sims.mean.theta[k] - point.effects.delta, om = sims.mean.omega[k];
+    c.zone[k] = th > model.limits.theta_lim1 ? 1 : th < model.limits.theta_lim2 ? 2 : 0;
+    const TorqueTerms<double> tt = torque_terms_from_state(model, th, om);
+    c.taut[k] = static_cast<unsigned char>((tt.F1 > 0 ? 1 : 0) | (tt.F2 > 0 ? 2 : 0));
+  }
+  const std::size_t n = target.trials.size();
+  if (n < 2) {  // no noise estimate: the residual is reported, not tested
+    for (std::size_t k = 0; k < N; ++k) c.residual[k] = target.mean[k] - sims.mean.theta[k];
+    c.n_eff = 0;
+    return c;
+  }
+  // Residual of each trial against its own simulation, their mean and scatter.
+  std::vector<std::vector<double>> r(n, std::vector<double>(N));
+  for (std::size_t j = 0; j < n; ++j)
+    for (std::size_t k = 0; k < N; ++k) r[j][k] = target.trials[j][k] - sims.trials[j].theta[k];
+  std::vector<double> var(N, 0.0);
+  for (std::size_t k = 0; k < N; ++k) {
+    double mean = 0;
+    for (std::size_t j = 0; j < n; ++j) mean += r[j][k];
+    mean /= static_cast<double>(n);
+    c.residual[k] = mean;
+    double ss = 0;
+    for (std::size_t j = 0; j < n; ++j) ss += (r[j][k] - mean) * (r[j][k] - mean);
+    var[k] = ss / static_cast<double>(n - 1);
+  }
+  const double dt = N > 1 ? (target.t.back() - target.t.front()) / static_cast<double>(N - 1) : 0.005;
+  const auto half = static_cast<std::size_t>(std::lround(smooth_s / dt));
+  const std::vector<double> var_s = moving_average(var, half);
+  // A floor keeps a sample where all trials happen to agree from dividing by ~0.
+  std::vector<double> sorted = var_s;
+  std::sort(sorted.begin(), sorted.end());
+  const double floor = std::max(0.05 * sorted[sorted.size() / 2], 1e-14);
+  std::vector<std::vector<double>> u(n, std::vector<double>(N));
+  for (std::size_t k = 0; k < N; ++k) {
+    const double v = std::max(var_s[k], floor);
+    c.noise[k] = std::sqrt(v / static_cast<double>(n));
+    for (std::size_t j = 0; j < n; ++j) u[j][k] = (r[j][k] - c.residual[k]) / std::sqrt(v);
+  }
+  c.tau_int = integrated_autocorrelation_time(u);
+  c.n_eff = static_cast<double>(N) / c.tau_int;
+  double sum = 0;
+  for (std::size_t k = 0; k < N; ++k) sum += (c.residual[k] / c.noise[k]) * (c.residual[k] / c.noise[k]);
+  c.chi2 = sum / c.tau_int;
+  c.p_value = chi2_sf(c.chi2, c.n_eff);
+  return c;
+}
+
+namespace {
+
+struct Run {
+  std::size_t a, b;  // inclusive
+  int sign;
+};
+
+std::vector<Run> runs_of(const ConfigurationResidual& c) {
+  std::vector<Run> runs;
+  const std::size_t N = c.t.size();
+  for (std::size_t k = 0; k < N; ++k) {
+    const double z = c.residual[k] / c.noise[k];
+    if (!(std::fabs(z) > 2)) continue;
+    const int s = z > 0 ? 1 : -1;
+    const auto gap = static_cast<std::size_t>(std::ceil(c.tau_int));
+    if (!runs.empty() && runs.back().sign == s && k - runs.back().b <= gap)
+      runs.back().b = k;
+    else
+      runs.push_back({k, k, s});
+  }
+  return runs;
+}
+
+double run_statistic(const ConfigurationResidual& c, const Run& r) {
+  double sum = 0;
+  for (std::size_t k = r.a; k <= r.b; ++k) sum += c.residual[k] / c.noise[k];
+  const double L = static_cast<double>(r.b - r.a + 1);
+  return sum / std::sqrt(L * std::min(L, c.tau_int));
+}
+
+Mismatch describe(const ConfigurationResidual& c, const Run& r, double z, double p) {
+  Mismatch m;
+  m.experiment = c.experiment;
+  m.load_kg = c.load_kg;
+  m.held_out = c.held_out;
+  m.t_start = c.t[r.a];
+  m.t_end = c.t[r.b];
+  m.theta_min = m.theta_max = c.measured[r.a];
+  std::size_t ext = 0, flex = 0, in_ext = 0, in_flex = 0, between = 0;
+  unsigned taut_or = 0;
+  std::array<std::size_t, 2> taut_count{0, 0};
+  double sum_abs = 0, sum_noise = 0;
+  for (std::size_t k = r.a; k <= r.b; ++k) {
+    m.theta_min = std::min(m.theta_min, c.measured[k]);
+    m.theta_max = std::max(m.theta_max, c.measured[k]);
+    if (c.omega[k] > 0) ++ext;
+    if (c.omega[k] < 0) ++flex;
+    (c.zone[k] == 1 ? in_ext : c.zone[k] == 2 ? in_flex : between)++;
+    taut_or |= c.taut[k];
+    if (c.taut[k] & 1) ++taut_count[0];
+    if (c.taut[k] & 2) ++taut_count[1];
+    sum_abs += std::fabs(c.residual[k]);
+    sum_noise += c.noise[k];
+    if (std::fabs(c.residual[k]) > std::fabs(m.peak_rad)) m.peak_rad = c.residual[k];
+  }
+  const double L = static_cast<double>(r.b - r.a + 1);
+  m.direction = static_cast<double>(ext) >= 0.8 * L    ? "extending"
+                : static_cast<double>(flex) >= 0.8 * L ? "flexing"
+                                                       : "both";
+  m.zone = between == r.b - r.a + 1   ? "between the limits"
+           : in_ext == r.b - r.a + 1  ? "extension limit"
+           : in_flex == r.b - r.a + 1 ? "flexion limit"
+                                      : (in_ext > 0 ? "mixed (partly in the extension limit)"
+                                                    : "mixed (partly in the flexion limit)");
+  const bool b = static_cast<double>(taut_count[0]) > L / 2, t = static_cast<double>(taut_count[1]) > L / 2;
+  m.taut = b && t ? "both" : b ? "biceps" : t ? "triceps" : "neither";
+  (void)taut_or;
+  m.size_rad = sum_abs / L;
+  m.size_noise = sum_abs / sum_noise;
+  m.z = z;
+  m.p_value = p;
+  return m;
+}
+
+}  // namespace
+
+std::vector<Mismatch> locate_mismatches(const std::vector<ConfigurationResidual>& residuals,
+                                        double alpha) {
+  double blocks = 0;
+  std::size_t tested = 0;
+  for (const auto& c : residuals)
+    if (c.n_eff > 0) {
+      blocks += std::max(1.0, c.n_eff);
+      ++tested;
+    }
+  std::vector<Mismatch> out;
+  for (const auto& c : residuals) {
+    if (!(c.n_eff > 0)) continue;
+    const std::vector<Run> runs = runs_of(c);
+    bool found = false;
+    double best_z = 0;
+    const Run* best = nullptr;
+    for (const Run& r : runs) {
+      const double z = run_statistic(c, r);
+      const double p = std::min(1.0, 2 * normal_sf(std::fabs(z)) * blocks);
+      if (p < alpha) {
+        out.push_back(describe(c, r, z, p));
+        found = true;
+      }
+      if (std::fabs(z) > std::fabs(best_z)) {
+        best_z = z;
+        best = &r;
+      }
+    }
+    const double p_config = std::min(1.0, c.p_value * static_cast<double>(tested));
+    if (!found && p_config < alpha && best) out.push_back(describe(c, *best, best_z, p_config));
+  }
+  return out;
+}
+
+ResidualTotals residual_totals(const std::vector<ConfigurationResidual>& residuals) {
+  ResidualTotals t;
+  for (const auto& c : residuals) {
+    if (c.n_eff > 0) {
+      t.chi2 += c.chi2;
+      t.n_eff += c.n_eff;
+    }
+    t.mae += c.mae;
+  }
+  if (!residuals.empty()) t.mae /= static_cast<double>(residuals.size());
+  return t;
+}
+
+}  // namespace armfit

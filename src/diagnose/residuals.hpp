@@ -1,0 +1,68 @@
+// Locate: each configuration's residual between the recordings and the model, judged against
+// the noise estimated from the repeated trials, with the correlation of samples 5 ms apart
+// accounted for; and the windows where the disagreement is systematic.
+//
+// Each trial is simulated from its own rest angle, so the trials' scatter about their
+// simulations is measurement noise (markers, soft-tissue drift) and not the spread of the
+// starting angle, which the model explains.
+#pragma once
+
+#include <vector>
+
+#include "armfit/effects.hpp"
+#include "diagnose/diagnosis.hpp"
+#include "fit/objective.hpp"
+#include "fit/thread_pool.hpp"
+#include "simulate/simulator.hpp"
+
+namespace armfit {
+
+/// A full model state: the seven passive parameters and the candidate terms.
+struct ModelPoint {
+  PassiveParams<double> passive{};
+  EffectParams<double> effects{};
+};
+
+/// Simulations of one target: from its mean rest angle (what the fit compares) and from each
+/// trial's own rest angle.
+struct TargetSimulations {
+  Trajectory mean;
+  std::vector<Trajectory> trials;
+  bool ok = true;  ///< every simulation succeeded
+};
+
+/// Simulates targets and their trials in parallel, one Simulator per pool thread; the results
+/// do not depend on the thread count.
+class TrialSimulator {
+ public:
+  TrialSimulator(const Subject& subject, ThreadPool& pool, SolverOptions solver = {});
+  std::vector<TargetSimulations> run(const std::vector<FitTarget>& targets, const ModelPoint& point);
+
+ private:
+  const Subject& subject_;
+  ThreadPool& pool_;
+  std::vector<Simulator> simulators_;
+};
+
+/// Residual statistics of one configuration (see ConfigurationResidual). The noise of the
+/// mean residual at sample k is sqrt(s_k^2 / n), s_k^2 the trials' variance about their own
+/// simulations averaged over +-smooth_s; tau_int from the standardised deviations.
+ConfigurationResidual configuration_residual(const Subject& subject, const FitTarget& target,
+                                             const TargetSimulations& sims, const ModelPoint& point,
+                                             bool held_out, double smooth_s = 0.1);
+
+/// Windows of systematic disagreement: runs of samples with |residual| > 2 noise of one sign
+/// (runs closer than tau_int merged), each judged by Z = sum z_k / sqrt(L min(L, tau_int)),
+/// two-sided, Bonferroni-adjusted over the independent blocks (N / tau_int) of all
+/// configurations; those with adjusted p < alpha. A configuration whose chi2 test fails at
+/// alpha / (configurations) without such a window contributes its strongest run.
+std::vector<Mismatch> locate_mismatches(const std::vector<ConfigurationResidual>& residuals,
+                                        double alpha);
+
+/// Sum of chi2 and of n_eff over the residuals.
+struct ResidualTotals {
+  double chi2 = 0, n_eff = 0, mae = 0;  ///< mae: mean of the configurations' MAEs
+};
+ResidualTotals residual_totals(const std::vector<ConfigurationResidual>& residuals);
+
+}  // namespace armfit
