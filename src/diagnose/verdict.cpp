@@ -1,0 +1,15 @@
+// The names of the diagnosis's verdicts, as written to result.json and the reports.
+#include "diagnose/diagnosis.hpp"
+
+namespace armfit {
+
+const char* to_string(Verdict v) {
+  switch (v) {
+    case Verdict::none: return "none";
+    case Verdict::explained: return "explained";
+    case Verdict::unexplained: return "unexplained";
+  }
+  return "unknown";
+}
+
+}  // namespace armfit
