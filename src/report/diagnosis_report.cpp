@@ -1,0 +1,374 @@
+#include "report/diagnosis_report.hpp"
+
+#include <fmt/format.h>
+
+#include <cmath>
+#include <iterator>
+
+namespace armfit {
+
+namespace {
+
+using json = nlohmann::json;
+
+constexpr double kDeg = 180.0 / M_PI;
+
+json num(double v) { return std::isfinite(v) ? json(v) : json(); }
+
+// A value of EffectEvidence where -1 means "not computed".
+json sentinel(double v) { return v == -1.0 ? json() : num(v); }
+
+json text_or_null(const std::string& s) { return s.empty() ? json() : json(s); }
+
+json passive_json(const PassiveParams<double>& p) {
+  json j = json::object();
+  const auto v = p.as_array();
+  for (std::size_t i = 0; i < v.size(); ++i) j[std::string(PassiveParams<>::names[i])] = num(v[i]);
+  return j;
+}
+
+json mismatch_json(const Mismatch& m) {
+  return {{"experiment", number(m.experiment)},
+          {"load_kg", num(m.load_kg)},
+          {"held_out", m.held_out},
+          {"t_start", num(m.t_start)},
+          {"t_end", num(m.t_end)},
+          {"theta_min", num(m.theta_min)},
+          {"theta_max", num(m.theta_max)},
+          {"theta_min_deg", num(m.theta_min * kDeg)},
+          {"theta_max_deg", num(m.theta_max * kDeg)},
+          {"direction", m.direction},
+          {"zone", m.zone},
+          {"taut", m.taut},
+          {"size_rad", num(m.size_rad)},
+          {"peak_rad", num(m.peak_rad)},
+          {"size_noise", num(m.size_noise)},
+          {"z", num(m.z)},
+          {"p_value", num(m.p_value)},
+          {"explained_by", text_or_null(m.explained_by)}};
+}
+
+json effect_json(const AcceptedEffect& e) {
+  json params = json::array();
+  for (const EffectParameterEstimate& p : e.params)
+    params.push_back({{"name", p.name},
+                      {"unit", p.unit},
+                      {"value", num(p.value)},
+                      {"se", num(p.se)},
+                      {"ci95", json::array({num(p.ci_low), num(p.ci_high)})}});
+  const EffectEvidence& v = e.evidence;
+  return {{"name", e.name},
+          {"physics", e.physics},
+          {"parameters", params},
+          {"mae_before", num(e.mae_before)},
+          {"mae_after", num(e.mae_after)},
+          {"validation_mae_before", num(e.validation_mae_before)},
+          {"validation_mae_after", num(e.validation_mae_after)},
+          {"fitted_with_exp1", e.fitted_with_exp1},
+          {"passive_after", passive_json(e.passive_after)},
+          {"evidence",
+           {{"screening_score", num(v.screening_score)},
+            {"chi2_before", num(v.chi2_before)},
+            {"chi2_after", num(v.chi2_after)},
+            {"n_eff", num(v.n_eff)},
+            {"added_parameters", v.added_parameters},
+            {"f_statistic", num(v.f_statistic)},
+            {"p_value", num(v.p_value)},
+            {"alpha", num(v.alpha)},
+            {"exp1_mae_before", sentinel(v.exp1_mae_before)},
+            {"exp1_mae_after", sentinel(v.exp1_mae_after)},
+            {"left_out_load_kg", v.left_out_load_kg < 0 ? json() : num(v.left_out_load_kg)},
+            {"left_out_mae_before", sentinel(v.left_out_mae_before)},
+            {"left_out_mae_after", sentinel(v.left_out_mae_after)}}}};
+}
+
+json candidate_json(const CandidateResult& c) {
+  return {{"name", c.name},
+          {"screening_score", num(c.screening_score)},
+          {"refitted", c.refitted},
+          {"mae", c.refitted ? num(c.mae) : json()},
+          {"chi2", c.refitted ? num(c.chi2) : json()},
+          {"f_statistic", c.refitted ? num(c.f_statistic) : json()},
+          {"p_value", c.refitted ? num(c.p_value) : json()},
+          {"validation_mae", c.refitted ? num(c.validation_mae) : json()},
+          {"accepted", c.accepted},
+          {"reason", c.reason}};
+}
+
+const ConfigurationResidual* find_configuration(const std::vector<ConfigurationResidual>& v,
+                                                Experiment e, double load_kg) {
+  for (const ConfigurationResidual& r : v)
+    if (r.experiment == e && r.load_kg == load_kg) return &r;
+  return nullptr;
+}
+
+// --- text -----------------------------------------------------------------------------------
+
+// A table cell: no line breaks, '|' escaped.
+std::string cell(const std::string& s) {
+  std::string out;
+  for (char ch : s) {
+    if (ch == '\n' || ch == '\r') {
+      out.push_back(' ');
+      continue;
+    }
+    if (ch == '|') out.push_back('\\');
+    out.push_back(ch);
+  }
+  return out.empty() ? "-" : out;
+}
+
+// Three significant figures; whole numbers from 1000 up to a million without an exponent.
+std::string g3(double v) {
+  if (!std::isfinite(v)) return "n/a";
+  if (std::fabs(v) >= 1000 && std::fabs(v) < 1e6) return fmt::format("{:.0f}", v);
+  return fmt::format("{:.3g}", v);
+}
+
+std::string fixed(double v, int digits) {
+  return std::isfinite(v) ? fmt::format("{:.{}f}", v, digits) : "n/a";
+}
+
+std::string mrad(double rad) { return std::isfinite(rad) ? fmt::format("{:.2f}", rad * 1e3) : "n/a"; }
+
+std::string p_text(double p) {
+  if (!std::isfinite(p)) return "n/a";
+  if (p != 0.0 && p < 1e-3) return fmt::format("{:.1e}", p);
+  return fmt::format("{:.3g}", p);
+}
+
+std::string percent(double fraction) {
+  return std::isfinite(fraction) ? fmt::format("{:.0f} %", fraction * 100.0) : "n/a";
+}
+
+std::string mae_change(double before, double after) {
+  return fmt::format("{} -> {} mrad", mrad(before), mrad(after));
+}
+
+std::string where_text(const Mismatch& m) {
+  return fmt::format("{}{}, {}-{} s, {}-{} deg, {}, {}", configuration_label(m.experiment, m.load_kg),
+                     m.held_out ? " (held out)" : "", fixed(m.t_start, 2), fixed(m.t_end, 2),
+                     fixed(m.theta_min * kDeg, 1), fixed(m.theta_max * kDeg, 1), m.direction, m.zone);
+}
+
+const char* verdict_sentence(Verdict v) {
+  switch (v) {
+    case Verdict::none:
+      return "no systematic mismatch needed a new term: the fitted model agrees with the "
+             "recordings within the trials' scatter, or nothing in the catalogue improved it";
+    case Verdict::explained:
+      return "the mismatches are explained by the accepted terms of the catalogue";
+    case Verdict::unexplained:
+      return "a mismatch remains that no term of the catalogue explains";
+  }
+  return "";
+}
+
+}  // namespace
+
+std::string configuration_label(Experiment e, double load_kg) {
+  return fmt::format("exp {}, {:g} kg", number(e), load_kg);
+}
+
+std::string sparse_formula(const UnexplainedMismatch& u) {
+  if (u.description.empty()) return "dM(t): no term of the library describes it";
+  std::string f = "dM(t) ~";
+  for (std::size_t i = 0; i < u.description.size(); ++i) {
+    const SparseTerm& t = u.description[i];
+    const double c = t.coefficient;
+    if (i == 0)
+      f += fmt::format(" {} {}", g3(c), t.term);
+    else
+      f += fmt::format(" {} {} {}", std::signbit(c) ? '-' : '+', g3(std::fabs(c)), t.term);
+  }
+  return f + fmt::format(" (explains {})", percent(u.explained_fraction));
+}
+
+json diagnosis_json(const Diagnosis& d) {
+  json j;
+  j["verdict"] = to_string(d.verdict);
+  json mismatches = json::array();
+  for (const Mismatch& m : d.mismatches) mismatches.push_back(mismatch_json(m));
+  j["mismatches"] = mismatches;
+
+  json effects = json::array();
+  for (const AcceptedEffect& e : d.effects) effects.push_back(effect_json(e));
+  j["effects"] = effects;
+
+  json unexplained = json::array();
+  for (const UnexplainedMismatch& u : d.unexplained) {
+    json terms = json::array();
+    for (const SparseTerm& t : u.description)
+      terms.push_back({{"term", t.term}, {"coefficient", num(t.coefficient)}, {"share", num(t.share)}});
+    unexplained.push_back({{"where", mismatch_json(u.where)},
+                           {"description", terms},
+                           {"explained_fraction", num(u.explained_fraction)}});
+  }
+  j["unexplained"] = unexplained;
+
+  json rounds = json::array();
+  for (const DiagnosisRound& r : d.rounds) {
+    json candidates = json::array();
+    for (const CandidateResult& c : r.candidates) candidates.push_back(candidate_json(c));
+    rounds.push_back({{"mismatches", r.mismatches.size()}, {"candidates", candidates}});
+  }
+  j["rounds"] = rounds;
+
+  json configurations = json::array();
+  for (const ConfigurationResidual& b : d.residuals_before) {
+    const ConfigurationResidual* a = find_configuration(d.residuals_after, b.experiment, b.load_kg);
+    configurations.push_back({{"experiment", number(b.experiment)},
+                              {"load_kg", num(b.load_kg)},
+                              {"held_out", b.held_out},
+                              {"n_trials", b.n_trials},
+                              {"tau_int", num(b.tau_int)},
+                              {"n_eff", num(b.n_eff)},
+                              {"chi2_before", num(b.chi2)},
+                              {"p_value_before", num(b.p_value)},
+                              {"mae_before", num(b.mae)},
+                              {"chi2_after", a ? num(a->chi2) : json()},
+                              {"p_value_after", a ? num(a->p_value) : json()},
+                              {"mae_after", a ? num(a->mae) : json()}});
+  }
+  j["configurations"] = configurations;
+  j["summary"] = d.summary;
+  j["seconds"] = num(d.seconds);
+  j["interrupted"] = d.interrupted;
+  return j;
+}
+
+std::string format_diagnosis_text(const Diagnosis& d, const std::string& subject) {
+  fmt::memory_buffer out;
+  auto put = [&out](const std::string& s) { fmt::format_to(std::back_inserter(out), "{}", s); };
+
+  put(fmt::format("# {}: diagnosis of the model mismatch\n\n", subject));
+  // No wall time here: the report is byte-identical between runs (result.json has it).
+  put(fmt::format("**Verdict: {}** - {}.{}\n\n", to_string(d.verdict), verdict_sentence(d.verdict),
+                  d.interrupted ? " The diagnosis was INTERRUPTED: what follows is what it reached." : ""));
+
+  if (!d.summary.empty()) {
+    put("## Summary\n\n");
+    for (const std::string& s : d.summary) put("- " + s + "\n");
+    put("\n");
+  }
+
+  put("## Where the simulation and the recordings disagree\n\n");
+  if (d.mismatches.empty()) {
+    put("No window of systematic disagreement: in every configuration the residuals are "
+        "within the trials' scatter.\n\n");
+  } else {
+    put("Windows located with the fitted model, before any added term. Size: mean |measured - "
+        "simulated| over the window, in mrad and in units of the noise of the trials' mean; peak: "
+        "the largest signed residual (measured - simulated); p: two-sided, corrected for the "
+        "number of windows tested.\n\n");
+    put("| configuration | window [s] | angle [deg] | direction | zone | taut | size [mrad] | "
+        "size [noise] | peak [mrad] | z | p | explained by |\n");
+    put("|---|---|---|---|---|---|---|---|---|---|---|---|\n");
+    for (const Mismatch& m : d.mismatches)
+      put(fmt::format("| {}{} | {}-{} | {}-{} | {} | {} | {} | {} | {} | {} | {} | {} | {} |\n",
+                      configuration_label(m.experiment, m.load_kg), m.held_out ? " (held out)" : "",
+                      fixed(m.t_start, 2), fixed(m.t_end, 2), fixed(m.theta_min * kDeg, 1),
+                      fixed(m.theta_max * kDeg, 1), cell(m.direction), cell(m.zone), cell(m.taut),
+                      mrad(m.size_rad), fixed(m.size_noise, 1), mrad(m.peak_rad), fixed(m.z, 1),
+                      p_text(m.p_value), m.explained_by.empty() ? "not explained" : cell(m.explained_by)));
+    put("\n");
+  }
+
+  if (!d.residuals_before.empty()) {
+    put("## Residuals per configuration\n\n");
+    put("chi2 / n_eff near 1 means the residual is as large as the trials' scatter predicts.\n\n");
+    put("| configuration | trials | n_eff | chi2/n_eff before | p before | MAE before [mrad] | "
+        "chi2/n_eff after | MAE after [mrad] |\n");
+    put("|---|---|---|---|---|---|---|---|\n");
+    for (const ConfigurationResidual& b : d.residuals_before) {
+      const ConfigurationResidual* a = find_configuration(d.residuals_after, b.experiment, b.load_kg);
+      const auto ratio = [](const ConfigurationResidual& r) {
+        return r.n_eff > 0 ? g3(r.chi2 / r.n_eff) : std::string("n/a");
+      };
+      put(fmt::format("| {}{} | {} | {} | {} | {} | {} | {} | {} |\n",
+                      configuration_label(b.experiment, b.load_kg), b.held_out ? " (held out)" : "",
+                      b.n_trials, fixed(b.n_eff, 0), ratio(b), p_text(b.p_value), mrad(b.mae),
+                      a ? ratio(*a) : "-", a ? mrad(a->mae) : "-"));
+    }
+    put("\n");
+  }
+
+  put("## Accepted terms\n\n");
+  if (d.effects.empty()) put("None.\n\n");
+  for (std::size_t i = 0; i < d.effects.size(); ++i) {
+    const AcceptedEffect& e = d.effects[i];
+    const EffectEvidence& v = e.evidence;
+    put(fmt::format("### {}. {}: {}\n\n", i + 1, e.name, e.physics));
+    if (!e.params.empty()) {
+      put("| parameter | value | +- SE | 95 % interval |\n|---|---|---|---|\n");
+      for (const EffectParameterEstimate& p : e.params)
+        put(fmt::format("| {} [{}] | {} | {} | [{}, {}] |\n", cell(p.name), cell(p.unit), g3(p.value),
+                        g3(p.se), g3(p.ci_low), g3(p.ci_high)));
+      put("\n");
+    }
+    put(fmt::format("- MAE on the fitted configurations: {}\n", mae_change(e.mae_before, e.mae_after)));
+    put(fmt::format("- MAE on the held-out configurations (validation): {}\n",
+                    mae_change(e.validation_mae_before, e.validation_mae_after)));
+    if (v.exp1_mae_before != -1.0 || v.exp1_mae_after != -1.0)
+      put(fmt::format("- experiment 1, held out: MAE {}\n", mae_change(v.exp1_mae_before, v.exp1_mae_after)));
+    if (v.left_out_load_kg >= 0 && (v.left_out_mae_before != -1.0 || v.left_out_mae_after != -1.0))
+      put(fmt::format("- the {:g} kg load predicted from a fit without it: MAE {}\n", v.left_out_load_kg,
+                      mae_change(v.left_out_mae_before, v.left_out_mae_after)));
+    put(fmt::format("- evidence: screening score {}; chi2 {} -> {} over {} effective samples; "
+                    "F = {} for {} added parameter{}, p = {} (alpha {} after the correction for the "
+                    "candidates tried)\n",
+                    g3(v.screening_score), g3(v.chi2_before), g3(v.chi2_after), fixed(v.n_eff, 0),
+                    g3(v.f_statistic), v.added_parameters, v.added_parameters == 1 ? "" : "s",
+                    p_text(v.p_value), g3(v.alpha)));
+    if (e.fitted_with_exp1) put("- experiment 1 joined the fit to determine this term\n");
+    std::string passive;
+    const auto pv = e.passive_after.as_array();
+    for (std::size_t k = 0; k < pv.size(); ++k)
+      passive += fmt::format("{}{} = {}", k ? ", " : "", PassiveParams<>::names[k], g3(pv[k]));
+    put("- passive parameters refitted with it: " + passive + "\n\n");
+  }
+
+  if (!d.rounds.empty()) {
+    put("## Candidates tried\n\n");
+    put("Screening: the fraction of the moment deviation dM(t) that the term's signature explains. "
+        "MAE and validation MAE in mrad, after refitting with the term.\n\n");
+    for (std::size_t i = 0; i < d.rounds.size(); ++i) {
+      const DiagnosisRound& r = d.rounds[i];
+      put(fmt::format("Round {} ({} mismatch{}):\n\n", i + 1, r.mismatches.size(),
+                      r.mismatches.size() == 1 ? "" : "es"));
+      if (r.candidates.empty()) {
+        put("No candidate.\n\n");
+        continue;
+      }
+      put("| candidate | screening | MAE | F | p | validation MAE | accepted | reason |\n");
+      put("|---|---|---|---|---|---|---|---|\n");
+      for (const CandidateResult& c : r.candidates)
+        put(fmt::format("| {} | {} | {} | {} | {} | {} | {} | {} |\n", cell(c.name),
+                        g3(c.screening_score), c.refitted ? mrad(c.mae) : "-",
+                        c.refitted ? g3(c.f_statistic) : "-", c.refitted ? p_text(c.p_value) : "-",
+                        c.refitted ? mrad(c.validation_mae) : "-", c.accepted ? "yes" : "no",
+                        cell(c.reason)));
+      put("\n");
+    }
+  }
+
+  if (!d.unexplained.empty()) {
+    put("## What the catalogue does not explain\n\n");
+    put("A sparse fit of the moment deviation dM(t) [N m] over a generic library of terms, in "
+        "the configurations of each remaining mismatch:\n\n");
+    for (const UnexplainedMismatch& u : d.unexplained) {
+      put(fmt::format("- {} (size {} mrad, {} noise, p {}):\n\n      {}\n\n", where_text(u.where),
+                      mrad(u.where.size_rad), fixed(u.where.size_noise, 1), p_text(u.where.p_value),
+                      sparse_formula(u)));
+      if (!u.description.empty()) {
+        std::string shares;
+        for (const SparseTerm& t : u.description)
+          shares += fmt::format("{}{} {}", shares.empty() ? "" : ", ", t.term, percent(t.share));
+        put("  Share of each term: " + shares + ".\n\n");
+      }
+    }
+  }
+  return fmt::to_string(out);
+}
+
+}  // namespace armfit
