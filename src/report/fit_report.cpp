@@ -8,8 +8,11 @@
 #include <cmath>
 #include <nlohmann/json.hpp>
 
+#include "diagnose/diagnosis.hpp"
 #include "io/atomic_file.hpp"
 #include "io/subject_file.hpp"
+#include "report/diagnosis_figures.hpp"
+#include "report/diagnosis_report.hpp"
 #include "report/fit_figures.hpp"
 #include "report/recordings_report.hpp"
 
@@ -146,6 +149,14 @@ std::string format_result_json(const FitReport& r) {
                  {"failed_simulations", r.timing.failures},
                  {"threads", r.timing.threads}};
   j["versions"] = armfit_version();
+  if (r.diagnosis) {
+    json dj = diagnosis_json(*r.diagnosis);
+    dj.erase("seconds");
+    j["timing"]["diagnosis_wall_s"] = finite_or_null(r.diagnosis->seconds);
+    j["diagnosis"] = dj;
+  } else {
+    j["diagnosis"] = nullptr;
+  }
   return j.dump(2) + "\n";
 }
 
@@ -196,6 +207,10 @@ void write_fit_report(const std::filesystem::path& dir, const FitReport& r) {
     }
     plot_mae_surfaces(fmt::format("{}: MAE over pairs of parameters, the others at the optimum", r.subject),
                       surfaces, dir / "mae_surfaces.png");
+  }
+  if (r.diagnosis) {
+    write_file_atomically(dir / "diagnosis.md", format_diagnosis_text(*r.diagnosis, r.subject));
+    write_diagnosis_figures(dir, *r.diagnosis, r.subject);
   }
   write_file_atomically(dir / "result.json", format_result_json(r));
 }

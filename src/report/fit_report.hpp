@@ -15,6 +15,8 @@
 
 namespace armfit {
 
+struct Diagnosis;
+
 /// The targets of one group (fitted or held out) with the simulation at the fitted values.
 struct ConfigurationResults {
   std::vector<FitTarget> targets;
@@ -41,17 +43,22 @@ struct FitReport {
   ParameterUncertainty uncertainty;
   std::vector<MaeGrid> surfaces;
   FitTiming timing;
+  /// The diagnosis of the fitted model (diagnose/diagnosis.hpp); nullptr: it was not run.
+  const Diagnosis* diagnosis = nullptr;
 };
 
 /// The versions of armfit and the libraries it was built with, for result.json.
 std::string armfit_version();
 
-/// result.json as text (also used by the tests).
+/// result.json as text (also used by the tests). With a diagnosis it has the object
+/// "diagnosis" (report/diagnosis_report.hpp; its wall time moved to timing.diagnosis_wall_s so
+/// that everything outside "timing" is reproducible), otherwise "diagnosis": null.
 std::string format_result_json(const FitReport& r);
 
-/// Writes params.yaml, result.json, fit_<config>.csv, fit.png and (when surfaces were computed)
-/// mae_surfaces.png into `dir`, each atomically. result.json is written last, so its presence
-/// means the rest is complete.
+/// Writes params.yaml, result.json, fit_<config>.csv, fit.png, (when surfaces were computed)
+/// mae_surfaces.png and (with a diagnosis) diagnosis.md, diagnosis_residuals.png,
+/// diagnosis_moment.png and diagnosis_fit.png into `dir`, each atomically. result.json is
+/// written last, so its presence means the rest is complete.
 void write_fit_report(const std::filesystem::path& dir, const FitReport& r);
 
 }  // namespace armfit
