@@ -1,0 +1,524 @@
+// The diagnosis's outputs: the "diagnosis" object of result.json, diagnosis.md and the three
+// figures, from a Diagnosis built by hand.
+#include <catch2/catch.hpp>
+
+#include <unistd.h>
+
+#include <cmath>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <iterator>
+#include <limits>
+#include <nlohmann/json.hpp>
+#include <set>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "diagnose/diagnosis.hpp"
+#include "report/diagnosis_figures.hpp"
+#include "report/diagnosis_report.hpp"
+#include "report/fit_report.hpp"
+
+using namespace armfit;
+namespace fs = std::filesystem;
+using json = nlohmann::json;
+
+namespace {
+
+const double kNaN = std::numeric_limits<double>::quiet_NaN();
+const double kDeg = M_PI / 180.0;
+
+struct TempDir {
+  fs::path path;
+  explicit TempDir(const std::string& name)
+      : path(fs::temp_directory_path() / (name + "_" + std::to_string(::getpid()))) {
+    fs::remove_all(path);
+    fs::create_directories(path);
+  }
+  ~TempDir() {
+    // ARMFIT_KEEP_FIGURES=1 keeps the PNGs for looking at them.
+    const char* keep = std::getenv("ARMFIT_KEEP_FIGURES");
+    if (!(keep && *keep == '1')) {
+      std::error_code ec;
+      fs::remove_all(path, ec);
+    }
+  }
+};
+
+std::string read_file(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+// A complete PNG: the signature, non-trivial size and the IEND chunk at the end.
+bool is_complete_png(const fs::path& p) {
+  if (!fs::exists(p)) return false;
+  const std::string s = read_file(p);
+  return s.size() > 1000 && s.compare(0, 8, std::string("\x89PNG\r\n\x1a\n", 8)) == 0 &&
+         s.compare(s.size() - 8, 4, "IEND") == 0;
+}
+
+std::set<std::string> names_in(const fs::path& dir) {
+  std::set<std::string> names;
+  for (const auto& e : fs::directory_iterator(dir)) names.insert(e.path().filename().string());
+  return names;
+}
+
+bool contains(const std::string& text, const std::string& part) {
+  return text.find(part) != std::string::npos;
+}
+
+double theta_of(Experiment e, double load, double t) {
+  const double theta0 = (e == Experiment::extension_vertical ? 90 : e == Experiment::flexion_horizontal ? 40 : 45) * kDeg;
+  const double eq = (e == Experiment::extension_vertical ? 150 : e == Experiment::flexion_horizontal ? 95 : 125) * kDeg;
+  const double w = 2 * M_PI * (1.4 - 0.2 * load), tau = 0.45 + 0.1 * load;
+  return eq + (theta0 - eq) * std::exp(-t / tau) * std::cos(w * t);
+}
+
+// A configuration with a systematic bump of 4 mrad around t = 0.45 s (scaled by `bump`) on a
+// noise-like wiggle, the noise of the mean 1 mrad growing with time.
+ConfigurationResidual residual_of(Experiment e, double load, bool held_out, double bump) {
+  ConfigurationResidual r;
+  r.experiment = e;
+  r.load_kg = load;
+  r.held_out = held_out;
+  r.n_trials = 5;
+  const double duration = e == Experiment::extension_vertical ? 0.4 : 2.0;
+  for (int k = 0; k * 0.005 <= duration + 1e-9; ++k) {
+    const double t = k * 0.005;
+    const double res = bump * 4e-3 * std::exp(-std::pow((t - 0.45) / 0.1, 2)) +
+                       6e-4 * std::sin(37 * t + load) * std::cos(11 * t);
+    r.t.push_back(t);
+    r.measured.push_back(theta_of(e, load, t));
+    r.residual.push_back(res);
+    r.simulated.push_back(theta_of(e, load, t) - res);
+    r.noise.push_back(1e-3 * (1 + 0.5 * t));
+    r.omega.push_back((theta_of(e, load, t + 1e-4) - theta_of(e, load, t - 1e-4)) / 2e-4);
+    r.zone.push_back(t > 0.4 && t < 0.6 ? 1 : 0);
+    r.taut.push_back(1);
+  }
+  double sum = 0, chi2 = 0;
+  for (std::size_t i = 0; i < r.t.size(); ++i) {
+    sum += std::fabs(r.residual[i]);
+    chi2 += std::pow(r.residual[i] / r.noise[i], 2);
+  }
+  r.tau_int = 4;
+  r.mae = sum / static_cast<double>(r.t.size());
+  r.n_eff = static_cast<double>(r.t.size()) / r.tau_int;
+  r.chi2 = chi2 / r.tau_int;
+  r.p_value = bump > 0.5 ? 2e-9 : 0.4;
+  return r;
+}
+
+// dM of a joint with Coulomb friction and a cubic damping, scaled by `size`.
+MomentDeviation moment_of(const ConfigurationResidual& c, double size) {
+  MomentDeviation m;
+  m.experiment = c.experiment;
+  m.load_kg = c.load_kg;
+  m.held_out = c.held_out;
+  m.t = c.t;
+  m.theta = c.measured;
+  m.omega = c.omega;
+  for (std::size_t i = 0; i < c.t.size(); ++i) {
+    const double w = c.omega[i];
+    m.alpha.push_back(0);
+    m.dM.push_back(size * (-0.031 * std::tanh(w / 0.05) + 0.004 * w * w * w / 100) +
+                   0.004 * std::sin(53 * c.t[i]));
+    m.dM_noise.push_back(0.006);
+  }
+  return m;
+}
+
+Mismatch mismatch_of(const ConfigurationResidual& c) {
+  Mismatch m;
+  m.experiment = c.experiment;
+  m.load_kg = c.load_kg;
+  m.held_out = c.held_out;
+  m.t_start = 0.3;
+  m.t_end = 0.6;
+  m.theta_min = 80 * kDeg;
+  m.theta_max = 120 * kDeg;
+  m.direction = "extending";
+  m.zone = "extension limit";
+  m.taut = "biceps";
+  m.size_rad = 0.0032;
+  m.peak_rad = 0.0041;
+  m.size_noise = 3.1;
+  m.z = 7.5;
+  m.p_value = 3e-12;
+  return m;
+}
+
+AcceptedEffect friction_effect() {
+  AcceptedEffect e;
+  e.name = "joint_coulomb_friction";
+  e.physics = "the joint has dry (Coulomb) friction";
+  e.params = {{"tau_c", "N m", 0.031, 0.004, 0.023, 0.039}, {"extra", "N m", 0.5, kNaN, kNaN, kNaN}};
+  e.mae_before = 0.0081;
+  e.mae_after = 0.0065;
+  e.validation_mae_before = 0.005;
+  e.validation_mae_after = 0.0042;
+  e.evidence.screening_score = 0.62;
+  e.evidence.chi2_before = 1234;
+  e.evidence.chi2_after = 456;
+  e.evidence.n_eff = 300;
+  e.evidence.added_parameters = 1;
+  e.evidence.f_statistic = 12.5;
+  e.evidence.p_value = 1.2e-6;
+  e.evidence.alpha = 0.0167;
+  e.evidence.exp1_mae_before = 0.005;
+  e.evidence.exp1_mae_after = 0.0042;
+  e.evidence.left_out_load_kg = 1;
+  e.evidence.left_out_mae_before = -1;
+  e.evidence.left_out_mae_after = -1;
+  e.passive_after = {0.07, 376, 11.9, 35.6, 1.01, 51.3, 2.79};
+  return e;
+}
+
+// Configurations `configs`, the first with the mismatch; `with_effect`: one term accepted
+// (residuals and dM shrink), one mismatch left unexplained with a sparse description.
+Diagnosis make_diagnosis(const std::vector<std::pair<Experiment, double>>& configs, bool with_effect) {
+  Diagnosis d;
+  for (std::size_t k = 0; k < configs.size(); ++k) {
+    const auto [e, load] = configs[k];
+    const bool held_out = e == Experiment::extension_vertical;
+    const ConfigurationResidual before = residual_of(e, load, held_out, k == 0 ? 1.0 : 0.2);
+    d.residuals_before.push_back(before);
+    d.moment_before.push_back(moment_of(before, 1.0));
+    d.simulated_before.push_back(before.simulated);
+    if (with_effect) {
+      const ConfigurationResidual after = residual_of(e, load, held_out, k == 0 ? 0.3 : 0.05);
+      d.residuals_after.push_back(after);
+      d.moment_after.push_back(moment_of(after, 0.15));
+      d.simulated_after.push_back(after.simulated);
+    }
+  }
+  d.mismatches.push_back(mismatch_of(d.residuals_before.front()));
+  DiagnosisRound round;
+  round.mismatches = d.mismatches;
+  CandidateResult best;
+  best.name = "joint_coulomb_friction";
+  best.screening_score = 0.62;
+  best.refitted = true;
+  best.mae = 0.0065;
+  best.chi2 = 456;
+  best.f_statistic = 12.5;
+  best.p_value = 1.2e-6;
+  best.validation_mae = 0.0042;
+  best.accepted = with_effect;
+  best.reason = with_effect ? "F-test significant, validation improved" : "validation worse | rejected";
+  CandidateResult second;
+  second.name = "quadratic_damping";
+  second.screening_score = 0.11;
+  second.refitted = true;
+  second.mae = 0.0079;
+  second.chi2 = 1100;
+  second.f_statistic = 1.1;
+  second.p_value = std::numeric_limits<double>::infinity();  // non-finite: null
+  second.validation_mae = 0.0051;
+  second.reason = "not significant";
+  CandidateResult third;
+  third.name = "inertia_error";
+  third.screening_score = 0.02;
+  third.reason = "screening score too small";
+  round.candidates = {best, second, third};
+  d.rounds.push_back(round);
+  if (with_effect) {
+    d.verdict = Verdict::unexplained;
+    d.effects.push_back(friction_effect());
+    d.passive_after = d.effects.back().passive_after;
+    d.effects_after.tau_c = 0.031;
+    UnexplainedMismatch u;
+    u.where = d.mismatches.front();
+    u.description = {{"sign(theta')", -0.031, 0.5}, {"theta'^3", 0.004, 0.12}};
+    u.explained_fraction = 0.62;
+    d.unexplained.push_back(u);
+    d.summary = {"The fitted model misses a systematic torque in exp 2, 1 kg.",
+                 "Adding joint_coulomb_friction lowers the MAE from 8.10 to 6.50 mrad."};
+  } else {
+    d.verdict = Verdict::none;
+    d.summary = {"No term of the catalogue improves the fit significantly."};
+  }
+  d.seconds = 12.5;
+  return d;
+}
+
+const std::vector<std::pair<Experiment, double>> kTwoConfigs = {{Experiment::flexion_horizontal, 1.0},
+                                                                {Experiment::extension_vertical, 0.0}};
+
+}  // namespace
+
+TEST_CASE("diagnosis report: to_string of the verdicts", "[report][diagnosis]") {
+  CHECK(std::string(to_string(Verdict::none)) == "none");
+  CHECK(std::string(to_string(Verdict::explained)) == "explained");
+  CHECK(std::string(to_string(Verdict::unexplained)) == "unexplained");
+}
+
+TEST_CASE("diagnosis report: the diagnosis object of result.json", "[report][diagnosis]") {
+  const Diagnosis d = make_diagnosis(kTwoConfigs, true);
+  const json j = diagnosis_json(d);
+  CHECK(j["verdict"] == "unexplained");
+  CHECK(j["seconds"] == 12.5);
+  CHECK(j["interrupted"] == false);
+  CHECK(j["summary"] == json(d.summary));
+
+  REQUIRE(j["mismatches"].size() == 1);
+  const json& m = j["mismatches"][0];
+  CHECK(m["experiment"] == 2);
+  CHECK(m["load_kg"] == 1.0);
+  CHECK(m["held_out"] == false);
+  CHECK(m["t_start"] == 0.3);
+  CHECK(m["t_end"] == 0.6);
+  CHECK(m["theta_min"].get<double>() == Approx(80 * kDeg));
+  CHECK(m["theta_min_deg"].get<double>() == Approx(80));
+  CHECK(m["theta_max_deg"].get<double>() == Approx(120));
+  CHECK(m["direction"] == "extending");
+  CHECK(m["zone"] == "extension limit");
+  CHECK(m["taut"] == "biceps");
+  CHECK(m["size_rad"] == 0.0032);
+  CHECK(m["peak_rad"] == 0.0041);
+  CHECK(m["size_noise"] == 3.1);
+  CHECK(m["z"] == 7.5);
+  CHECK(m["p_value"] == 3e-12);
+  CHECK(m["explained_by"].is_null());
+
+  REQUIRE(j["effects"].size() == 1);
+  const json& e = j["effects"][0];
+  CHECK(e["name"] == "joint_coulomb_friction");
+  CHECK(e["physics"] == "the joint has dry (Coulomb) friction");
+  REQUIRE(e["parameters"].size() == 2);
+  CHECK(e["parameters"][0] == json({{"name", "tau_c"}, {"unit", "N m"}, {"value", 0.031}, {"se", 0.004},
+                                    {"ci95", {0.023, 0.039}}}));
+  CHECK(e["parameters"][1]["se"].is_null());
+  CHECK(e["parameters"][1]["ci95"] == json::array({nullptr, nullptr}));
+  CHECK(e["mae_before"] == 0.0081);
+  CHECK(e["mae_after"] == 0.0065);
+  CHECK(e["validation_mae_before"] == 0.005);
+  CHECK(e["validation_mae_after"] == 0.0042);
+  CHECK(e["fitted_with_exp1"] == false);
+  CHECK(e["passive_after"]["k_m1"] == 376.0);
+  CHECK(e["passive_after"].size() == 7);
+  const json& v = e["evidence"];
+  CHECK(v["screening_score"] == 0.62);
+  CHECK(v["chi2_before"] == 1234.0);
+  CHECK(v["chi2_after"] == 456.0);
+  CHECK(v["n_eff"] == 300.0);
+  CHECK(v["added_parameters"] == 1);
+  CHECK(v["f_statistic"] == 12.5);
+  CHECK(v["p_value"] == 1.2e-6);
+  CHECK(v["alpha"] == 0.0167);
+  CHECK(v["exp1_mae_before"] == 0.005);
+  CHECK(v["exp1_mae_after"] == 0.0042);
+  CHECK(v["left_out_load_kg"] == 1.0);
+  CHECK(v["left_out_mae_before"].is_null());  // -1: not computed
+  CHECK(v["left_out_mae_after"].is_null());
+
+  REQUIRE(j["unexplained"].size() == 1);
+  const json& u = j["unexplained"][0];
+  CHECK(u["where"] == m);
+  CHECK(u["explained_fraction"] == 0.62);
+  CHECK(u["description"] == json::array({{{"term", "sign(theta')"}, {"coefficient", -0.031}, {"share", 0.5}},
+                                         {{"term", "theta'^3"}, {"coefficient", 0.004}, {"share", 0.12}}}));
+
+  REQUIRE(j["rounds"].size() == 1);
+  CHECK(j["rounds"][0]["mismatches"] == 1);
+  const json& c = j["rounds"][0]["candidates"];
+  REQUIRE(c.size() == 3);
+  CHECK(c[0]["name"] == "joint_coulomb_friction");
+  CHECK(c[0]["accepted"] == true);
+  CHECK(c[0]["refitted"] == true);
+  CHECK(c[0]["mae"] == 0.0065);
+  CHECK(c[0]["chi2"] == 456.0);
+  CHECK(c[0]["f_statistic"] == 12.5);
+  CHECK(c[0]["validation_mae"] == 0.0042);
+  CHECK(c[0]["reason"] == "F-test significant, validation improved");
+  CHECK(c[1]["p_value"].is_null());  // infinite
+  CHECK(c[2]["refitted"] == false);
+  CHECK(c[2]["mae"].is_null());  // not refitted: no numbers
+  CHECK(c[2]["screening_score"] == 0.02);
+
+  REQUIRE(j["configurations"].size() == 2);
+  const json& c0 = j["configurations"][0];
+  CHECK(c0["experiment"] == 2);
+  CHECK(c0["load_kg"] == 1.0);
+  CHECK(c0["held_out"] == false);
+  CHECK(c0["n_trials"] == 5);
+  CHECK(c0["tau_int"] == 4.0);
+  CHECK(c0["n_eff"].get<double>() == Approx(d.residuals_before[0].n_eff));
+  CHECK(c0["chi2_before"].get<double>() == Approx(d.residuals_before[0].chi2));
+  CHECK(c0["p_value_before"] == 2e-9);
+  CHECK(c0["mae_before"].get<double>() == Approx(d.residuals_before[0].mae));
+  CHECK(c0["mae_after"].get<double>() == Approx(d.residuals_after[0].mae));
+  CHECK(c0["chi2_after"].get<double>() < c0["chi2_before"].get<double>());
+  CHECK(j["configurations"][1]["held_out"] == true);
+  CHECK(j["configurations"][1]["experiment"] == 1);
+
+  // Written as text, non-finite numbers are null too (never NaN or Infinity).
+  Diagnosis bad = d;
+  bad.mismatches[0].z = kNaN;
+  bad.seconds = std::numeric_limits<double>::infinity();
+  const std::string text = diagnosis_json(bad).dump();
+  CHECK_FALSE(contains(text, "NaN"));
+  CHECK_FALSE(contains(text, "nfinity"));
+  CHECK(json::parse(text)["mismatches"][0]["z"].is_null());
+  CHECK(json::parse(text)["seconds"].is_null());
+}
+
+TEST_CASE("diagnosis report: no effect, no configurations after", "[report][diagnosis]") {
+  const Diagnosis d = make_diagnosis(kTwoConfigs, false);
+  const json j = diagnosis_json(d);
+  CHECK(j["verdict"] == "none");
+  CHECK(j["effects"].empty());
+  CHECK(j["unexplained"].empty());
+  CHECK(j["configurations"][0]["mae_after"].is_null());
+  CHECK(j["configurations"][0]["chi2_after"].is_null());
+  CHECK(j["rounds"][0]["candidates"][0]["accepted"] == false);
+
+  const json empty = diagnosis_json(Diagnosis{});
+  CHECK(empty["verdict"] == "none");
+  for (const char* key : {"mismatches", "effects", "unexplained", "rounds", "configurations", "summary"}) {
+    INFO(key);
+    CHECK(empty[key].is_array());
+    CHECK(empty[key].empty());
+  }
+}
+
+TEST_CASE("diagnosis report: diagnosis.md", "[report][diagnosis]") {
+  const Diagnosis d = make_diagnosis(kTwoConfigs, true);
+  const std::string md = format_diagnosis_text(d, "P1");
+  INFO(md);
+  CHECK(md.rfind("# P1: diagnosis of the model mismatch\n", 0) == 0);
+  CHECK(contains(md, "**Verdict: unexplained**"));
+  for (const std::string& s : d.summary) CHECK(contains(md, "- " + s + "\n"));
+  // The mismatch row: configuration, window, angles, direction, zone, taut, size in mrad and noise units, p.
+  CHECK(contains(md, "| exp 2, 1 kg | 0.30-0.60 | 80.0-120.0 | extending | extension limit | biceps | 3.20 | 3.1 "
+                     "| 4.10 | 7.5 | 3.0e-12 | not explained |"));
+  // The accepted term with its parameters, MAE, validation and evidence.
+  CHECK(contains(md, "### 1. joint_coulomb_friction: the joint has dry (Coulomb) friction"));
+  CHECK(contains(md, "| tau_c [N m] | 0.031 | 0.004 | [0.023, 0.039] |"));
+  CHECK(contains(md, "| extra [N m] | 0.5 | n/a | [n/a, n/a] |"));
+  CHECK(contains(md, "MAE on the fitted configurations: 8.10 -> 6.50 mrad"));
+  CHECK(contains(md, "(validation): 5.00 -> 4.20 mrad"));
+  CHECK(contains(md, "experiment 1, held out: MAE 5.00 -> 4.20 mrad"));
+  CHECK_FALSE(contains(md, "predicted from a fit without it"));  // -1: not computed
+  CHECK(contains(md, "chi2 1234 -> 456 over 300 effective samples"));
+  CHECK(contains(md, "F = 12.5 for 1 added parameter, p = 1.2e-06 (alpha 0.0167"));
+  CHECK(contains(md, "k_m1 = 376"));
+  // The candidates of the round.
+  CHECK(contains(md, "Round 1 (1 mismatch):"));
+  CHECK(contains(md, "| joint_coulomb_friction | 0.62 | 6.50 | 12.5 | 1.2e-06 | 4.20 | yes | F-test significant, validation improved |"));
+  CHECK(contains(md, "| quadratic_damping | 0.11 | 7.90 | 1.1 | n/a | 5.10 | no | not significant |"));
+  CHECK(contains(md, "| inertia_error | 0.02 | - | - | - | - | no | screening score too small |"));
+  // The unexplained mismatch as a formula.
+  CHECK(contains(md, "dM(t) ~ -0.031 sign(theta') + 0.004 theta'^3 (explains 62 %)"));
+  CHECK(contains(md, "Share of each term: sign(theta') 50 %, theta'^3 12 %."));
+  CHECK(sparse_formula(d.unexplained[0]) == "dM(t) ~ -0.031 sign(theta') + 0.004 theta'^3 (explains 62 %)");
+  CHECK(md.back() == '\n');
+  // No wall time: the report is the same between runs.
+  Diagnosis slower = d;
+  slower.seconds = 99;
+  CHECK(format_diagnosis_text(slower, "P1") == md);
+
+  const Diagnosis none = make_diagnosis(kTwoConfigs, false);
+  const std::string md_none = format_diagnosis_text(none, "P1");
+  INFO(md_none);
+  CHECK(contains(md_none, "**Verdict: none**"));
+  CHECK(contains(md_none, "## Accepted terms\n\nNone."));
+  CHECK(contains(md_none, "validation worse \\| rejected"));  // '|' escaped in a table cell
+  CHECK_FALSE(contains(md_none, "dM(t) ~"));
+  UnexplainedMismatch bare;
+  CHECK(sparse_formula(bare) == "dM(t): no term of the library describes it");
+  CHECK_NOTHROW(format_diagnosis_text(Diagnosis{}, "empty"));
+}
+
+TEST_CASE("diagnosis figures: three complete PNGs, with and without an accepted term",
+          "[report][diagnosis]") {
+  TempDir dir("armfit_diagnosis_figures");
+  const std::set<std::string> expected(std::begin(diagnosis_figure_names), std::end(diagnosis_figure_names));
+  REQUIRE(expected.size() == 3);
+  for (bool with_effect : {true, false}) {
+    const fs::path out = dir.path / (with_effect ? "effect" : "none");
+    fs::create_directories(out);
+    REQUIRE_NOTHROW(write_diagnosis_figures(out, make_diagnosis(kTwoConfigs, with_effect), "P1"));
+    CHECK(names_in(out) == expected);  // and no temporary left behind
+    for (const std::string& f : expected) {
+      INFO(out / f);
+      CHECK(is_complete_png(out / f));
+    }
+  }
+  // The whole protocol: three rows of experiments, three loads, one configuration missing.
+  const fs::path full = dir.path / "full";
+  fs::create_directories(full);
+  std::vector<std::pair<Experiment, double>> all;
+  for (Experiment e : {Experiment::flexion_horizontal, Experiment::extension_leaned, Experiment::extension_vertical})
+    for (double load : {0.0, 1.0, 2.0})
+      if (!(e == Experiment::extension_vertical && load == 2.0)) all.emplace_back(e, load);
+  REQUIRE_NOTHROW(write_diagnosis_figures(full, make_diagnosis(all, true), "P1"));
+  for (const std::string& f : expected) {
+    INFO(full / f);
+    CHECK(is_complete_png(full / f));
+  }
+  // Interrupted before anything was computed: the files still say so.
+  const fs::path empty = dir.path / "empty";
+  fs::create_directories(empty);
+  Diagnosis nothing;
+  nothing.interrupted = true;
+  REQUIRE_NOTHROW(write_diagnosis_figures(empty, nothing, "P1"));
+  CHECK(names_in(empty) == expected);
+  for (const std::string& f : expected) CHECK(is_complete_png(empty / f));
+}
+
+TEST_CASE("diagnosis report: result.json and the results folder", "[report][diagnosis]") {
+  FitReport r;
+  r.subject = "P1";
+  r.subject_file = "P1.yaml";
+  const json without = json::parse(format_result_json(r));
+  CHECK(without.contains("diagnosis"));
+  CHECK(without["diagnosis"].is_null());
+  CHECK_FALSE(without["timing"].contains("diagnosis_wall_s"));
+
+  const Diagnosis d = make_diagnosis(kTwoConfigs, true);
+  r.diagnosis = &d;
+  const json with = json::parse(format_result_json(r));
+  json expected = diagnosis_json(d);
+  expected.erase("seconds");  // a wall time: in "timing", so the rest is reproducible
+  CHECK(with["diagnosis"] == expected);
+  CHECK(with["timing"]["diagnosis_wall_s"] == 12.5);
+  json a = with, b = without;
+  a.erase("diagnosis");
+  b.erase("diagnosis");
+  a["timing"].erase("diagnosis_wall_s");
+  CHECK(a == b);  // nothing else changes
+
+  // write_fit_report with one fitted configuration writes the diagnosis's files.
+  TempDir dir("armfit_diagnosis_results");
+  const ConfigurationResidual& c = d.residuals_before[0];
+  FitTarget t;
+  t.experiment = c.experiment;
+  t.load_kg = c.load_kg;
+  t.t = c.t;
+  t.mean = c.measured;
+  t.sd.assign(c.t.size(), 0.01);
+  t.n_trials = c.n_trials;
+  ConfigurationFit f;
+  f.trajectory.theta = c.simulated;
+  f.mae = c.mae;
+  r.fitted.targets = {t};
+  r.fitted.fits = {f};
+  r.fitted.mae = c.mae;
+  r.validation.mae = kNaN;
+  REQUIRE_NOTHROW(write_fit_report(dir.path, r));
+  const std::set<std::string> names = names_in(dir.path);
+  for (const char* f_name : {"params.yaml", "result.json", "fit.png", "fit_exp2_1kg.csv", "diagnosis.md",
+                             "diagnosis_residuals.png", "diagnosis_moment.png", "diagnosis_fit.png"}) {
+    INFO(f_name);
+    CHECK(names.count(f_name) == 1);
+  }
+  CHECK(names.size() == 8);
+  CHECK(read_file(dir.path / "diagnosis.md") == format_diagnosis_text(d, "P1"));
+  CHECK(json::parse(read_file(dir.path / "result.json"))["diagnosis"]["verdict"] == "unexplained");
+}
