@@ -9,6 +9,12 @@
 // bracket is taken (so the crossed function has its new sign), the event is recorded, and the
 // mode is recomputed with armfit::mode_from_state given the crossing directions. Output lands
 // exactly on the grid times. Nothing here shares code with the CVODE simulator.
+//
+// Candidate terms (armfit/effects.hpp) get their inputs as the simulator defines them: the
+// time since grid[0], the rest angle theta0, and for the stretch reflex the muscles'
+// lengthening velocities reflex_delay earlier, by cubic Hermite interpolation of this
+// integrator's own step ends (zero before grid[0]; the delayed time of every RK4 stage
+// lies within the stored steps, as h << reflex_delay).
 #pragma once
 
 #include <algorithm>
@@ -49,15 +55,46 @@ namespace detail {
 
 using State = std::array<double, 2>;
 
+/// Step ends (t, theta, theta', theta'') for the delayed inputs of the stretch reflex.
+struct StepEnd {
+  double t, theta, omega, acc;
+};
+
 struct Rk4 {
   const armfit::ArmModel<double>& m;
   const RefActiveForces* active;
+  double t0 = 0;          ///< start of the motion (the release)
+  double theta_rest = 0;  ///< theta0
+  const std::vector<StepEnd>* history = nullptr;
 
   armfit::ActiveForces<double> fce(double t) const {
     return active && *active ? (*active)(t) : armfit::ActiveForces<double>{};
   }
+  armfit::EffectInputs<double> inputs(double t) const {
+    armfit::EffectInputs<double> in;
+    in.t = t - t0;
+    in.theta_rest = theta_rest;
+    const double td = t - armfit::reflex_delay;
+    if (m.effects.g_r != 0.0 && td > t0 && history && !history->empty()) {
+      const std::vector<StepEnd>& H = *history;
+      double th = H.back().theta, om = H.back().omega;
+      if (td < H.back().t) {
+        // Last node at or before td (of equal times, the later: the state after a switch).
+        auto it = std::upper_bound(H.begin(), H.end(), td, [](double v, const StepEnd& e) { return v < e.t; });
+        const StepEnd& a = *(it - 1);
+        const StepEnd& b = *it;
+        const double dt = b.t - a.t, s = (td - a.t) / dt;
+        const double h00 = (1 + 2 * s) * (1 - s) * (1 - s), h10 = s * (1 - s) * (1 - s);
+        const double h01 = s * s * (3 - 2 * s), h11 = s * s * (s - 1);
+        th = h00 * a.theta + h10 * dt * a.omega + h01 * b.theta + h11 * dt * b.omega;
+        om = h00 * a.omega + h10 * dt * a.acc + h01 * b.omega + h11 * dt * b.acc;
+      }
+      in.v_delayed = {armfit::biceps_path(m.arm, th).dl * om, armfit::triceps_path(m.arm, th).dl * om};
+    }
+    return in;
+  }
   double acc(const armfit::Mode& mode, double t, double th, double om) const {
-    return armfit::acceleration(m, mode, th, om, fce(t));
+    return armfit::acceleration(m, mode, th, om, fce(t), inputs(t));
   }
   State step(const armfit::Mode& mode, double t, const State& y, double h) const {
     const double k1t = y[1];
@@ -73,8 +110,11 @@ struct Rk4 {
   }
   std::array<double, armfit::switch_count> g(const armfit::Mode& mode, double t, const State& y) const {
     std::array<double, armfit::switch_count> v{};
-    armfit::switching_functions(m, mode, y[0], y[1], fce(t), v.data());
+    armfit::switching_functions(m, mode, y[0], y[1], fce(t), v.data(), inputs(t));
     return v;
+  }
+  armfit::Mode mode_at(double t, const State& y, const int* crossing) const {
+    return armfit::mode_from_state(m, y[0], y[1], fce(t), crossing, inputs(t));
   }
 };
 
@@ -89,11 +129,17 @@ inline RefTrajectory rk4_reference(const armfit::ArmModel<double>& m, double the
                                    const RefActiveForces* active = nullptr) {
   using detail::State;
   if (grid.empty()) throw std::invalid_argument("rk4_reference: empty grid");
-  const detail::Rk4 rk{m, active};
+  std::vector<detail::StepEnd> history;
+  const detail::Rk4 rk{m, active, grid[0], theta0, &history};
   RefTrajectory out;
   double t = grid[0];
   State y{theta0, 0.0};
-  armfit::Mode mode = armfit::mode_from_state(m, y[0], y[1], rk.fce(t));
+  armfit::Mode mode = rk.mode_at(t, y, nullptr);
+  const bool reflex = m.effects.g_r != 0.0;
+  auto record = [&] {
+    if (reflex) history.push_back({t, y[0], y[1], rk.acc(mode, t, y[0], y[1])});
+  };
+  record();
   out.t.push_back(t);
   out.theta.push_back(y[0]);
   out.omega.push_back(y[1]);
@@ -118,6 +164,7 @@ inline RefTrajectory rk4_reference(const armfit::ArmModel<double>& m, double the
       if (!any) {
         y = y1;
         t = land ? target : t + hs;
+        record();
         continue;
       }
 
@@ -168,7 +215,9 @@ inline RefTrajectory rk4_reference(const armfit::ArmModel<double>& m, double the
       }
       y = ye;
       t = te;
-      mode = armfit::mode_from_state(m, y[0], y[1], rk.fce(t), direction.data());
+      record();  // with the acceleration of the mode before the switch
+      mode = rk.mode_at(t, y, direction.data());
+      record();  // and after it
     }
     out.t.push_back(target);
     out.theta.push_back(y[0]);

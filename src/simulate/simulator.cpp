@@ -128,10 +128,84 @@ struct Simulator::Impl {
 
   const double* zn1 = nullptr;  // CVODE's Nordsieck column zn[1] = h y'(t_n)
 
+  // Inputs of the candidate terms (armfit/effects.hpp): time since the start of the
+  // simulation (the release), the rest angle, and for the stretch reflex the muscles'
+  // lengthening velocities reflex_delay earlier, from the accepted history.
+  double t_start = 0;
+  bool reflex = false;
+  bool reflex_step_bound = false;  // CVodeSetMaxStep(reflex_delay) is in force  // model->effects.g_r != 0: keep the delay history
+  // Accepted step ends of the whole simulation (t, theta, theta', theta''), in time order.
+  // A switching root appears twice, with the acceleration of the mode before and after it,
+  // so that each interval between two nodes lies within one smooth segment. Its capacity is
+  // kept across simulations (no allocation once it has grown to a simulation's length).
+  struct DelayNode {
+    double t, theta, omega, acc;
+  };
+  std::vector<DelayNode> delay_hist;
+  std::size_t delay_hint = 0;  // interval of the last look-up (the delayed time mostly advances)
+
+  void push_delay(double t, const double* yv, double acc) {
+    if (reflex) delay_hist.push_back({t, yv[0], yv[1], acc});
+  }
+
+  // theta, theta' at td by cubic Hermite interpolation of the delay history; the first node
+  // (rest) before it, the last accepted node after it.
+  void delayed_state(double td, double& theta, double& omega) {
+    const std::vector<DelayNode>& H = delay_hist;
+    const std::size_t n = H.size();
+    if (n == 0) {
+      theta = y[0];
+      omega = 0.0;
+      return;
+    }
+    if (td >= H[n - 1].t) {
+      theta = H[n - 1].theta;
+      omega = H[n - 1].omega;
+      return;
+    }
+    if (td <= H[0].t) {
+      theta = H[0].theta;
+      omega = H[0].omega;
+      return;
+    }
+    // Interval j with H[j].t <= td < H[j + 1].t (the last of equal times: after a root).
+    std::size_t j = std::min(delay_hint, n - 2);
+    while (j > 0 && H[j].t > td) --j;
+    while (j + 2 < n && H[j + 1].t <= td) ++j;
+    delay_hint = j;
+    const DelayNode& a = H[j];
+    const DelayNode& b = H[j + 1];
+    const double dt = b.t - a.t;
+    if (!(dt > 0)) {
+      theta = b.theta;
+      omega = b.omega;
+      return;
+    }
+    const double s = (td - a.t) / dt, s2 = s * s, s3 = s2 * s;
+    const double h00 = 2 * s3 - 3 * s2 + 1, h10 = s3 - 2 * s2 + s, h01 = -2 * s3 + 3 * s2, h11 = s3 - s2;
+    theta = h00 * a.theta + h10 * dt * a.omega + h01 * b.theta + h11 * dt * b.omega;
+    omega = h00 * a.omega + h10 * dt * a.acc + h01 * b.omega + h11 * dt * b.acc;
+  }
+
+  // The effect inputs at time t (ws.in); the delayed velocities only for the reflex.
+  void refresh_inputs(double t) {
+    ws.in.t = t - t_start;
+    if (!reflex) return;
+    const double td = t - reflex_delay;
+    if (td <= t_start) {
+      ws.in.v_delayed = {0.0, 0.0};  // at rest before the release
+      return;
+    }
+    double th = 0, om = 0;
+    delayed_state(td, th, om);
+    ws.in.v_delayed = {biceps_path(model->arm, th).dl * om, triceps_path(model->arm, th).dl * om};
+  }
+
   // Starts the history of a new segment at the state in y (current mode, active forces).
   void reset_history(double t) {
-    const double yp[2] = {y[1], acceleration(*model, ws.mode, y[0], y[1], ws.fce)};
+    const double yp[2] = {y[1], acceleration(*model, ws.mode, y[0], y[1], ws.fce, ws.in)};
     hist.reset(t, y, yp);
+    push_delay(t, y, yp[1]);
   }
 
   // Appends the end t of the step just taken: y and CVODE's y' = zn[1] / h there (the slope
@@ -142,6 +216,7 @@ struct Simulator::Impl {
     if (CVodeGetLastStep(h.cvode, &hu) != CV_SUCCESS || hu == 0) return false;
     const double yp[2] = {zn1[0] / hu, zn1[1] / hu};
     hist.push(t, y, yp);
+    push_delay(t, y, yp[1]);
     return true;
   }
 
@@ -210,8 +285,10 @@ struct Simulator::Impl {
     events.reserve(static_cast<std::size_t>(opt.max_events) + 1);
   }
 
+  // Active forces and effect inputs at time t.
   void refresh_active_forces(double t) {
     ws.fce = active && *active ? (*active)(t) : ActiveForces<double>{};
+    refresh_inputs(t);
   }
 
   // The switching functions of the current mode at (t, state). Runs in simulate(), not in
@@ -219,7 +296,7 @@ struct Simulator::Impl {
   // Returns false (and sets g_nonfinite) if a value is not finite.
   bool eval_g(double t, const double* state, double* g) {
     refresh_active_forces(t);
-    switching_functions(*model, ws.mode, state[0], state[1], ws.fce, g);
+    switching_functions(*model, ws.mode, state[0], state[1], ws.fce, g, ws.in);
     ++g_evals;
     for (int i = 0; i < switch_count; ++i)
       if (!std::isfinite(g[i])) g_nonfinite = true;
@@ -233,12 +310,12 @@ struct Simulator::Impl {
   // bound |y|/|y'| / 10 per component made it 1e-11 s whenever theta' = 0 (every start
   // from rest), which cost several extra steps. 0 (let CVODE estimate) if not finite.
   double initial_step(double t0, double t_end) const {
-    const double acc = acceleration(*model, ws.mode, y[0], y[1], ws.fce);
-    const auto jac = acceleration_jacobian(*model, ws.mode, y[0], y[1], ws.fce);
+    const double acc = acceleration(*model, ws.mode, y[0], y[1], ws.fce, ws.in);
+    const auto jac = acceleration_jacobian(*model, ws.mode, y[0], y[1], ws.fce, ws.in);
     const double ydd0 = acc / (opt.rtol * std::fabs(y[0]) + opt.atol);
     const double ydd1 = (jac.dtheta * y[1] + jac.domega * acc) / (opt.rtol * std::fabs(y[1]) + opt.atol);
     const double yddnrm = std::sqrt(0.5 * (ydd0 * ydd0 + ydd1 * ydd1));
-    const double hub = 0.1 * (t_end - t0);
+    const double hub = reflex ? std::min(0.1 * (t_end - t0), reflex_delay) : 0.1 * (t_end - t0);
     const double hlb = 100 * uround * std::max(std::fabs(t0), std::fabs(t_end));
     const double hnew = yddnrm * hub * hub > 2.0 ? std::sqrt(2.0 / yddnrm) : hub;
     const double h0 = std::min(std::max(0.5 * hnew, hlb), hub);
@@ -330,7 +407,7 @@ struct Simulator::Impl {
   int eval_rhs(double t, const double* s, double* d) noexcept {
     try {
       refresh_active_forces(t);
-      const double acc = acceleration(*model, ws.mode, s[0], s[1], ws.fce);
+      const double acc = acceleration(*model, ws.mode, s[0], s[1], ws.fce, ws.in);
       d[0] = s[1];
       d[1] = acc;
       if (std::isfinite(acc)) return 0;
@@ -359,7 +436,7 @@ struct Simulator::Impl {
     try {
       const double* s = detail::fixed2_data(yv);
       self->refresh_active_forces(t);
-      const auto jac = acceleration_jacobian(*self->model, self->ws.mode, s[0], s[1], self->ws.fce);
+      const auto jac = acceleration_jacobian(*self->model, self->ws.mode, s[0], s[1], self->ws.fce, self->ws.in);
       SM_ELEMENT_D(J, 0, 0) = 0.0;
       SM_ELEMENT_D(J, 0, 1) = 1.0;
       SM_ELEMENT_D(J, 1, 0) = jac.dtheta;
@@ -442,8 +519,25 @@ SimResult Simulator::simulate(const ArmModel<double>& model, double theta0,
   const double t_end = t_grid.back();
   y[0] = theta0;
   y[1] = 0.0;
+  // The effect inputs: time from the start (the release), rest angle theta0; with the
+  // stretch reflex the delay history, and steps no longer than the delay, so that the
+  // delayed time of every evaluation lies in the accepted history (method of steps). The
+  // Simulator is reused: the step bound is set (or lifted, 0) for every simulation.
+  s.t_start = t;
+  s.ws.in = EffectInputs<double>{};
+  s.ws.in.theta_rest = theta0;
+  const bool reflex = model.effects.g_r != 0.0;
+  if (reflex != s.reflex_step_bound) {
+    if (CVodeSetMaxStep(s.h.cvode, reflex ? reflex_delay : 0.0) != CV_SUCCESS)
+      return fail(SimStatus::solver_error, "CVodeSetMaxStep failed: " + s.last_message);
+    s.reflex_step_bound = reflex;
+  }
+  s.reflex = reflex;
+  s.delay_hist.clear();
+  s.delay_hint = 0;
+  if (reflex && s.delay_hist.capacity() == 0) s.delay_hist.reserve(1024);
   s.refresh_active_forces(t);
-  s.ws.mode = mode_from_state(model, y[0], y[1], s.ws.fce);
+  s.ws.mode = mode_from_state(model, y[0], y[1], s.ws.fce, nullptr, s.ws.in);
   out.theta[0] = y[0];
   out.omega[0] = y[1];
 
@@ -566,6 +660,13 @@ SimResult Simulator::simulate(const ArmModel<double>& model, double theta0,
     // before it from this step, record the event, enter the new mode, restart there.
     double t_root = tret;
     if (!s.locate_root(tret, t_step, t_root, crossing)) return fail_dky();
+    if (s.reflex) {
+      // The step end past the root is not part of the trajectory; the root is, with the
+      // acceleration of the mode that led to it (the new mode's is added at the restart).
+      s.delay_hist.pop_back();
+      s.refresh_active_forces(t_root);
+      s.push_delay(t_root, y, acceleration(model, s.ws.mode, y[0], y[1], s.ws.fce, s.ws.in));
+    }
     const double root_tol = 1e-12 * std::max(1.0, std::abs(t_root));
     for (; k < n && t_grid[k] < t_root - root_tol; ++k)
       if (!sample(k, t_grid[k])) return fail_dky();
@@ -584,7 +685,7 @@ SimResult Simulator::simulate(const ArmModel<double>& model, double theta0,
     // the rounding noise of the interpolated value (see restart).
     if (crossing[switch_limit_rate] != 0) y[1] = 0.0;
     s.refresh_active_forces(t);
-    s.ws.mode = mode_from_state(model, y[0], y[1], s.ws.fce, crossing.data());
+    s.ws.mode = mode_from_state(model, y[0], y[1], s.ws.fce, crossing.data(), s.ws.in);
     add_counters();
     segment_steps = 0;
     // A root on (or within rounding of) the next output time is that sample.
