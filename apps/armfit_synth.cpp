@@ -27,6 +27,8 @@ struct Options {
   std::string subject, truth, out;
   std::uint64_t seed = 1;
   bool quiet = false;
+  std::string format = "vicon";
+  double angle_rest = 0.5, angle_after = 2.5;
 };
 
 /// The CSV folder relative to the subject file's folder, with '/' separators.
@@ -66,10 +68,19 @@ int run(const Options& o) {
   run.truth_file = o.truth;
   run.subject_file = o.subject;
   run.recordings_prefix = relative_prefix(o.out, o.subject);
-  const armfit::ProtocolOptions opt = armfit::protocol_options_for(s);
+  armfit::ProtocolOptions opt = armfit::protocol_options_for(s);
+  if (o.format == "angle") {
+    opt.format = armfit::OutputFormat::angle;
+    opt.angle_rest_s = o.angle_rest;
+    opt.angle_after_s = o.angle_after;
+  }
+  if (!o.quiet && !truth.effect_names.empty())
+    fmt::print("Hidden effects: {}\n", fmt::join(truth.effect_names, ", "));
   armfit::GeneratedProtocol p;
   try {
     p = armfit::generate_protocol(s, truth, run, opt);
+  } catch (const std::invalid_argument& e) {
+    throw armfit::InputError(o.truth, 0, "gaps", e.what());
   } catch (const std::runtime_error& e) {
     if (dynamic_cast<const armfit::InputError*>(&e)) throw;
     fmt::print(stderr, "armfit_synth: error: {}\n", e.what());
@@ -110,6 +121,17 @@ int main(int argc, char** argv) {
   app.add_option("--seed", o.seed, "Seed of all random draws")->default_val(1);
   app.add_option("--out", o.out, "Output folder (e.g. data/synthetic/P1)")->required();
   app.add_flag("--quiet", o.quiet, "Print only the summary line");
+  app.add_option("--format", o.format,
+                 "vicon: Vicon Nexus CSVs of the markers; angle: compact t,theta CSVs computed from "
+                 "those markers by the normal processing (no gaps allowed)")
+      ->check(CLI::IsMember({"vicon", "angle"}))
+      ->default_val("vicon");
+  app.add_option("--angle-rest", o.angle_rest, "angle format: seconds of rest written before the release")
+      ->check(CLI::Range(0.3, 4.0))
+      ->default_val(0.5);
+  app.add_option("--angle-after", o.angle_after, "angle format: seconds written after the release")
+      ->check(CLI::Range(2.1, 4.0))
+      ->default_val(2.5);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {

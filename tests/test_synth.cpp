@@ -11,9 +11,12 @@
 #include <string>
 #include <vector>
 
+#include <fmt/format.h>
+
 #include "armfit/model.hpp"
 #include "io/input_error.hpp"
 #include "io/subject_file.hpp"
+#include "recordings/angle_csv.hpp"
 #include "recordings/vicon_csv.hpp"
 #include "simulate/simulator.hpp"
 #include "synth/protocol.hpp"
@@ -321,9 +324,6 @@ TEST_CASE("synth: truth files are checked with file, line and key", "[synth]") {
     return s.replace(p, from.size(), to);
   };
   CHECK(error_of(base) == "no error");
-  CHECK(error_of(replace("effects: []", "effects:\n  - {kind: tremor}")) ==
-        "t.yaml:8: effects: 1 hidden effect(s) listed, but no hidden effect is implemented yet; the "
-        "list must be empty ([])");
   CHECK(error_of(replace("synthetic: true", "synthetic: false")).find("t.yaml:1: synthetic: must be true") == 0);
   CHECK(error_of(replace("k_lim: 80", "k_lim: -1")).find("t.yaml:3: params.k_lim: must be >= 0") == 0);
   CHECK(error_of(replace("k_lim: 80", "k_lin: 80")).find("t.yaml:3: params.k_lin: unknown key") == 0);
@@ -361,4 +361,163 @@ TEST_CASE("synth: truth files are checked with file, line and key", "[synth]") {
   CHECK(std::isnan(m.xyz[*m.find("WriA")][f + 4][2]));
   CHECK_FALSE(std::isnan(m.xyz[*m.find("WriA")][f + 5][0]));
   CHECK_FALSE(std::isnan(m.xyz[*m.find("WriB")][f][0]));
+}
+
+TEST_CASE("synth: hidden effects in the truth file", "[synth]") {
+  const std::string base = minimal_truth;
+  auto with = [&](const std::string& effects) {
+    std::string s = base;
+    const auto p = s.find("effects: []");
+    REQUIRE(p != std::string::npos);
+    return s.replace(p, std::string("effects: []").size(), effects);
+  };
+  auto error_of = [&](const std::string& effects) -> std::string {
+    try {
+      armfit::parse_truth(with(effects), "t.yaml");
+    } catch (const armfit::InputError& e) {
+      return e.what();
+    }
+    return "no error";
+  };
+
+  // None: every parameter zero.
+  const armfit::SyntheticTruth none = armfit::parse_truth(base, "t.yaml");
+  CHECK_FALSE(none.effects.any());
+  CHECK(none.effect_names.empty());
+
+  // Two effects, in file order; a term's parameters not given stay zero.
+  const armfit::SyntheticTruth t = armfit::parse_truth(
+      with("effects:\n  - {name: joint_limit_stiffening, k_lim_exp1: 150}\n"
+           "  - {name: joint_coulomb_friction, tau_c: 0.05}"),
+      "t.yaml");
+  CHECK(t.effects.k_lim_exp1 == 150);
+  CHECK(t.effects.k_lim_exp2 == 0);
+  CHECK(t.effects.tau_c == 0.05);
+  CHECK(t.effect_names == std::vector<std::string>{"joint_limit_stiffening", "joint_coulomb_friction"});
+  {
+    auto a = t.effects.as_array();
+    a[1] = a[0] = 0;
+    for (double v : a) CHECK(v == 0);
+  }
+  // Every catalogue term with every parameter at its upper bound is accepted.
+  for (const auto& info : armfit::effect_catalogue()) {
+    std::string e = fmt::format("effects: [{{name: {}", info.name);
+    for (std::size_t k = 0; k < info.n_params; ++k) e += fmt::format(", {}: {}", info.params[k].name, info.params[k].upper);
+    e += "}]";
+    const armfit::SyntheticTruth ti = armfit::parse_truth(with(e), "t.yaml");
+    INFO(e);
+    REQUIRE(ti.effect_names.size() == 1);
+    CHECK(ti.effect_names[0] == info.name);
+    const auto a = ti.effects.as_array();
+    for (std::size_t k = 0; k < info.n_params; ++k) CHECK(a[info.params[k].index] == info.params[k].upper);
+  }
+
+  CHECK(error_of("effects: {name: thixotropy}").find("t.yaml:7: effects: expected a list of effects") == 0);
+  CHECK(error_of("effects: [thixotropy]") ==
+        "t.yaml:7: effects[0]: expected a map {name: EFFECT, PARAMETER: value}, got \"thixotropy\"");
+  CHECK(error_of("effects: [{k_thix: 1}]") == "t.yaml:7: effects[0].name: missing key");
+  CHECK(error_of("effects: [{name: joint_coulomb_fricton, tau_c: 0.05}]") ==
+        "t.yaml:7: effects[0].name: unknown effect \"joint_coulomb_fricton\" (did you mean joint_coulomb_friction?)");
+  CHECK(error_of("effects: [{name: tremor, amplitude: 1}]")
+            .find("t.yaml:7: effects[0].name: unknown effect \"tremor\" (known effects: joint_coulomb_friction, ") == 0);
+  CHECK(error_of("effects: [{name: joint_coulomb_friction, tau: 0.05}]") ==
+        "t.yaml:7: effects[0].tau: unknown key (did you mean tau_c?)");
+  CHECK(error_of("effects: [{name: joint_coulomb_friction, b_q: 0.05}]") ==
+        "t.yaml:7: effects[0].b_q: unknown key (keys of joint_coulomb_friction: name, tau_c); b_q is a "
+        "parameter of quadratic_damping");
+  CHECK(error_of("effects: [{name: joint_coulomb_friction}]") ==
+        "t.yaml:7: effects[0]: no parameter value given for joint_coulomb_friction (expected tau_c)");
+  CHECK(error_of("effects: [{name: joint_coulomb_friction, tau_c: 3}]") ==
+        "t.yaml:7: effects[0].tau_c: must be within [0, 2] (N m), got 3");
+  CHECK(error_of("effects: [{name: inertia_error, c_J: -0.6}]") ==
+        "t.yaml:7: effects[0].c_J: must be within [-0.5, 1] (1), got -0.6");
+  CHECK(error_of("effects: [{name: thixotropy, k_thix: .nan}]") ==
+        "t.yaml:7: effects[0].k_thix: expected a finite number, got \".nan\"");
+  CHECK(error_of("effects: [{name: thixotropy, k_thix: lots}]") ==
+        "t.yaml:7: effects[0].k_thix: expected a finite number, got \"lots\"");
+  CHECK(error_of("effects: [{name: thixotropy, k_thix: 1, k_thix: 2}]") ==
+        "t.yaml:7: effects[0].k_thix: duplicated key (first given on line 7)");
+  CHECK(error_of("effects:\n  - {name: thixotropy, k_thix: 1}\n  - {name: thixotropy, k_thix: 2}") ==
+        "t.yaml:9: effects[1].name: effect thixotropy listed twice (first on line 8)");
+}
+
+TEST_CASE("synth: the generator simulates the hidden effects; angle_offset biases the markers", "[synth]") {
+  const armfit::Subject s = subject(1);
+  const auto opt = armfit::protocol_options_for(s);
+  armfit::SyntheticTruth clean = default_truth(1);
+  clean.marker_sd = 0;
+  clean.drift = 0;
+  clean.gap_count = 0;
+  clean.not_relaxed.reset();
+  const auto e = armfit::Experiment::extension_vertical;
+  const armfit::GeneratedTrial g0 = armfit::generate_trial(s, clean, 3, e, 2, opt);
+
+  // Thixotropy and the reflex: the true angle is the simulation with the effects, from the
+  // trial's own rest angle, with the time measured from its release.
+  armfit::SyntheticTruth fx = clean;
+  fx.effects.k_thix = 5;
+  fx.effects.g_r = 100;
+  const armfit::GeneratedTrial g1 = armfit::generate_trial(s, fx, 3, e, 2, opt);
+  REQUIRE(g1.record.release_time == g0.record.release_time);
+  REQUIRE(g1.record.theta0 == g0.record.theta0);
+  std::vector<double> grid{0.0};
+  std::vector<std::size_t> frames;
+  for (std::size_t i = 0; i < g1.time.size(); ++i)
+    if (g1.time[i] - g1.record.release_time > 1e-9) {
+      grid.push_back(g1.time[i] - g1.record.release_time);
+      frames.push_back(i);
+    }
+  armfit::Simulator sim(armfit::ProtocolOptions::default_solver());
+  armfit::Trajectory tr;
+  REQUIRE(sim.simulate(armfit::make_model(s, clean.params, e, 0.0, fx.effects), g1.record.theta0, grid, tr).ok());
+  double worst = 0, change = 0;
+  for (std::size_t k = 0; k < frames.size(); ++k) {
+    worst = std::max(worst, std::fabs(g1.theta[frames[k]] - tr.theta[k + 1]));
+    change = std::max(change, std::fabs(g1.theta[frames[k]] - g0.theta[frames[k]]));
+  }
+  CHECK(worst < 1e-12);
+  CHECK(change > 0.05);
+
+  // angle_offset: the same dynamics, the markers at the true angle + delta.
+  armfit::SyntheticTruth off = clean;
+  off.effects.delta = 0.1;
+  const armfit::GeneratedTrial g2 = armfit::generate_trial(s, off, 3, e, 2, opt);
+  CHECK(g2.theta == g0.theta);
+  for (std::size_t f = 0; f < g2.time.size(); f += 37) {
+    INFO("frame " << f);
+    // 0.1 mm rounding of the markers: ~1e-3 rad at most.
+    CHECK(angle_from_markers(g2.markers, f) == Approx(g0.theta[f] + 0.1).margin(1.5e-3));
+    CHECK(angle_from_markers(g0.markers, f) == Approx(g0.theta[f]).margin(1.5e-3));
+  }
+}
+
+TEST_CASE("synth: the angle format writes t,theta from the processed markers", "[synth]") {
+  const armfit::Subject s = subject(2);
+  armfit::ProtocolOptions opt = armfit::protocol_options_for(s);
+  opt.format = armfit::OutputFormat::angle;
+  armfit::SyntheticTruth t = default_truth(2);
+  // Gaps cannot be written in this format.
+  CHECK_THROWS_AS(armfit::generate_trial(s, t, 1, armfit::Experiment::flexion_horizontal, 1, opt),
+                  std::invalid_argument);
+  t.gap_count = 0;
+  for (int trial : {1, 12}) {
+    const auto g = armfit::generate_trial(s, t, 1, armfit::Experiment::flexion_horizontal, trial, opt);
+    const armfit::AngleRecording a = armfit::parse_angle_csv(g.csv, "x.csv");
+    CHECK(a.rate_hz == Approx(200).epsilon(1e-6));
+    CHECK(a.t.front() >= -opt.angle_rest_s);
+    CHECK(a.t.front() < -opt.angle_rest_s + 0.005);
+    CHECK(a.t.back() <= opt.angle_after_s);
+    CHECK(a.t.back() > opt.angle_after_s - 0.005);
+    // t from the detected release: within a frame of the true one; theta = the markers'
+    // angle of the same frame (to the 1e-5 rad of the file), i.e. the true angle plus noise.
+    const double t_true = g.record.release_time;
+    const auto first = static_cast<std::size_t>(std::lround((a.t.front() + t_true) * 200));
+    const double t_detected = g.time[first] - a.t.front();
+    CHECK(std::fabs(t_detected - t_true) < 2e-3);
+    double err = 0;
+    for (std::size_t k = 0; k < a.t.size(); ++k) err = std::max(err, std::fabs(a.theta[k] - g.theta[first + k]));
+    INFO("trial " << trial << ": max |file theta - true theta| " << err);
+    CHECK(err < 0.05);  // marker noise and soft-tissue drift (up to ~1.5 deg), not a misplaced sample
+    CHECK(err > 1e-4);  // and they are there
+  }
 }

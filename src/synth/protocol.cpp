@@ -156,6 +156,31 @@ struct Drift {
   }
 };
 
+/// The angle-format file of a trial: the normal marker processing (eqs. 13-18, release
+/// detection) of the generated markers, t from the detected release.
+std::string angle_csv_text(const MarkerData& m, const TrialRecord& rec, const ProtocolOptions& opt) {
+  const ProcessedTrial p = process_trial(m, MarkerNameMap{}, rec.plan.experiment, rec.plan.load_kg, opt.qc_window);
+  if (!p.release_found)
+    throw std::runtime_error(fmt::format("{}: no release detected in the generated markers ({})",
+                                         rec.plan.file_name, p.release.reason));
+  std::string out = fmt::format(
+      "# Synthetic recording (armfit_synth): elbow angle of eqs. 13-18 from the generated noisy\n"
+      "# markers, t from the release detected from the trigger block. {}, experiment {}, {} kg.\n"
+      "t,theta\n",
+      rec.plan.file_name, number(rec.plan.experiment), load_text(rec.plan.load_kg));
+  const double lo = p.t_release - opt.angle_rest_s, hi = p.t_release + opt.angle_after_s;
+  for (std::size_t i = 0; i < p.angle.t.size(); ++i) {
+    const double t = p.angle.t[i];
+    if (t < lo || t > hi) continue;
+    const double theta = p.angle.theta[i];
+    if (!std::isfinite(theta))
+      throw std::invalid_argument(fmt::format("{}: a marker gap at {:.3f} s cannot be written in the angle format",
+                                              rec.plan.file_name, t - p.t_release));
+    out += fmt::format("{:.9f},{:.5f}\n", t - p.t_release + 0.0, theta);
+  }
+  return out;
+}
+
 void check_trial(Experiment e, int trial) {
   if (number(e) < 1 || number(e) > 3 || trial < 1 || trial > trials_per_experiment)
     throw std::invalid_argument(fmt::format("no trial {} of experiment {} in the protocol", trial, number(e)));
@@ -206,7 +231,7 @@ GeneratedTrial make_trial(Simulator& sim, const Subject& s, const SyntheticTruth
       grid.push_back(out.time[i] - t_r);
     }
   }
-  const ArmModel<double> model = make_model(s, truth.params, e, rec.plan.load_kg);
+  const ArmModel<double> model = make_model(s, truth.params, e, rec.plan.load_kg, truth.effects);
   ActiveForceFunction active;
   if (is_not_relaxed(truth, e, trial) && truth.not_relaxed->force > 0) {
     rec.not_relaxed = true;
@@ -241,7 +266,8 @@ GeneratedTrial make_trial(Simulator& sim, const Subject& s, const SyntheticTruth
   const Point3 wrist0 = joint_centres_at(e, opt.geometry, rec.theta0)[2];
   for (std::size_t i = 0; i < N; ++i) {
     const double t = out.time[i];
-    const std::array<Point3, 8> arm = arm_markers_at(e, opt.geometry, out.theta[i]);
+    // angle_offset: the skin markers show the true angle + delta.
+    const std::array<Point3, 8> arm = arm_markers_at(e, opt.geometry, out.theta[i] + truth.effects.delta);
     for (std::size_t k = 0; k < arm_marker_count; ++k)
       for (int a = 0; a < 3; ++a) m.xyz[k][i][a] = arm[k][a] + drift[k][a].at(t);
     const double dt = t - t_r;
@@ -275,12 +301,12 @@ GeneratedTrial make_trial(Simulator& sim, const Subject& s, const SyntheticTruth
     }
   }
 
-  out.csv = compact_decimals(format_vicon_csv(m));
+  out.csv = opt.format == OutputFormat::angle ? angle_csv_text(m, rec, opt) : compact_decimals(format_vicon_csv(m));
   return out;
 }
 
-std::string manifest_yaml(const Subject& s, const GeneratorRun& run, const ProtocolOptions& opt,
-                          const std::vector<TrialRecord>& trials) {
+std::string manifest_yaml(const Subject& s, const SyntheticTruth& truth, const GeneratorRun& run,
+                          const ProtocolOptions& opt, const std::vector<TrialRecord>& trials) {
   std::string y =
       "# Manifest of a synthetic protocol written by armfit_synth: what each recording holds\n"
       "# (release instant, resting angle, faults). Like the truth file it is the generator's\n"
@@ -293,6 +319,11 @@ std::string manifest_yaml(const Subject& s, const GeneratorRun& run, const Proto
   y += fmt::format("rate_hz: {}\n", opt.rate_hz);
   y += fmt::format("frames: {}        # per trial; frame k at (k - 1) / rate_hz\n", opt.frames);
   y += fmt::format("qc_window: {}      # s after the release: a gap here spoils the trial\n", opt.qc_window);
+  // Written only when not the defaults, so that a protocol without them keeps its bytes.
+  if (opt.format == OutputFormat::angle)
+    y += fmt::format("format: angle      # t,theta files: {} s of rest before the detected release, {} s after\n",
+                     opt.angle_rest_s, opt.angle_after_s);
+  if (!truth.effect_names.empty()) y += fmt::format("effects: [{}]  # hidden, see the truth file\n", fmt::join(truth.effect_names, ", "));
   y += "trials:\n";
   // "    key: value   # comment", comments aligned.
   auto field = [&y](const std::string& key, const std::string& value, const char* comment) {
@@ -382,14 +413,24 @@ std::vector<TrialPlan> protocol_plan() {
   return plan;
 }
 
+static void check_format(const SyntheticTruth& truth, const ProtocolOptions& opt) {
+  const bool gaps = truth.gaps_explicit ? !truth.gap_list.empty() : truth.gap_count > 0;
+  if (opt.format == OutputFormat::angle && gaps)
+    throw std::invalid_argument(fmt::format("truth file {} has marker gaps, which the angle format cannot "
+                                            "write (an angle CSV has no missing samples): set gaps: 0",
+                                            truth.file));
+}
+
 GeneratedTrial generate_trial(const Subject& s, const SyntheticTruth& truth, std::uint64_t seed,
                               Experiment e, int trial, const ProtocolOptions& opt) {
+  check_format(truth, opt);
   Simulator sim(opt.solver);
   return make_trial(sim, s, truth, plan_gaps(truth, seed, opt), seed, e, trial, opt);
 }
 
 GeneratedProtocol generate_protocol(const Subject& s, const SyntheticTruth& truth,
                                     const GeneratorRun& run, const ProtocolOptions& opt) {
+  check_format(truth, opt);
   Simulator sim(opt.solver);
   const GapPlan gaps = plan_gaps(truth, run.seed, opt);
   GeneratedProtocol p;
@@ -398,7 +439,7 @@ GeneratedProtocol generate_protocol(const Subject& s, const SyntheticTruth& trut
     p.trials.push_back(g.record);
     p.files.push_back({g.record.plan.file_name, std::move(g.csv)});
   }
-  p.files.push_back({"generated.yaml", manifest_yaml(s, run, opt, p.trials)});
+  p.files.push_back({"generated.yaml", manifest_yaml(s, truth, run, opt, p.trials)});
   p.files.push_back({"recordings.yaml", recordings_yaml(s, run, p.trials)});
   return p;
 }

@@ -17,7 +17,19 @@
 //    of them, rounded up, inside the first 2.5 s after the release, the rest outside it,
 //    in one of the seven markers of the angle, eqs. 13-15), or an explicit list;
 //  - the truth's not_relaxed trial has a constant contractile force (ActiveForceFunction);
-//  - positions rounded to 0.1 mm (Vicon's resolution) and written with one decimal in mm.
+//  - positions rounded to 0.1 mm (Vicon's resolution) and written with one decimal in mm;
+//  - the truth's hidden effects (armfit/effects.hpp) in every trial's simulation, the
+//    thixotropy and the reflex from the trial's own rest angle and release; angle_offset
+//    places the arm markers at the true angle + delta (the measurement is biased, the
+//    dynamics are not).
+//
+// Output formats: Vicon Nexus CSV files as above, or (OutputFormat::angle, for compact
+// datasets) plain t,theta CSVs (recordings/angle_csv.hpp) computed from those same noisy
+// markers by the normal processing: the elbow angle of eqs. 13-18 and the release detected
+// from the trigger block, t from the detected release, from angle_rest_s before it to
+// angle_after_s after it; t with 9 decimals (the release is sub-frame), theta with 5
+// (1e-5 rad, far below the marker noise). Gaps cannot be written in that format (an angle
+// CSV has no missing samples): a truth with gaps is rejected.
 //
 // Seeded: each trial draws from its own stream, derived from (seed, subject name,
 // experiment, trial), and the gap plan from a stream of its own (seed, subject name), so one
@@ -42,8 +54,17 @@
 
 namespace armfit {
 
+/// What the generator writes per trial.
+enum class OutputFormat {
+  vicon,  ///< Vicon Nexus CSV of the ten markers (the default)
+  angle,  ///< t,theta CSV from the processed markers (see above)
+};
+
 /// Fixed properties of the recording protocol (not part of the hidden truth).
 struct ProtocolOptions {
+  OutputFormat format = OutputFormat::vicon;
+  double angle_rest_s = 0.5;       ///< angle format: rest written before the release [s]
+  double angle_after_s = 2.5;      ///< angle format: motion written after the release [s]
   double rate_hz = 200.0;          ///< Vicon frame rate [Hz]
   int frames = 2000;               ///< frames per trial (10 s at 200 Hz); frame k at (k-1)/rate
   double release_min = 0.5;        ///< earliest release after the first frame [s]
@@ -116,8 +137,8 @@ struct GeneratedTrial {
   TrialRecord record;
   std::vector<double> time;    ///< frame times [s] (0 at the first frame)
   std::vector<double> theta;   ///< true elbow angle at each frame [rad]
-  MarkerData markers;          ///< as written (rounded, with gaps)
-  std::string csv;             ///< format_vicon_csv text, compacted to 0.1 mm
+  MarkerData markers;          ///< as generated (rounded, with gaps)
+  std::string csv;             ///< the file text: format_vicon_csv compacted to 0.1 mm, or the angle CSV
 };
 
 struct GeneratedFile {
@@ -142,8 +163,9 @@ struct GeneratorRun {
 };
 
 /// One trial, as the full protocol would make it (the gap plan included). Throws
-/// std::runtime_error when the solver fails, std::invalid_argument for a trial not in the
-/// protocol or a truth whose subject differs from s.name.
+/// std::runtime_error when the solver fails (or, in the angle format, no release is
+/// detected), std::invalid_argument for a trial not in the protocol, a truth whose subject
+/// differs from s.name, or gaps with the angle format.
 GeneratedTrial generate_trial(const Subject& s, const SyntheticTruth& truth, std::uint64_t seed,
                               Experiment e, int trial, const ProtocolOptions& opt = {});
 

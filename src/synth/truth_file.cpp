@@ -13,6 +13,7 @@
 #include <cmath>
 #include <fstream>
 #include <initializer_list>
+#include <limits>
 #include <map>
 #include <sstream>
 #include <stdexcept>
@@ -198,6 +199,106 @@ void read_gaps(const Reader& top, SyntheticTruth& t) {
   }
 }
 
+/// Optimal-string-alignment distance (adjacent transpositions count as one edit).
+std::size_t edit_distance(std::string_view a, std::string_view b) {
+  std::vector<std::vector<std::size_t>> d(a.size() + 1, std::vector<std::size_t>(b.size() + 1));
+  for (std::size_t i = 0; i <= a.size(); ++i) d[i][0] = i;
+  for (std::size_t j = 0; j <= b.size(); ++j) d[0][j] = j;
+  for (std::size_t i = 1; i <= a.size(); ++i)
+    for (std::size_t j = 1; j <= b.size(); ++j) {
+      const std::size_t cost = a[i - 1] == b[j - 1] ? 0 : 1;
+      d[i][j] = std::min({d[i - 1][j] + 1, d[i][j - 1] + 1, d[i - 1][j - 1] + cost});
+      if (i > 1 && j > 1 && a[i - 1] == b[j - 2] && a[i - 2] == b[j - 1]) d[i][j] = std::min(d[i][j], d[i - 2][j - 2] + 1);
+    }
+  return d[a.size()][b.size()];
+}
+
+/// The names within a few edits of `word` (the nearest ones), for a "did you mean" hint: up
+/// to 2 edits, or a quarter of the name's length for the long catalogue names.
+std::vector<std::string_view> nearest_names(std::string_view word, const std::vector<std::string_view>& names) {
+  std::size_t best = std::numeric_limits<std::size_t>::max();
+  std::vector<std::string_view> out;
+  for (std::string_view n : names) {
+    const std::size_t d = edit_distance(word, n);
+    if (d > std::max<std::size_t>(2, n.size() / 4)) continue;
+    if (d < best) {
+      best = d;
+      out.clear();
+    }
+    if (d == best) out.push_back(n);
+  }
+  return out;
+}
+
+/// `effects:`: a list of {name: CATALOGUE_NAME, PARAM: value, ...}.
+void read_effects(const Reader& top, SyntheticTruth& t) {
+  const YAML::Node list = top.required("effects");
+  if (!list.IsSequence())
+    top.fail(list, "effects",
+             fmt::format("expected a list of effects (none: []), e.g. [{{name: joint_coulomb_friction, "
+                         "tau_c: 0.05}}], got {}",
+                         describe(list)));
+  const auto& catalogue = effect_catalogue();
+  std::vector<std::string_view> names;
+  for (const EffectInfo& e : catalogue) names.push_back(e.name);
+  std::map<std::size_t, int> seen;  // catalogue index -> line
+  auto values = t.effects.as_array();
+  for (std::size_t i = 0; i < list.size(); ++i) {
+    const YAML::Node entry = list[i];
+    const std::string key = fmt::format("effects[{}]", i);
+    if (!entry.IsMap())
+      top.fail(entry, key,
+               fmt::format("expected a map {{name: EFFECT, PARAMETER: value}}, got {}", describe(entry)));
+    const Reader r(top.file(), entry, key);
+    const YAML::Node name = r.required("name");
+    if (!name.IsScalar()) r.fail(name, "name", fmt::format("expected an effect name, got {}", describe(name)));
+    const std::size_t idx = find_effect(name.Scalar());
+    if (idx == effect_count) {
+      const auto near = nearest_names(name.Scalar(), names);
+      r.fail(name, "name",
+             near.empty() ? fmt::format("unknown effect \"{}\" (known effects: {})", name.Scalar(), fmt::join(names, ", "))
+                          : fmt::format("unknown effect \"{}\" (did you mean {}?)", name.Scalar(), fmt::join(near, " or ")));
+    }
+    if (const auto it = seen.find(idx); it != seen.end())
+      r.fail(name, "name", fmt::format("effect {} listed twice (first on line {})", name.Scalar(), it->second));
+    seen.emplace(idx, line_of(name));
+    const EffectInfo& info = catalogue[idx];
+    std::vector<std::string_view> params;
+    for (std::size_t k = 0; k < info.n_params; ++k) params.push_back(info.params[k].name);
+    // Keys: name and this effect's parameters (with a hint for a misspelt or foreign one).
+    std::map<std::string, int> keys;
+    for (const auto& kv : entry) {
+      const YAML::Node& k = kv.first;
+      if (!k.IsScalar()) r.fail(k, "", fmt::format("a key must be a plain name, got {}", describe(k)));
+      const std::string& kn = k.Scalar();
+      if (const auto it = keys.find(kn); it != keys.end())
+        r.fail(k, kn, fmt::format("duplicated key (first given on line {})", it->second));
+      keys.emplace(kn, line_of(k));
+      if (kn == "name" || std::find(params.begin(), params.end(), kn) != params.end()) continue;
+      std::string hint;
+      for (const EffectInfo& other : catalogue)
+        for (std::size_t k2 = 0; k2 < other.n_params; ++k2)
+          if (other.params[k2].name == kn && &other != &info) hint = fmt::format("; {} is a parameter of {}", kn, other.name);
+      const auto near = nearest_names(kn, params);
+      if (!near.empty()) r.fail(k, kn, fmt::format("unknown key (did you mean {}?)", fmt::join(near, " or ")));
+      r.fail(k, kn, fmt::format("unknown key (keys of {}: name, {}){}", info.name, fmt::join(params, ", "), hint));
+    }
+    if (keys.size() < 2)
+      r.fail(entry, "", fmt::format("no parameter value given for {} (expected {})", info.name, fmt::join(params, " and/or ")));
+    for (std::size_t k = 0; k < info.n_params; ++k) {
+      const EffectParameterInfo& p = info.params[k];
+      const YAML::Node v = r.optional(p.name);
+      if (!v.IsDefined()) continue;
+      const double x = r.number(v, p.name);
+      if (x < p.lower || x > p.upper)
+        r.fail(v, p.name, fmt::format("must be within [{}, {}] ({}), got {}", p.lower, p.upper, p.unit, v.Scalar()));
+      values[p.index] = x;
+    }
+    t.effect_names.emplace_back(info.name);
+  }
+  t.effects = EffectParams<double>::from_array(values);
+}
+
 YAML::Node parse_document(std::string_view text, const std::string& file) {
   if (text.find_first_not_of(" \t\r\n") == std::string_view::npos)
     throw InputError(file, 0, "", "file is empty");
@@ -259,14 +360,7 @@ SyntheticTruth parse_truth(std::string_view text, const std::string& file) {
 
   read_gaps(top, t);
 
-  const YAML::Node effects = top.required("effects");
-  if (!effects.IsSequence())
-    top.fail(effects, "effects", fmt::format("expected a list (empty: []), got {}", describe(effects)));
-  if (effects.size() != 0)
-    top.fail(effects[0], "effects",
-             fmt::format("{} hidden effect(s) listed, but no hidden effect is implemented yet; the "
-                         "list must be empty ([])",
-                         effects.size()));
+  read_effects(top, t);
   return t;
 }
 

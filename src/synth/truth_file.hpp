@@ -18,7 +18,14 @@
 //   gaps: 3                          # count drawn at random, or an explicit list:
 //   # gaps: [{experiment: 2, trial: 4, marker: WriA, start: 0.8, frames: 10}]
 //   #        start: seconds after the release (negative: before it); frames: length
-//   effects: []                      # reserved for hidden effects; must be empty for now
+//   effects:                         # hidden candidate terms (armfit/effects.hpp), or []
+//     - {name: joint_coulomb_friction, tau_c: 0.05}
+//     - {name: joint_limit_stiffening, k_lim_exp1: 150}   # a term's parameters not given are 0
+//
+// An effect is a catalogue name (effect_catalogue()) with values for one or more of its
+// parameters (EffectParameterInfo::name), each finite and within the catalogue's bounds; an
+// effect may be listed once. The generator simulates every trial with them (angle_offset:
+// the markers are placed at the true angle + delta).
 //
 // `trial` is the trial number 1-16 within the experiment (the NN of exp{E}_{L}kg_t{NN}.csv);
 // `load` must be that trial's hand load in the journal's protocol (a check against a slip).
@@ -31,6 +38,7 @@
 #include <string_view>
 #include <vector>
 
+#include "armfit/effects.hpp"
 #include "armfit/experiment.hpp"
 #include "armfit/muscle.hpp"
 #include "armfit/parameters.hpp"
@@ -75,6 +83,8 @@ struct SyntheticTruth {
   bool gaps_explicit = false;             ///< true: `gaps` is a list (gap_list); false: a count
   int gap_count = 0;                      ///< random gaps, when !gaps_explicit
   std::vector<GapSpec> gap_list;          ///< explicit gaps, when gaps_explicit
+  EffectParams<double> effects{};         ///< hidden candidate terms (all zero: none)
+  std::vector<std::string> effect_names;  ///< catalogue names of the listed effects, in file order
 };
 
 /// Reads and checks a truth file. Throws InputError.
