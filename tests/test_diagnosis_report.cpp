@@ -393,6 +393,7 @@ TEST_CASE("diagnosis report: diagnosis.md", "[report][diagnosis]") {
   INFO(md);
   CHECK(md.rfind("# P1: diagnosis of the model mismatch\n", 0) == 0);
   CHECK(contains(md, "**Verdict: unexplained**"));
+  CHECK(contains(md, "| exp 2, 1 kg | 5 | 100 | 0.715 | 2.0e-09 | 0.55 | 0.107 | 0.32 |\n"));
   for (const std::string& s : d.summary) CHECK(contains(md, "- " + s + "\n"));
   // The mismatch row: configuration, window, angles, direction, zone, taut, size in mrad and noise units, p.
   CHECK(contains(md, "| exp 2, 1 kg | 0.30-0.60 | 80.0-120.0 | extending | extension limit | biceps | 3.20 | 3.1 "
@@ -426,7 +427,9 @@ TEST_CASE("diagnosis report: diagnosis.md", "[report][diagnosis]") {
   const Diagnosis none = make_diagnosis(kTwoConfigs, false);
   const std::string md_none = format_diagnosis_text(none, "P1");
   INFO(md_none);
-  CHECK(contains(md_none, "**Verdict: none**"));
+  CHECK(contains(md_none, "**Verdict: none** - no term of the catalogue improves the fit significantly."));
+  CHECK(contains(md_none, "| configuration | trials | n_eff | chi2/n_eff | p | MAE [mrad] |\n"));
+  CHECK(contains(md_none, "| exp 2, 1 kg | 5 | 100 | 0.715 | 2.0e-09 | 0.55 |\n"));
   CHECK(contains(md_none, "## Accepted terms\n\nNone."));
   CHECK(contains(md_none, "validation worse \\| rejected"));  // '|' escaped in a table cell
   CHECK_FALSE(contains(md_none, "dM(t) ~"));

@@ -415,9 +415,9 @@ void plot_diagnosis_moment(const Diagnosis& d, const std::string& subject,
         // Faint error bars: the colour with alpha ('#AARRGGBB', AA = transparency).
         plot += fmt::format(", $m{0} using {1}:($3-$4):(0):(2*$4) with vectors nohead lw 1 lc rgb '#80{2}' notitle",
                             k, xcol, colour.substr(1));
-        plot += fmt::format(", $m{} using {}:3 with lines lw 1.6 lc rgb '{}' notitle", k, xcol, colour);
+        plot += fmt::format(", $m{} using {}:3 with lines lw 1.3 lc rgb '{}' notitle", k, xcol, colour);
         if (after && find_config(d.moment_after, before[k].experiment, before[k].load_kg))
-          plot += fmt::format(", $a{} using {}:3 with lines lw 1.6 {} lc rgb '{}' notitle", k, xcol,
+          plot += fmt::format(", $a{} using {}:3 with lines lw 1.3 {} lc rgb '{}' notitle", k, xcol,
                               after_dash, colour);
       }
       script += plot + "\n";
@@ -437,12 +437,12 @@ void plot_diagnosis_moment(const Diagnosis& d, const std::string& subject,
   std::string legend = "plot ";
   bool first = true;
   for (double l : loads) {
-    legend += fmt::format("{}NaN with lines lw 1.6 lc rgb '{}' title '{:g} kg{}'", first ? "" : ", ",
+    legend += fmt::format("{}NaN with lines lw 1.3 lc rgb '{}' title '{:g} kg{}'", first ? "" : ", ",
                           load_colour(loads, l), l, after ? ", before" : "");
     first = false;
   }
   if (after)
-    legend += fmt::format(", NaN with lines lw 1.6 {} lc rgb '#404040' title 'after (dashed, colour of the load)'",
+    legend += fmt::format(", NaN with lines lw 1.3 {} lc rgb '#404040' title 'after (dashed, colour of the load)'",
                           after_dash);
   if (any_noise)
     legend += ", NaN with lines lw 1 lc rgb '#80404040' title '+-2 SD from the trials'' scatter (bars)'";

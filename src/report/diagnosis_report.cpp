@@ -151,11 +151,12 @@ std::string where_text(const Mismatch& m) {
                      fixed(m.theta_min * kDeg, 1), fixed(m.theta_max * kDeg, 1), m.direction, m.zone);
 }
 
-const char* verdict_sentence(Verdict v) {
-  switch (v) {
+const char* verdict_sentence(const Diagnosis& d) {
+  switch (d.verdict) {
     case Verdict::none:
-      return "no systematic mismatch needed a new term: the fitted model agrees with the "
-             "recordings within the trials' scatter, or nothing in the catalogue improved it";
+      return d.mismatches.empty()
+                 ? "the fitted model agrees with the recordings within the trials' scatter"
+                 : "no term of the catalogue improves the fit significantly";
     case Verdict::explained:
       return "the mismatches are explained by the accepted terms of the catalogue";
     case Verdict::unexplained:
@@ -243,7 +244,7 @@ std::string format_diagnosis_text(const Diagnosis& d, const std::string& subject
 
   put(fmt::format("# {}: diagnosis of the model mismatch\n\n", subject));
   // No wall time here: the report is byte-identical between runs (result.json has it).
-  put(fmt::format("**Verdict: {}** - {}.{}\n\n", to_string(d.verdict), verdict_sentence(d.verdict),
+  put(fmt::format("**Verdict: {}** - {}.{}\n\n", to_string(d.verdict), verdict_sentence(d),
                   d.interrupted ? " The diagnosis was INTERRUPTED: what follows is what it reached." : ""));
 
   if (!d.summary.empty()) {
@@ -277,18 +278,21 @@ std::string format_diagnosis_text(const Diagnosis& d, const std::string& subject
   if (!d.residuals_before.empty()) {
     put("## Residuals per configuration\n\n");
     put("chi2 / n_eff near 1 means the residual is as large as the trials' scatter predicts.\n\n");
-    put("| configuration | trials | n_eff | chi2/n_eff before | p before | MAE before [mrad] | "
-        "chi2/n_eff after | MAE after [mrad] |\n");
-    put("|---|---|---|---|---|---|---|---|\n");
+    const bool after = !d.effects.empty() && !d.residuals_after.empty();
+    if (after)
+      put("| configuration | trials | n_eff | chi2/n_eff before | p before | MAE before [mrad] | "
+          "chi2/n_eff after | MAE after [mrad] |\n|---|---|---|---|---|---|---|---|\n");
+    else
+      put("| configuration | trials | n_eff | chi2/n_eff | p | MAE [mrad] |\n|---|---|---|---|---|---|\n");
     for (const ConfigurationResidual& b : d.residuals_before) {
       const ConfigurationResidual* a = find_configuration(d.residuals_after, b.experiment, b.load_kg);
       const auto ratio = [](const ConfigurationResidual& r) {
         return r.n_eff > 0 ? g3(r.chi2 / r.n_eff) : std::string("n/a");
       };
-      put(fmt::format("| {}{} | {} | {} | {} | {} | {} | {} | {} |\n",
-                      configuration_label(b.experiment, b.load_kg), b.held_out ? " (held out)" : "",
-                      b.n_trials, fixed(b.n_eff, 0), ratio(b), p_text(b.p_value), mrad(b.mae),
-                      a ? ratio(*a) : "-", a ? mrad(a->mae) : "-"));
+      put(fmt::format("| {}{} | {} | {} | {} | {} | {} |", configuration_label(b.experiment, b.load_kg),
+                      b.held_out ? " (held out)" : "", b.n_trials, fixed(b.n_eff, 0), ratio(b),
+                      p_text(b.p_value), mrad(b.mae)));
+      put(after ? fmt::format(" {} | {} |\n", a ? ratio(*a) : "-", a ? mrad(a->mae) : "-") : "\n");
     }
     put("\n");
   }
