@@ -85,6 +85,7 @@ struct MainOptions {
   std::string subject, out;
   unsigned threads = 0;
   bool no_surfaces = false;
+  bool no_diagnose = false;
 };
 
 std::atomic<bool> interrupt_requested{false};
@@ -104,6 +105,7 @@ int run_subject(const MainOptions& o) {
   ro.out_dir = o.out;
   ro.threads = o.threads;
   ro.surfaces = !o.no_surfaces;
+  ro.diagnose = !o.no_diagnose;
   ro.stop = &interrupt_requested;
   ro.progress = &std::cout;
   const armfit::SubjectRunSummary s = armfit::run_subject_fit(ro);
@@ -131,6 +133,8 @@ int main(int argc, char** argv) {
   app.add_option("--out", mo.out, "Results folder (default results/<subject>/)");
   app.add_option("--threads", mo.threads, "Threads for the objective (default: the hardware's)");
   app.add_flag("--no-surfaces", mo.no_surfaces, "Skip the MAE surfaces (21 pairs of parameters)");
+  app.add_flag("--no-diagnose", mo.no_diagnose,
+               "Skip the diagnosis of model mismatch (locate, name and model missing physics)");
 
   SimulateOptions so;
   CLI::App* simulate = app.add_subcommand(

@@ -36,9 +36,12 @@ struct ConfigurationResidual {
   std::vector<double> omega;      ///< simulated angular velocity (mean) [rad/s]
   std::vector<unsigned char> zone;   ///< 0 between limits, 1 extension limit, 2 flexion limit
   std::vector<unsigned char> taut;   ///< bit 0 biceps, bit 1 triceps taut in the simulation
+  std::vector<std::vector<double>> trial_residuals;  ///< each trial minus its own simulation [rad]
+  std::vector<double> rho;   ///< autocorrelation of the noise at lags 0.. (cut where it fades)
+  double noise_dof = 0;      ///< degrees of freedom of the noise estimate
   double tau_int = 1;   ///< integrated autocorrelation time of the noise [samples]
   double n_eff = 0;     ///< effective independent samples = N / tau_int
-  double chi2 = 0;      ///< sum (residual / noise)^2 / tau_int: ~ chi^2(n_eff) under the null
+  double chi2 = 0;      ///< sum (residual / noise)^2 (nu - 2) / nu / tau_int: ~ chi^2(n_eff) under the null (nu: dof of the noise estimate)
   double p_value = 1;   ///< of chi2 against chi^2(n_eff)
   double mae = 0;       ///< mean |measured - simulated| (configuration_mae of the averaged fit) [rad]
   std::size_t n_trials = 0;
@@ -57,7 +60,7 @@ struct Mismatch {
   double size_rad = 0;     ///< mean |residual| over the window [rad]
   double peak_rad = 0;     ///< largest residual, signed (measured - simulated) [rad]
   double size_noise = 0;   ///< mean |residual| / noise of the mean
-  double z = 0;            ///< window statistic: sum z_k / sqrt(L tau_int), ~N(0,1) under the null
+  double z = 0;            ///< window statistic: mean residual / its SD under the noise (with its correlation)
   double p_value = 1;      ///< two-sided, Bonferroni-adjusted over the independent blocks of all configurations
   std::string explained_by;  ///< catalogue term that removed it; empty if none did
 };

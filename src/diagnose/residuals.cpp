@@ -51,6 +51,7 @@ std::vector<TargetSimulations> TrialSimulator::run(const std::vector<FitTarget>&
 ConfigurationResidual configuration_residual(const Subject& subject, const FitTarget& target,
                                              const TargetSimulations& sims, const ModelPoint& point,
                                              bool held_out, double smooth_s) {
+  (void)smooth_s;
   ConfigurationResidual c;
   c.experiment = target.experiment;
   c.load_kg = target.load_kg;
@@ -104,7 +105,7 @@ ConfigurationResidual configuration_residual(const Subject& subject, const FitTa
     var[k] = ss / static_cast<double>(n - 1);
   }
   const double dt = N > 1 ? (target.t.back() - target.t.front()) / static_cast<double>(N - 1) : 0.005;
-  const auto half = static_cast<std::size_t>(std::lround(smooth_s / dt));
+  const auto half = static_cast<std::size_t>(std::lround(noise_smoothing_s / dt));
   const std::vector<double> var_s = moving_average(var, half);
   // A floor keeps a sample where all trials happen to agree from dividing by ~0.
   std::vector<double> sorted = var_s;
@@ -116,12 +117,19 @@ ConfigurationResidual configuration_residual(const Subject& subject, const FitTa
     c.noise[k] = std::sqrt(v / static_cast<double>(n));
     for (std::size_t j = 0; j < n; ++j) u[j][k] = (r[j][k] - c.residual[k]) / std::sqrt(v);
   }
+  c.rho = autocorrelation(u);
   c.tau_int = integrated_autocorrelation_time(u);
   c.n_eff = static_cast<double>(N) / c.tau_int;
+  // The noise estimate has about (n - 1) (2 half + 1) / tau_int degrees of freedom; with few,
+  // z_k = residual / noise is Student- rather than normal-distributed, and E z^2 = nu / (nu - 2).
+  const double nu = static_cast<double>(n - 1) *
+                    std::max(1.0, static_cast<double>(std::min(N, 2 * half + 1)) / c.tau_int);
   double sum = 0;
   for (std::size_t k = 0; k < N; ++k) sum += (c.residual[k] / c.noise[k]) * (c.residual[k] / c.noise[k]);
-  c.chi2 = sum / c.tau_int;
-  c.p_value = chi2_sf(c.chi2, c.n_eff);
+  c.noise_dof = nu;
+  c.chi2 = nu > 2.5 ? sum * (nu - 2) / nu / c.tau_int : 0.0;
+  c.p_value = nu > 2.5 ? chi2_sf(c.chi2, c.n_eff) : 1.0;
+  c.trial_residuals = std::move(r);
   return c;
 }
 
@@ -132,27 +140,36 @@ struct Run {
   int sign;
 };
 
-std::vector<Run> runs_of(const ConfigurationResidual& c) {
-  std::vector<Run> runs;
-  const std::size_t N = c.t.size();
-  for (std::size_t k = 0; k < N; ++k) {
-    const double z = c.residual[k] / c.noise[k];
-    if (!(std::fabs(z) > 2)) continue;
-    const int s = z > 0 ? 1 : -1;
-    const auto gap = static_cast<std::size_t>(std::ceil(c.tau_int));
-    if (!runs.empty() && runs.back().sign == s && k - runs.back().b <= gap)
-      runs.back().b = k;
-    else
-      runs.push_back({k, k, s});
+// Mean residual over [a, b] divided by its SD under the noise model: per-sample noise SDs and
+// the autocorrelation rho, Var = sum_{k,l} s_k s_l rho(|k - l|) / L^2.
+double window_statistic(const ConfigurationResidual& c, std::size_t a, std::size_t b) {
+  double mean = 0, var = 0;
+  const std::size_t L = b - a + 1, m = c.rho.size();
+  for (std::size_t k = a; k <= b; ++k) {
+    mean += c.residual[k];
+    var += c.noise[k] * c.noise[k];
+    for (std::size_t lag = 1; lag < m && k + lag <= b; ++lag) var += 2 * c.noise[k] * c.noise[k + lag] * c.rho[lag];
   }
-  return runs;
+  mean /= static_cast<double>(L);
+  var /= static_cast<double>(L) * static_cast<double>(L);
+  return var > 0 ? mean / std::sqrt(var) : 0.0;
 }
 
-double run_statistic(const ConfigurationResidual& c, const Run& r) {
-  double sum = 0;
-  for (std::size_t k = r.a; k <= r.b; ++k) sum += c.residual[k] / c.noise[k];
-  const double L = static_cast<double>(r.b - r.a + 1);
-  return sum / std::sqrt(L * std::min(L, c.tau_int));
+// The fixed windows tested: lengths 0.1, 0.2, 0.4, 0.8, 1.6 s and the whole configuration,
+// each shifted by half its length. Fixed in advance, so that their number is the count of
+// tests (Bonferroni) rather than a data-dependent search.
+std::vector<std::pair<std::size_t, std::size_t>> test_windows(const ConfigurationResidual& c) {
+  std::vector<std::pair<std::size_t, std::size_t>> w;
+  const std::size_t N = c.t.size();
+  if (N < 4) return w;
+  const double dt = (c.t.back() - c.t.front()) / static_cast<double>(N - 1);
+  for (double len : {0.1, 0.2, 0.4, 0.8, 1.6}) {
+    const auto L = static_cast<std::size_t>(std::lround(len / dt));
+    if (L < 4 || L >= N) continue;
+    for (std::size_t a = 0; a + L <= N; a += L / 2) w.emplace_back(a, a + L - 1);
+  }
+  w.emplace_back(0, N - 1);
+  return w;
 }
 
 Mismatch describe(const ConfigurationResidual& c, const Run& r, double z, double p) {
@@ -203,35 +220,39 @@ Mismatch describe(const ConfigurationResidual& c, const Run& r, double z, double
 
 std::vector<Mismatch> locate_mismatches(const std::vector<ConfigurationResidual>& residuals,
                                         double alpha) {
-  double blocks = 0;
-  std::size_t tested = 0;
+  std::size_t tests = 0;
   for (const auto& c : residuals)
-    if (c.n_eff > 0) {
-      blocks += std::max(1.0, c.n_eff);
-      ++tested;
-    }
+    if (c.n_eff > 0 && c.noise_dof > 2.5) tests += test_windows(c).size();
   std::vector<Mismatch> out;
   for (const auto& c : residuals) {
-    if (!(c.n_eff > 0)) continue;
-    const std::vector<Run> runs = runs_of(c);
-    bool found = false;
-    double best_z = 0;
-    const Run* best = nullptr;
-    for (const Run& r : runs) {
-      const double z = run_statistic(c, r);
-      const double p = std::min(1.0, 2 * normal_sf(std::fabs(z)) * blocks);
-      if (p < alpha) {
-        out.push_back(describe(c, r, z, p));
-        found = true;
-      }
-      if (std::fabs(z) > std::fabs(best_z)) {
-        best_z = z;
-        best = &r;
+    if (!(c.n_eff > 0) || !(c.noise_dof > 2.5)) continue;
+    // Significant windows; overlapping or touching ones of the same sign join into one.
+    std::vector<Run> found;
+    std::vector<double> found_z, found_p;
+    for (const auto& [a, b] : test_windows(c)) {
+      const double z = window_statistic(c, a, b);
+      const double p = std::min(1.0, t_sf_two_sided(z, c.noise_dof) * static_cast<double>(tests));
+      if (!(p < alpha)) continue;
+      const int sign = z > 0 ? 1 : -1;
+      bool merged = false;
+      for (std::size_t i = 0; i < found.size(); ++i)
+        if (found[i].sign == sign && a <= found[i].b + 1 && found[i].a <= b + 1) {
+          found[i].a = std::min(found[i].a, a);
+          found[i].b = std::max(found[i].b, b);
+          if (std::fabs(z) > std::fabs(found_z[i])) found_z[i] = z;
+          found_p[i] = std::min(found_p[i], p);
+          merged = true;
+          break;
+        }
+      if (!merged) {
+        found.push_back({a, b, sign});
+        found_z.push_back(z);
+        found_p.push_back(p);
       }
     }
-    const double p_config = std::min(1.0, c.p_value * static_cast<double>(tested));
-    if (!found && p_config < alpha && best) out.push_back(describe(c, *best, best_z, p_config));
+    for (std::size_t i = 0; i < found.size(); ++i) out.push_back(describe(c, found[i], found_z[i], found_p[i]));
   }
+  std::stable_sort(out.begin(), out.end(), [](const Mismatch& x, const Mismatch& y) { return x.p_value < y.p_value; });
   return out;
 }
 

@@ -44,17 +44,22 @@ class TrialSimulator {
   std::vector<Simulator> simulators_;
 };
 
+/// Smoothing of the trials' variance over time [s] (half width): more degrees of freedom for
+/// the noise estimate than n - 1 at each sample.
+inline constexpr double noise_smoothing_s = 0.25;
+
 /// Residual statistics of one configuration (see ConfigurationResidual). The noise of the
 /// mean residual at sample k is sqrt(s_k^2 / n), s_k^2 the trials' variance about their own
-/// simulations averaged over +-smooth_s; tau_int from the standardised deviations.
+/// simulations averaged over +-noise_smoothing_s; tau_int from the standardised deviations.
 ConfigurationResidual configuration_residual(const Subject& subject, const FitTarget& target,
                                              const TargetSimulations& sims, const ModelPoint& point,
                                              bool held_out, double smooth_s = 0.1);
 
 /// Windows of systematic disagreement: runs of samples with |residual| > 2 noise of one sign
-/// (runs closer than tau_int merged), each judged by Z = sum z_k / sqrt(L min(L, tau_int)),
-/// two-sided, Bonferroni-adjusted over the independent blocks (N / tau_int) of all
-/// configurations; those with adjusted p < alpha. A configuration whose chi2 test fails at
+/// (runs closer than tau_int merged), each judged by Student's t of the trials' mean residuals
+/// over the window (n - 1 degrees of freedom: trials are independent, whatever the
+/// correlation in time), two-sided, Bonferroni-adjusted over the independent blocks
+/// (N / tau_int) of all configurations; those with adjusted p < alpha. A configuration whose chi2 test fails at
 /// alpha / (configurations) without such a window contributes its strongest run.
 std::vector<Mismatch> locate_mismatches(const std::vector<ConfigurationResidual>& residuals,
                                         double alpha);

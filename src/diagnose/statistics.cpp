@@ -111,6 +111,12 @@ double f_sf(double f, double d1, double d2) {
   return incomplete_beta(d2 / (d2 + d1 * f), d2 / 2, d1 / 2);
 }
 
+double t_sf_two_sided(double t, double nu) {
+  if (!(nu > 0)) return std::numeric_limits<double>::quiet_NaN();
+  if (!std::isfinite(t)) return 0;
+  return incomplete_beta(nu / (nu + t * t), nu / 2, 0.5);
+}
+
 std::vector<double> moving_average(const std::vector<double>& v, std::size_t half_width) {
   const std::size_t n = v.size();
   std::vector<double> out(n, 0.0), prefix(n + 1, 0.0);
@@ -123,10 +129,11 @@ std::vector<double> moving_average(const std::vector<double>& v, std::size_t hal
   return out;
 }
 
-double integrated_autocorrelation_time(const std::vector<std::vector<double>>& series) {
+std::vector<double> autocorrelation(const std::vector<std::vector<double>>& series) {
   std::size_t n = 0;
   for (const auto& s : series) n = std::max(n, s.size());
-  if (n < 4) return 1;
+  std::vector<double> rho{1.0};
+  if (n < 4) return rho;
   auto lag_sum = [&](std::size_t lag) {
     double sum = 0;
     for (const auto& s : series)
@@ -134,16 +141,23 @@ double integrated_autocorrelation_time(const std::vector<std::vector<double>>& s
     return sum;
   };
   const double c0 = lag_sum(0);
-  if (!(c0 > 0)) return 1;
-  double tau = 1;
+  if (!(c0 > 0)) return rho;
   for (std::size_t lag = 1; lag < n / 2; ++lag) {
     // Normalised by the pairs available at this lag.
-    const double pairs0 = static_cast<double>(n) * static_cast<double>(series.size());
-    const double pairs = static_cast<double>(n - lag) * static_cast<double>(series.size());
-    const double rho = lag_sum(lag) / c0 * pairs0 / pairs;
-    if (!(rho > 0.05)) break;
-    tau += 2 * rho;
+    const double r = lag_sum(lag) / c0 * static_cast<double>(n) / static_cast<double>(n - lag);
+    if (!(r > 0.05)) break;
+    rho.push_back(std::min(r, 1.0));
   }
+  return rho;
+}
+
+double integrated_autocorrelation_time(const std::vector<std::vector<double>>& series) {
+  std::size_t n = 0;
+  for (const auto& s : series) n = std::max(n, s.size());
+  if (n < 4) return 1;
+  const std::vector<double> rho = autocorrelation(series);
+  double tau = 1;
+  for (std::size_t lag = 1; lag < rho.size(); ++lag) tau += 2 * rho[lag];
   return std::clamp(tau, 1.0, static_cast<double>(n) / 2);
 }
 

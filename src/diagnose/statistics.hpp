@@ -17,6 +17,9 @@ double chi2_sf(double x, double k);
 /// P(X > f) for X ~ F(d1, d2): the regularised incomplete beta I_{d2/(d2 + d1 f)}(d2/2, d1/2).
 double f_sf(double f, double d1, double d2);
 
+/// P(|T| > t) for T ~ Student's t with nu > 0 degrees of freedom: I_{nu/(nu+t^2)}(nu/2, 1/2).
+double t_sf_two_sided(double t, double nu);
+
 /// Regularised incomplete beta function I_x(a, b), a, b > 0, x in [0, 1].
 double incomplete_beta(double x, double a, double b);
 
@@ -31,5 +34,9 @@ std::vector<double> moving_average(const std::vector<double>& v, std::size_t hal
 /// rho(L) > 0.05 (the initial positive sequence), at least 1 and at most the length / 2:
 /// N correlated samples carry the information of N / tau independent ones.
 double integrated_autocorrelation_time(const std::vector<std::vector<double>>& series);
+
+/// The autocorrelation function rho(0..) of the same series, cut to zero from the first lag
+/// where it falls below 0.05 (so rho.size() - 1 is the last correlated lag).
+std::vector<double> autocorrelation(const std::vector<std::vector<double>>& series);
 
 }  // namespace armfit

@@ -6,6 +6,7 @@
 #include <chrono>
 #include <cmath>
 
+#include "diagnose/diagnosis.hpp"
 #include "fit/fit_procedure.hpp"
 #include "fit/mae_surfaces.hpp"
 #include "fit/objective.hpp"
@@ -157,6 +158,25 @@ SubjectRunSummary run_subject_fit(const SubjectRunOptions& o) {
     if (log) fmt::print(*log, "  MAE surfaces: 21 pairs of {}x{} points\n", o.surface_points, o.surface_points);
     r.surfaces = mae_surfaces(objective, r.outcome.params, o.surface_points);
   }
+  Diagnosis diagnosis;
+  if (!(o.stop && o.stop->load()) && o.diagnose) {
+    // The held-out configurations over the fit's window, with their trials: the diagnosis
+    // judges them like the fitted ones.
+    DiagnosisInput in;
+    in.subject = &loaded.subject;
+    in.fitted = objective.targets();
+    in.held_out = make_targets(recordings.averages, fs.validation_experiments, {0.0, 1.0, 2.0}, fs.window_s,
+                               fs.weight_by_spread, &recordings.trials);
+    in.params = r.outcome.params;
+    if (log) fmt::print(*log, "{}: diagnosis of the fitted model\n", loaded.subject.name);
+    const DiagnosisProgress say = [&](const std::string& line) {
+      if (!log) return;
+      fmt::print(*log, "  {}\n", line);
+      log->flush();
+    };
+    diagnosis = diagnose(in, pool, DiagnosisOptions{}, o.solver, o.stop, say);
+    r.diagnosis = &diagnosis;
+  }
   r.outcome.interrupted = r.outcome.interrupted || (o.stop && o.stop->load());
   const ObjectiveCounters& c = objective.counters();
   r.timing.evaluations = c.evaluations;
@@ -167,6 +187,10 @@ SubjectRunSummary run_subject_fit(const SubjectRunOptions& o) {
   write_fit_report(summary.out_dir, r);
   if (log) {
     print_table(*log, r);
+    if (r.diagnosis) {
+      fmt::print(*log, "\ndiagnosis ({}, {:.1f} s):\n", to_string(r.diagnosis->verdict), r.diagnosis->seconds);
+      for (const std::string& line : r.diagnosis->summary) fmt::print(*log, "  {}\n", line);
+    }
     fmt::print(*log, "results in {}/\n", summary.out_dir.string());
   }
   summary.interrupted = r.outcome.interrupted;

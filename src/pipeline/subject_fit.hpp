@@ -16,6 +16,7 @@ struct SubjectRunOptions {
   std::filesystem::path out_dir;      ///< empty: results/<subject>
   unsigned threads = 0;               ///< 0: the hardware's
   bool surfaces = true;               ///< compute and draw the MAE surfaces
+  bool diagnose = true;               ///< run the diagnosis of model mismatch after the fit
   int surface_points = 11;            ///< per axis
   SolverOptions solver{};
   const std::atomic<bool>* stop = nullptr;  ///< set by Ctrl-C: finish cleanly with what was reached
