@@ -3,6 +3,7 @@
 #include "io/atomic_file.hpp"
 
 #include <fcntl.h>
+#include <signal.h>
 #include <sys/stat.h>
 #include <unistd.h>
 
@@ -91,6 +92,33 @@ void sync_directory(const std::filesystem::path& file) {
   ::close(fd);
 }
 
+/// Removes the temporaries of `file` that a killed writer left behind: `.NAME.tmp.PID.N` in
+/// the same directory whose PID is no running process (a live one may be writing it; our
+/// own are never stale while we run). SIGKILL or a power cut can leave such a file; the
+/// next run that writes `file` removes it. Best effort: errors are ignored.
+void remove_stale_temporaries(const std::filesystem::path& file) {
+  const std::filesystem::path dir = file.parent_path().empty() ? "." : file.parent_path();
+  const std::string prefix = "." + file.filename().string() + ".tmp.";
+  std::error_code ec;
+  std::filesystem::directory_iterator it(dir, ec), end;
+  for (; !ec && it != end; it.increment(ec)) {
+    const std::string name = it->path().filename().string();
+    if (name.compare(0, prefix.size(), prefix) != 0) continue;
+    // PID.N, both decimal
+    const std::string rest = name.substr(prefix.size());
+    const std::size_t dot = rest.find('.');
+    if (dot == 0 || dot == std::string::npos || dot + 1 == rest.size()) continue;
+    if (rest.find_first_not_of("0123456789.") != std::string::npos || rest.find('.', dot + 1) != std::string::npos)
+      continue;
+    if (dot > 9) continue;  // not a pid_t
+    const long pid = std::stol(rest.substr(0, dot));
+    if (pid <= 0 || pid == ::getpid()) continue;
+    if (::kill(static_cast<pid_t>(pid), 0) == 0 || errno != ESRCH) continue;  // alive (or not ours to judge)
+    std::error_code rm;
+    std::filesystem::remove(it->path(), rm);
+  }
+}
+
 }  // namespace
 
 void write_file_atomically(const std::filesystem::path& file, std::string_view contents) {
@@ -113,6 +141,7 @@ void write_file_atomically(const std::filesystem::path& file, std::string_view c
   }
   tmp.release();
   sync_directory(file);
+  remove_stale_temporaries(file);
 }
 
 }  // namespace armfit

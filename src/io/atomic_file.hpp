@@ -11,7 +11,9 @@ namespace armfit {
 /// over `file`, so a crash leaves either the old file or the new one, never a partial one.
 /// An existing file's permission bits are kept; a new file gets 0666 minus the umask.
 /// Throws std::runtime_error naming the file and the OS reason (strerror) on failure; removes
-/// the temporary on failure.
+/// the temporary on failure. The temporary is `.NAME.tmp.PID.N` beside `file`; after a
+/// successful write, such temporaries of `file` left by a process that no longer runs (a
+/// writer killed by SIGKILL) are removed.
 void write_file_atomically(const std::filesystem::path& file, std::string_view contents);
 
 }  // namespace armfit

@@ -6,6 +6,7 @@
 
 #include "io/text_file.hpp"
 
+#include <yaml-cpp/eventhandler.h>
 #include <yaml-cpp/yaml.h>
 
 #include <algorithm>
@@ -17,6 +18,7 @@
 #include <initializer_list>
 #include <map>
 #include <optional>
+#include <sstream>
 #include <stdexcept>
 #include <system_error>
 
@@ -114,33 +116,98 @@ std::string unknown_key_reason(std::string_view key, Keys known) {
   return fmt::format("unknown key (known keys: {})", fmt::join(known, ", "));
 }
 
+/// Where each document's first node starts, from yaml-cpp's event parser: the number of
+/// documents without building them, stopping at the second one.
+class DocumentStarts : public YAML::EventHandler {
+ public:
+  struct Stop {};  // thrown to stop the parser at the second document's first node
+  std::vector<YAML::Mark> first_node;  ///< per document seen
+  bool in_document = false;
+
+  void OnDocumentStart(const YAML::Mark&) override { in_document = true; }
+  void OnDocumentEnd() override {}
+  void OnNull(const YAML::Mark& m, YAML::anchor_t) override { node(m); }
+  void OnAlias(const YAML::Mark& m, YAML::anchor_t) override { node(m); }
+  void OnScalar(const YAML::Mark& m, const std::string&, YAML::anchor_t, const std::string&) override { node(m); }
+  void OnSequenceStart(const YAML::Mark& m, const std::string&, YAML::anchor_t, YAML::EmitterStyle::value) override {
+    node(m);
+  }
+  void OnSequenceEnd() override {}
+  void OnMapStart(const YAML::Mark& m, const std::string&, YAML::anchor_t, YAML::EmitterStyle::value) override {
+    node(m);
+  }
+  void OnMapEnd() override {}
+
+ private:
+  void node(const YAML::Mark& m) {
+    if (!in_document) return;
+    in_document = false;
+    first_node.push_back(m);
+    if (first_node.size() == 2) throw Stop{};
+  }
+};
+
 /// The single YAML document of a file, which must be a map.
 YAML::Node parse_map_document(const fs::path& file) {
   const std::string name = file.string();
-  const std::string text = read_text_file(file);
-  if (text.find_first_not_of(" \t\r\n") == std::string::npos) {
+  const std::string bytes = read_text_file(file);
+  if (bytes.find_first_not_of(" \t\r\n") == std::string::npos) {
     throw InputError(name, 0, "", "file is empty");
   }
-  std::vector<YAML::Node> docs;
+  // Before yaml-cpp sees it: UTF-8 text only.
+  const std::string text(checked_utf8_text(bytes, name));
+  const auto invalid = [&](const YAML::Mark& mark, const std::string& what) {
+    return InputError(name, mark.is_null() ? 0 : mark.line + 1, "", "invalid YAML: " + what);
+  };
+  // First the documents' structure with the event parser, never YAML::LoadAll: yaml-cpp
+  // 0.7 does not consume a ',' that begins a document, so LoadAll returns an endless series
+  // of empty documents (",", "--- ,", "&a ,": found by fuzzing, tests/fuzz/regressions/
+  // subject/). Such a document's first node has the position of the next one's.
+  DocumentStarts starts;
   try {
-    docs = YAML::LoadAll(text);
+    std::istringstream in(text);
+    YAML::Parser parser(in);
+    while (parser.HandleNextDocument(starts)) {
+    }
+  } catch (const DocumentStarts::Stop&) {
   } catch (const YAML::ParserException& e) {
-    throw InputError(name, e.mark.is_null() ? 0 : e.mark.line + 1, "", "invalid YAML: " + e.msg);
+    throw invalid(e.mark, e.msg);
   } catch (const YAML::Exception& e) {
     throw InputError(name, 0, "", std::string("invalid YAML: ") + e.what());
   }
-  if (docs.empty() || (docs.size() == 1 && docs[0].IsNull())) {
+  if (starts.first_node.size() == 2) {
+    const YAML::Mark& second = starts.first_node[1];
+    if (second.pos == starts.first_node[0].pos) {
+      throw invalid(second, "unexpected ',' (a separator outside a [...] list or {...} map)");
+    }
+    throw InputError(name, second.line + 1, "", "more than one YAML document (a second '---')");
+  }
+  YAML::Node doc;
+  try {
+    doc = YAML::Load(text);  // the one document
+  } catch (const YAML::ParserException& e) {
+    throw invalid(e.mark, e.msg);
+  } catch (const YAML::Exception& e) {
+    throw InputError(name, 0, "", std::string("invalid YAML: ") + e.what());
+  }
+  if (starts.first_node.empty() || doc.IsNull()) {
     throw InputError(name, 0, "", "file is empty (only comments)");
   }
-  if (docs.size() > 1) {
-    throw InputError(name, line_of(docs[1]), "", "more than one YAML document (a second '---')");
+  if (!doc.IsMap()) {
+    throw InputError(name, line_of(doc), "",
+                     fmt::format("expected a map of keys at the top level, got {}", describe(doc)));
   }
-  if (!docs[0].IsMap()) {
-    throw InputError(name, line_of(docs[0]), "",
-                     fmt::format("expected a map of keys at the top level, got {}", describe(docs[0])));
-  }
-  return docs[0];
+  return doc;
 }
+
+/// Plausibility limits of the subject file's values, generous for any adult: a value above
+/// one is in the wrong unit (165 for a height in m is cm), and the fit would run on it.
+constexpr double max_body_height_m = 2.5;
+constexpr double max_body_mass_kg = 300;
+constexpr double max_forearm_mass_kg = 10;
+constexpr double max_arm_length_m = 1.0;
+constexpr double max_inertia_kg_m2 = 5.0;
+constexpr double max_gravity_m_s2 = 100;
 
 /// One YAML map of a file being read, with its dotted path, and the checks on its values.
 class MapReader {
@@ -228,6 +295,19 @@ class MapReader {
     return v;
   }
 
+  /// A required number > 0 and <= max: beyond max it is not plausible in the unit the file
+  /// uses (a height of 165 is in cm, not m). `hint` names the likely mistake.
+  double plausible(std::string_view key, std::string_view what, double max, std::string_view hint) const {
+    const double v = positive(key, what);
+    if (v > max) upper_check(required(key), key, what, max, hint);
+    return v;
+  }
+
+  [[noreturn]] void upper_check(const YAML::Node& n, std::string_view key, std::string_view what, double max,
+                                std::string_view hint) const {
+    fail(n, key, fmt::format("{} is not a plausible value ({}, at most {}; {}?)", n.Scalar(), what, max, hint));
+  }
+
   /// Text (a scalar); an absent key gives `fallback`.
   std::string text(std::string_view key, const std::string& fallback) const {
     const YAML::Node n = optional(key);
@@ -260,20 +340,24 @@ std::string read_subject_name(const MapReader& top) {
 
 ArmGeometry<double> read_arm(const MapReader& arm) {
   constexpr std::string_view length = "a length in m";
+  // Plausibility limits far above any forearm: beyond them the unit is wrong.
+  constexpr double max_length = max_arm_length_m;
+  constexpr std::string_view mm = "mm or cm instead of m";
+  const auto len = [&](std::string_view key) { return arm.plausible(key, length, max_length, mm); };
   ArmGeometry<double> a{};
-  a.m_arm = arm.positive("m_arm", "a mass in kg");
-  a.d11 = arm.positive("d11", length);
-  a.d12 = arm.positive("d12", length);
-  a.d21 = arm.positive("d21", length);
-  a.d22 = arm.positive("d22", length);
-  a.x1t = arm.positive("x1t", length);
-  a.x2t = arm.positive("x2t", length);
-  a.x10 = arm.positive("x10", length);
-  a.x20 = arm.positive("x20", length);
-  a.l_arm = arm.positive("l_arm", length);
-  a.d_arm = arm.positive("d_arm", length);
-  a.d_load = arm.positive("d_load", length);
-  a.r_arm = arm.positive("r_arm", length);
+  a.m_arm = arm.plausible("m_arm", "a mass in kg", max_forearm_mass_kg, "g instead of kg");
+  a.d11 = len("d11");
+  a.d12 = len("d12");
+  a.d21 = len("d21");
+  a.d22 = len("d22");
+  a.x1t = len("x1t");
+  a.x2t = len("x2t");
+  a.x10 = len("x10");
+  a.x20 = len("x20");
+  a.l_arm = len("l_arm");
+  a.d_arm = len("d_arm");
+  a.d_load = len("d_load");
+  a.r_arm = len("r_arm");
   if (!(a.d22 > a.d21)) {
     const YAML::Node n = arm.required("d22");
     arm.fail(n, "d22",
@@ -313,6 +397,9 @@ std::map<double, double> read_listed_J(const MapReader& arm) {
     const double value = arm.number(v, field);
     if (!(value > 0)) {
       arm.fail(v, field, fmt::format("must be > 0 (a moment of inertia in kg m^2), got {}", v.Scalar()));
+    }
+    if (value > max_inertia_kg_m2) {
+      arm.upper_check(v, field, "a moment of inertia in kg m^2", max_inertia_kg_m2, "g or cm instead of kg and m");
     }
     J.emplace(load, value);
   }
@@ -357,6 +444,9 @@ void read_model_options(const MapReader& model, Subject& s) {
     s.gravity = model.number(n, "gravity");
     if (!(s.gravity > 0)) {
       model.fail(n, "gravity", fmt::format("must be > 0 (m/s^2), got {}", n.Scalar()));
+    }
+    if (s.gravity > max_gravity_m_s2) {
+      model.upper_check(n, "gravity", "an acceleration in m/s^2", max_gravity_m_s2, "cm/s^2 instead of m/s^2");
     }
   }
 }
@@ -752,8 +842,8 @@ LoadedSubject load_subject(const std::filesystem::path& file) {
 
   const MapReader body = top.section("body");
   body.check_keys({"height", "mass"});
-  s.height = body.positive("height", "a length in m");
-  s.body_mass = body.positive("mass", "a mass in kg");
+  s.height = body.plausible("height", "a length in m", max_body_height_m, "cm instead of m");
+  s.body_mass = body.plausible("mass", "a mass in kg", max_body_mass_kg, "g or lb instead of kg");
 
   const MapReader arm = top.section("arm");
   arm.check_keys({"m_arm", "d11", "d12", "d21", "d22", "x1t", "x2t", "x10", "x20", "l_arm",

@@ -50,6 +50,11 @@
 // Parameters file (flat): optional `subject` and `note`, and b_arm, k_m1, b_m1, k_m2, b_m2,
 // k_lim, b_lim, all required.
 //
+// Values must also be plausible in their unit: height <= 2.5 m, body mass <= 300 kg,
+// m_arm <= 10 kg, every arm length <= 1 m, J <= 5 kg m^2, gravity <= 100 m/s^2 (a height of
+// 165 is in cm; the message says "165 is not a plausible value (a length in m, at most 2.5;
+// cm instead of m?)").
+//
 // Unknown keys are errors (with a "did you mean" hint), not silently ignored: a misspelt
 // optional key would otherwise fall back to a default without anyone noticing.
 #pragma once

@@ -1,8 +1,10 @@
-// Reading a whole input file as text, with one distinct message per reason it cannot be read.
+// Reading a whole input file as text, with one distinct message per reason it cannot be read,
+// and the check that it is UTF-8 text (shared by the YAML and CSV readers).
 #pragma once
 
 #include <filesystem>
 #include <string>
+#include <string_view>
 
 namespace armfit {
 
@@ -10,5 +12,17 @@ namespace armfit {
 /// directory, not a file", "is not a regular file" and "cannot read: <OS reason>". An empty
 /// file is returned as ""; the callers say what empty means for them.
 std::string read_text_file(const std::filesystem::path& file);
+
+/// `text` without a leading UTF-8 byte order mark, after checking that it is UTF-8 text.
+/// Throws InputError(file, line, "", reason): a UTF-16 or UTF-32 byte order mark gives
+/// "UTF-16 text (byte order mark FF FE); save the file as UTF-8" (line 1); any NUL or control
+/// byte other than tab, CR and LF "not a text file (byte 0x00 in column C)"; a byte sequence
+/// that is not UTF-8 (RFC 3629: no overlong forms, surrogates or code points above U+10FFFF)
+/// "invalid UTF-8 (byte 0xf6 in column C); save the file as UTF-8". A control byte is
+/// reported before an invalid sequence anywhere, so a binary file is called that. Lines are
+/// counted at LF, CRLF and a lone CR; columns in bytes from 1. Empty text is returned as is.
+/// Besides the message, this protects yaml-cpp 0.7, whose scanner can loop forever on some
+/// invalid UTF-8 (found by fuzzing, tests/fuzz/regressions/subject/).
+std::string_view checked_utf8_text(std::string_view text, const std::string& file);
 
 }  // namespace armfit

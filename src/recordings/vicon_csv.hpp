@@ -62,10 +62,9 @@ namespace csv_detail {
 /// "cannot read: REASON", "file is empty" (zero bytes).
 std::string read_text_file(const std::filesystem::path& file);
 
-/// `text` without a leading UTF-8 byte order mark, after checking that it is text: any NUL
-/// or control byte other than tab, CR and LF gives "not a text file", a byte sequence that
-/// is not UTF-8 gives "invalid UTF-8", each with its line. Empty or whitespace/comma-only
-/// text gives "file is empty".
+/// io/text_file.hpp's checked_utf8_text (no byte order mark, UTF-8 text: "UTF-16 text",
+/// "not a text file", "invalid UTF-8", each with its line), and then: empty or
+/// whitespace/comma-only text gives "file is empty".
 std::string_view checked_text(std::string_view text, const std::string& file);
 
 /// The next line of `text` from `pos` (without its terminator: LF, CRLF or a lone CR);
