@@ -10,6 +10,24 @@ endif()
 
 option(ARMFIT_BUILD_TESTS "Build the test suite" ON)
 option(ARMFIT_BUILD_APPS "Build armfit_cli and armfit_bench" ON)
+option(ARMFIT_SANITIZE "Build everything with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(ARMFIT_BUILD_FUZZERS "Build the libFuzzer targets in tests/fuzz/ (needs clang)" OFF)
+
+# Sanitizers (the "asan" preset): every in-tree target, the apps and the tests. Debian's
+# SUNDIALS, NLopt and yaml-cpp are not instrumented, which ASan tolerates (their own memory
+# errors go unseen, calls into them are checked at the boundary).
+if(ARMFIT_SANITIZE OR ARMFIT_BUILD_FUZZERS)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer
+                      -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+if(ARMFIT_BUILD_FUZZERS)
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "ARMFIT_BUILD_FUZZERS needs clang (libFuzzer): configure with "
+                        "-DCMAKE_CXX_COMPILER=clang++ or use the \"fuzz\" preset")
+  endif()
+  add_compile_options(-fsanitize=fuzzer-no-link)  # coverage feedback from the engine too
+endif()
 
 include(GNUInstallDirs)
 
@@ -68,6 +86,12 @@ endif()
 if(ARMFIT_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
+endif()
+
+# The fuzz targets: libFuzzer binaries with ARMFIT_BUILD_FUZZERS (clang), and with the tests a
+# replay of their seed and regression corpora through the same entry points.
+if(ARMFIT_BUILD_FUZZERS OR ARMFIT_BUILD_TESTS)
+  add_subdirectory(tests/fuzz)
 endif()
 
 # Installation and the CMake package: find_package(armfit CONFIG) gives armfit::dynamics and

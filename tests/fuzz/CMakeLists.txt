@@ -1,0 +1,33 @@
+# Fuzz targets of the input readers (README "Hardening"). Each target is one source file
+# with LLVMFuzzerTestOneInput:
+#   fuzz_subject  io/subject_file.hpp load_subject
+#   fuzz_params   io/subject_file.hpp load_params (+ the format_params_yaml round trip)
+#   fuzz_vicon    recordings/vicon_csv.hpp and angle_csv.hpp parsers + recordings/trial.hpp
+# With ARMFIT_BUILD_FUZZERS (clang; the "fuzz" preset) each becomes a libFuzzer binary; with
+# the tests each also becomes a replay binary (any compiler) that a ctest test runs over its
+# seed corpus, the bad-input files of tests/data and its regression corpus (every crash the
+# fuzzers ever found, tests/fuzz/regressions/<target>/).
+set(ARMFIT_FUZZ_TARGETS subject params vicon)
+set(ARMFIT_FUZZ_DIR ${CMAKE_CURRENT_SOURCE_DIR})
+set(ARMFIT_TESTDATA ${PROJECT_SOURCE_DIR}/tests/data)
+# The seed corpora: the target's own folder plus the repository's good and bad files.
+set(ARMFIT_FUZZ_SEEDS_subject ${ARMFIT_FUZZ_DIR}/corpus/subject ${ARMFIT_TESTDATA}/good ${ARMFIT_TESTDATA}/bad)
+set(ARMFIT_FUZZ_SEEDS_params ${ARMFIT_FUZZ_DIR}/corpus/params ${ARMFIT_TESTDATA}/bad)
+set(ARMFIT_FUZZ_SEEDS_vicon ${ARMFIT_FUZZ_DIR}/corpus/vicon ${ARMFIT_TESTDATA}/vicon/good
+    ${ARMFIT_TESTDATA}/vicon/bad ${ARMFIT_TESTDATA}/vicon/angle/bad)
+
+foreach(t ${ARMFIT_FUZZ_TARGETS})
+  if(ARMFIT_BUILD_FUZZERS)
+    add_executable(fuzz_${t} fuzz_${t}.cpp)
+    target_link_libraries(fuzz_${t} PRIVATE armfit::engine)
+    target_link_options(fuzz_${t} PRIVATE -fsanitize=fuzzer)
+  endif()
+  if(ARMFIT_BUILD_TESTS)
+    add_executable(fuzz_replay_${t} fuzz_${t}.cpp replay_main.cpp)
+    target_link_libraries(fuzz_replay_${t} PRIVATE armfit::engine)
+    add_test(NAME "fuzz: replay ${t} corpus and regressions"
+      COMMAND fuzz_replay_${t} ${ARMFIT_FUZZ_SEEDS_${t}} ${ARMFIT_FUZZ_DIR}/regressions/${t})
+    set_tests_properties("fuzz: replay ${t} corpus and regressions" PROPERTIES
+      LABELS fuzz PASS_REGULAR_EXPRESSION "replayed [1-9][0-9]* inputs")
+  endif()
+endforeach()
