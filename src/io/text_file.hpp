@@ -21,8 +21,6 @@ std::string read_text_file(const std::filesystem::path& file);
 /// "invalid UTF-8 (byte 0xf6 in column C); save the file as UTF-8". A control byte is
 /// reported before an invalid sequence anywhere, so a binary file is called that. Lines are
 /// counted at LF, CRLF and a lone CR; columns in bytes from 1. Empty text is returned as is.
-/// Besides the message, this protects yaml-cpp 0.7, whose scanner can loop forever on some
-/// invalid UTF-8 (found by fuzzing, tests/fuzz/regressions/subject/).
 std::string_view checked_utf8_text(std::string_view text, const std::string& file);
 
 }  // namespace armfit
