@@ -28,3 +28,8 @@ add_test(NAME install_and_consume
     -DSUBJECT=${PROJECT_SOURCE_DIR}/data/P1.yaml
     -DGENERATOR=${CMAKE_GENERATOR}
     -P ${CMAKE_CURRENT_SOURCE_DIR}/consumer/run_consumer.cmake)
+
+# Hardening: the bad-input catalogue, kill, determinism and valgrind tests.
+if(ARMFIT_BUILD_APPS)
+  include(${CMAKE_CURRENT_SOURCE_DIR}/hardening.cmake)
+endif()

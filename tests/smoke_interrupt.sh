@@ -4,7 +4,9 @@
 set -u
 cli=$1 subject=$2 out=$3
 rm -rf "$out"
-"$cli" --subject "$subject" --out "$out" --no-surfaces > "$out.log" 2>&1 &
+fast="--no-surfaces"
+"$cli" --help 2>/dev/null | grep -q -- '--no-diagnose' && fast="$fast --no-diagnose"
+"$cli" --subject "$subject" --out "$out" $fast > "$out.log" 2>&1 &
 pid=$!
 # Wait until the fit is under way (the recordings report is written before it starts).
 for _ in $(seq 1 100); do
@@ -18,5 +20,10 @@ rc=$?
 if [ "$rc" -ne 130 ]; then echo "exit status $rc, expected 130"; cat "$out.log"; exit 1; fi
 grep -q '"interrupted": true' "$out/result.json" || { echo "result.json not marked interrupted"; exit 1; }
 grep -q 'INTERRUPTED' "$out/params.yaml" || { echo "params.yaml not marked interrupted"; exit 1; }
+# ... and both complete: result.json parses, params.yaml reads back as a parameters file.
+"${CMAKE_COMMAND:-cmake}" -DFILE="$out/result.json" -P "$(dirname "$0")/check_json.cmake" ||
+  { echo "result.json is not complete JSON"; exit 1; }
+"$cli" simulate --subject "$subject" --params "$out/params.yaml" --experiment 2 --duration 0.05 \
+  --out "$out.check.csv" > /dev/null || { echo "params.yaml does not read back"; exit 1; }
 if ls -a "$out" | grep -q '\.tmp'; then echo "temporary files left: $(ls -a "$out")"; exit 1; fi
 echo "interrupted cleanly: $(grep -c . "$out/result.json") lines of result.json"

@@ -1,0 +1,49 @@
+# Hardening tests (README "Hardening"): the bad-input catalogue, the kill test, the
+# determinism test and the valgrind run. Included from tests/CMakeLists.txt with the apps.
+set(ARMFIT_HARDENING_DIR ${CMAKE_CURRENT_BINARY_DIR}/hardening)
+file(MAKE_DIRECTORY ${ARMFIT_HARDENING_DIR})
+
+# The bad-input catalogue: one test per case of tests/data/catalogue/cases.txt.
+set(ARMFIT_CATALOGUE ${CMAKE_CURRENT_SOURCE_DIR}/data/catalogue/cases.txt)
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${ARMFIT_CATALOGUE})
+file(STRINGS ${ARMFIT_CATALOGUE} catalogue_lines REGEX "^[A-Za-z0-9_]+ +\\|")
+foreach(l IN LISTS catalogue_lines)
+  string(REGEX MATCH "^[A-Za-z0-9_]+" case "${l}")
+  add_test(NAME "catalogue: ${case}"
+    COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/run_catalogue_case.sh $<TARGET_FILE:armfit_cli>
+            ${ARMFIT_CATALOGUE} ${case} ${ARMFIT_HARDENING_DIR}/catalogue ${PROJECT_SOURCE_DIR})
+  set_tests_properties("catalogue: ${case}" PROPERTIES LABELS catalogue)
+endforeach()
+
+# Killing a fit at any moment leaves no damaged file (SIGKILL at 20 moments; 8 in a
+# sanitizer build, whose runs are three times slower).
+if(ARMFIT_SANITIZE)
+  set(ARMFIT_KILLS 8)
+else()
+  set(ARMFIT_KILLS 20)
+endif()
+add_test(NAME "hardening: SIGKILL at any moment leaves previous or complete files"
+  COMMAND ${CMAKE_COMMAND} -E env CMAKE_COMMAND=${CMAKE_COMMAND}
+          bash ${CMAKE_CURRENT_SOURCE_DIR}/kill_test.sh $<TARGET_FILE:armfit_cli>
+          ${PROJECT_SOURCE_DIR}/data/P1.yaml ${ARMFIT_HARDENING_DIR}/kill ${ARMFIT_KILLS})
+set_tests_properties("hardening: SIGKILL at any moment leaves previous or complete files" PROPERTIES
+  LABELS hardening TIMEOUT 900)
+
+# The same inputs give byte-identical results across runs and thread counts.
+add_test(NAME "hardening: identical results across runs and thread counts"
+  COMMAND ${CMAKE_COMMAND} -DCLI=$<TARGET_FILE:armfit_cli> -DSUBJECT=${PROJECT_SOURCE_DIR}/data/P1.yaml
+          -DWORK=${ARMFIT_HARDENING_DIR}/determinism -P ${CMAKE_CURRENT_SOURCE_DIR}/determinism.cmake)
+set_tests_properties("hardening: identical results across runs and thread counts" PROPERTIES
+  LABELS hardening TIMEOUT 900)
+
+# valgrind memcheck on a small fit: no error, no definite or indirect leak. Slow (minutes),
+# so only with -DARMFIT_VALGRIND_TESTS=ON (CI: .ci/run); not in a sanitizer build.
+option(ARMFIT_VALGRIND_TESTS "Add the valgrind memcheck test (label valgrind)" OFF)
+if(ARMFIT_VALGRIND_TESTS AND NOT ARMFIT_SANITIZE)
+  find_program(ARMFIT_VALGRIND valgrind REQUIRED)
+  add_test(NAME "valgrind: memcheck of a small fit"
+    COMMAND ${CMAKE_COMMAND} -DVALGRIND=${ARMFIT_VALGRIND} -DCLI=$<TARGET_FILE:armfit_cli>
+            -DSUBJECT=${CMAKE_CURRENT_SOURCE_DIR}/data/small/P1_small.yaml
+            -DOUT=${ARMFIT_HARDENING_DIR}/valgrind -P ${CMAKE_CURRENT_SOURCE_DIR}/valgrind_fit.cmake)
+  set_tests_properties("valgrind: memcheck of a small fit" PROPERTIES LABELS valgrind TIMEOUT 1200)
+endif()

@@ -1,0 +1,56 @@
+#!/usr/bin/env bash
+# One case of the bad-input catalogue (tests/data/catalogue/cases.txt): runs armfit_cli with
+# the case's arguments and checks its exit status, that its output (stderr, then stdout)
+# holds the case's message fragment exactly (parts separated by " ... " each), that no sanitizer or runtime report appears, and
+# that a run that failed on its input left nothing in its output folder.
+# Usage: run_catalogue_case.sh CLI CASES_FILE NAME SCRATCH_DIR REPO_DIR
+set -u
+cli=$1 cases=$2 name=$3 scratch=$4 repo=$5
+cat_dir=$(cd "$(dirname "$cases")" && pwd)
+line=$(grep -E "^${name} +\|" "$cases")
+[ -n "$line" ] || { echo "no case '$name' in $cases"; exit 2; }
+IFS='|' read -r _ status args message <<< "$line"
+trim() { local s=$1; s=${s#"${s%%[![:space:]]*}"}; s=${s%"${s##*[![:space:]]}"}; printf '%s' "$s"; }
+status=$(trim "$status") args=$(trim "$args") message=$(trim "$message")
+
+work=$scratch/$name
+rm -rf "$work"
+mkdir -p "$work"
+out=$work/out
+plain_file=$work/a_regular_file
+printf 'not a folder\n' > "$plain_file"
+# Fast runs: no MAE surfaces, no diagnosis (when this armfit_cli has the flag).
+fast="--no-surfaces"
+"$cli" --help 2>/dev/null | grep -q -- '--no-diagnose' && fast="$fast --no-diagnose"
+args=${args//@CAT@/$cat_dir}
+args=${args//@REPO@/$repo}
+args=${args//@OUT@/$out}
+args=${args//@FILE@/$plain_file}
+args=${args//@FAST@/$fast}
+read -r -a argv <<< "$args"
+
+"$cli" "${argv[@]}" > "$work/stdout" 2> "$work/stderr" < /dev/null
+rc=$?
+fail() {
+  echo "case $name: $1"
+  echo "command: $cli ${argv[*]}"
+  echo "--- stderr"; cat "$work/stderr"
+  echo "--- stdout (last 20 lines)"; tail -20 "$work/stdout"
+  exit 1
+}
+[ "$rc" = "$status" ] || fail "exit status $rc, expected $status"
+if grep -qE 'AddressSanitizer|LeakSanitizer|runtime error:|terminate called|Segmentation fault' "$work/stderr"; then
+  fail "sanitizer or runtime report"
+fi
+# The fragment, or its parts separated by " ... " (paths in between), each exactly.
+rest=$message
+while [ -n "$rest" ]; do
+  part=${rest%% ... *}
+  [ "$part" = "$rest" ] && rest="" || rest=${rest#* ... }
+  grep -qF -- "$part" "$work/stderr" || grep -qF -- "$part" "$work/stdout" ||
+    fail "output lacks the message: $part"
+done
+if [ "$rc" -eq 1 ] && [ -d "$out" ] && [ -n "$(ls -A "$out")" ]; then
+  fail "failed on its input but left files in $out: $(ls -A "$out" | tr '\n' ' ')"
+fi
+echo "case $name: exit $rc, message found: $message"
