@@ -47,3 +47,10 @@ if(ARMFIT_VALGRIND_TESTS AND NOT ARMFIT_SANITIZE)
             -DOUT=${ARMFIT_HARDENING_DIR}/valgrind -P ${CMAKE_CURRENT_SOURCE_DIR}/valgrind_fit.cmake)
   set_tests_properties("valgrind: memcheck of a small fit" PROPERTIES LABELS valgrind TIMEOUT 1200)
 endif()
+
+if(ARMFIT_SANITIZE)
+  # The outside project links the installed, instrumented static engine with plain flags,
+  # without the sanitizer runtime, so it cannot link; the installed package is tested in the
+  # normal build.
+  set_tests_properties(install_and_consume PROPERTIES LABELS no_asan)
+endif()
