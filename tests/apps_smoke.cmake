@@ -52,6 +52,14 @@ add_test(NAME "cli: a subject with no usable recording exits 1"
 add_test(NAME "synth: regenerating P1 gives the shipped files"
   COMMAND ${CMAKE_COMMAND} -DSYNTH=$<TARGET_FILE:armfit_synth> -DSOURCE=${PROJECT_SOURCE_DIR}
           -DOUT=${ARMFIT_SMOKE_DIR}/synth_P1 -P ${CMAKE_CURRENT_SOURCE_DIR}/smoke_synth.cmake)
+# A demo dataset with a hidden effect (the stretch reflex: the simulator's delay history)
+# regenerates byte for byte from its truth and seed.
+add_test(NAME "synth: regenerating a demo dataset gives the shipped files"
+  COMMAND ${CMAKE_COMMAND} -DSYNTH=$<TARGET_FILE:armfit_synth> -DSOURCE=${PROJECT_SOURCE_DIR}
+          -DNAME=stretch_reflex -DOUT=${ARMFIT_SMOKE_DIR}/synth_demo -P ${CMAKE_CURRENT_SOURCE_DIR}/smoke_demo.cmake)
+add_test(NAME "synth: the angle format refuses a truth with marker gaps"
+  COMMAND ${CMAKE_COMMAND} "-DARGS=$<TARGET_FILE:armfit_synth>|--subject|${PROJECT_SOURCE_DIR}/data/P1.yaml|--truth|${PROJECT_SOURCE_DIR}/data/synthetic/P1.truth.yaml|--format|angle|--out|${ARMFIT_SMOKE_DIR}/synth_gaps|--quiet"
+          -DEXPECT_RC=1 "-DEXPECT_MSG=set gaps: 0" -P ${CMAKE_CURRENT_SOURCE_DIR}/expect_exit.cmake)
 add_test(NAME "synth: --help" COMMAND armfit_synth --help)
 set_tests_properties("synth: --help" PROPERTIES PASS_REGULAR_EXPRESSION "--truth.*--seed.*--out")
 

@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <array>
 #include <cctype>
+#include <charconv>
 #include <cmath>
 #include <limits>
 #include <map>
@@ -169,15 +170,36 @@ std::string angle_csv_text(const MarkerData& m, const TrialRecord& rec, const Pr
       "t,theta\n",
       rec.plan.file_name, number(rec.plan.experiment), load_text(rec.plan.load_kg));
   const double lo = p.t_release - opt.angle_rest_s, hi = p.t_release + opt.angle_after_s;
+  std::size_t first = p.angle.t.size(), last = 0;
   for (std::size_t i = 0; i < p.angle.t.size(); ++i) {
     const double t = p.angle.t[i];
     if (t < lo || t > hi) continue;
-    const double theta = p.angle.theta[i];
-    if (!std::isfinite(theta))
+    first = std::min(first, i);
+    last = i;
+    if (!std::isfinite(p.angle.theta[i]))
       throw std::invalid_argument(fmt::format("{}: a marker gap at {:.3f} s cannot be written in the angle format",
                                               rec.plan.file_name, t - p.t_release));
-    out += fmt::format("{:.9f},{:.5f}\n", t - p.t_release + 0.0, theta);
   }
+  if (first >= last) throw std::runtime_error(fmt::format("{}: no samples around the release", rec.plan.file_name));
+  // The reader infers the rate as (n - 1) / (t_last - t_first) of the values as written;
+  // the time origin is moved by at most a few ns so that this is the frame rate exactly.
+  auto text_of = [](double t) { return fmt::format("{:.9f}", t + 0.0); };
+  auto parsed = [](const std::string& txt) {
+    double v = 0;
+    std::from_chars(txt.data(), txt.data() + txt.size(), v);
+    return v;
+  };
+  double origin = p.t_release;
+  for (int j = 0; j < 200; ++j) {
+    const double o = p.t_release + (j % 2 == 0 ? 1.0 : -1.0) * ((j + 1) / 2) * 1e-9;
+    const double span = parsed(text_of(p.angle.t[last] - o)) - parsed(text_of(p.angle.t[first] - o));
+    if (static_cast<double>(last - first) / span == opt.rate_hz) {
+      origin = o;
+      break;
+    }
+  }
+  for (std::size_t i = first; i <= last; ++i)
+    out += fmt::format("{},{:.5f}\n", text_of(p.angle.t[i] - origin), p.angle.theta[i]);
   return out;
 }
 
