@@ -19,6 +19,7 @@
 #include <vector>
 
 #include "armfit/model.hpp"
+#include "bench_diagnose.hpp"
 #include "bench_fit.hpp"
 #include "io/subject_file.hpp"
 #include "simulate/simulator.hpp"
@@ -94,7 +95,27 @@ int main(int argc, char** argv) {
   app.add_flag("--fit", fit, "Also the fitting benchmarks: objective with 1 and 2 threads, full fits, peak memory");
   app.add_flag("--fit-full", fit_full,
                "--fit plus the optimiser comparison on generated P1-P4 protocols and the tolerance check");
+  armfit_bench::DiagnoseBenchOptions dopt;
+  bool diagnose = false;
+  app.add_flag("--diagnose", diagnose,
+               "Only the diagnosis benchmark: random draws with one hidden catalogue term (or none), "
+               "confusion matrix, detection rate and false positives (about 20 s per draw)");
+  app.add_option("--draws", dopt.draws_per_effect, "--diagnose: draws per catalogue term")->capture_default_str();
+  app.add_option("--null-draws", dopt.null_draws, "--diagnose: draws without a hidden term")->capture_default_str();
+  app.add_option("--draw-seed", dopt.seed, "--diagnose: seed of the draws")->capture_default_str();
+  app.add_option("--only", dopt.only, "--diagnose: one catalogue term (or none) alone");
+  app.add_option("--table", dopt.table_file, "--diagnose: also write the Markdown tables to this file");
   CLI11_PARSE(app, argc, argv);
+  if (diagnose) {
+    try {
+      fmt::print("armfit_bench {} | {} | {} hardware threads\n", today(), cpu_model(), std::thread::hardware_concurrency());
+      armfit_bench::run_diagnose_benchmark(dopt);
+    } catch (const std::exception& e) {
+      fmt::print(stderr, "armfit_bench: error: {}\n", e.what());
+      return 1;
+    }
+    return 0;
+  }
 
   try {
     const armfit::LoadedSubject loaded = armfit::load_subject(subject_file);

@@ -176,8 +176,9 @@ class Engine {
       e.unit = std::string(info.params[q].unit);
       e.value = x[k];
       e.se = u.se[k];
-      e.ci_low = e.value - 1.96 * e.se;
-      e.ci_high = e.value + 1.96 * e.se;
+      // 95 % interval, within the parameter's bounds.
+      e.ci_low = std::max(e.value - 1.96 * e.se, layout.lo[k]);
+      e.ci_high = std::min(e.value + 1.96 * e.se, layout.hi[k]);
       out.push_back(e);
     }
     return out;
@@ -312,7 +313,9 @@ Diagnosis diagnose(const DiagnosisInput& input, ThreadPool& pool, const Diagnosi
       round.candidates.push_back(c);
     }
     for (std::size_t k = 0; k < scores.size() && static_cast<int>(k) < opt.refit_candidates; ++k) {
-      if (!(scores[k].score > 1e-3) || engine.stopped()) break;
+      if (!(scores[k].score > 1e-3) || scores[k].score < opt.refit_score_ratio * scores[0].score ||
+          engine.stopped())
+        break;
       Tried t;
       t.score = scores[k];
       const EffectInfo& info = effect_catalogue()[scores[k].effect];
@@ -471,7 +474,10 @@ Diagnosis diagnose(const DiagnosisInput& input, ThreadPool& pool, const Diagnosi
         "trial-to-trial noise (smallest chi-square p = {:.2g}, before correction for {} tests).",
         d.residuals_before.size(), worst, d.residuals_before.size()));
   } else {
-    for (const Mismatch& m : d.mismatches) s.push_back(describe_mismatch(m) + ".");
+    const std::size_t shown = std::min<std::size_t>(d.mismatches.size(), 4);
+    for (std::size_t i = 0; i < shown; ++i) s.push_back(describe_mismatch(d.mismatches[i]) + ".");
+    if (d.mismatches.size() > shown)
+      s.push_back(fmt::format("... and {} more mismatch windows (result.json, diagnosis.md).", d.mismatches.size() - shown));
   }
   for (const AcceptedEffect& a : d.effects) {
     std::string values;
@@ -486,7 +492,12 @@ Diagnosis diagnose(const DiagnosisInput& input, ThreadPool& pool, const Diagnosi
         a.mae_before, a.mae_after, a.validation_mae_before, a.validation_mae_after, a.evidence.f_statistic,
         a.evidence.p_value));
   }
-  for (const UnexplainedMismatch& u : d.unexplained) {
+  for (std::size_t i = 0; i < d.unexplained.size(); ++i) {
+    const UnexplainedMismatch& u = d.unexplained[i];
+    if (i == 3) {
+      s.push_back(fmt::format("... and {} more unexplained windows (result.json, diagnosis.md).", d.unexplained.size() - 3));
+      break;
+    }
     std::string formula;
     for (const SparseTerm& t : u.description)
       formula += fmt::format("{}{:+.3g} {}", formula.empty() ? "" : " ", t.coefficient, t.term);

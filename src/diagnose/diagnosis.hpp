@@ -156,13 +156,24 @@ struct Diagnosis {
   bool interrupted = false;
 };
 
+/// The refits' local runs: they start next to the optimum, so a looser tolerance than the
+/// fit's (1e-6) loses nothing measurable and halves their cost.
+inline LocalRunOptions refit_run_options() {
+  LocalRunOptions o;
+  o.ftol_rel = 1e-5;
+  o.xtol_rel = 1e-5;
+  o.max_evaluations = 4000;
+  return o;
+}
+
 struct DiagnosisOptions {
   int max_effects = 3;          ///< terms accepted at most
-  int refit_candidates = 3;     ///< best screened candidates refitted per round
+  int refit_candidates = 2;     ///< best screened candidates refitted per round
+  double refit_score_ratio = 0.2;  ///< ... if their screening score is at least this fraction of the best's
   double alpha = 0.05;          ///< family-wise level of each test
   double window_s = 2.0;        ///< analysis window after release [s]
-  LocalRunOptions local{};      ///< optimiser runs of the refits
-  int refit_restarts = 2;       ///< restarts after the first run of a refit
+  LocalRunOptions local = refit_run_options();  ///< optimiser runs of the refits
+  int refit_restarts = 1;       ///< restarts after the first run of a refit
   double left_out_load_kg = 1;  ///< the load left out to check the prediction
 };
 

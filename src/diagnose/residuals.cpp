@@ -226,7 +226,8 @@ std::vector<Mismatch> locate_mismatches(const std::vector<ConfigurationResidual>
   std::vector<Mismatch> out;
   for (const auto& c : residuals) {
     if (!(c.n_eff > 0) || !(c.noise_dof > 2.5)) continue;
-    // Significant windows; overlapping or touching ones of the same sign join into one.
+    // Significant windows; overlapping or touching ones join into one (a residual that
+    // oscillates is one mismatch, not one per half-cycle).
     std::vector<Run> found;
     std::vector<double> found_z, found_p;
     for (const auto& [a, b] : test_windows(c)) {
@@ -236,7 +237,7 @@ std::vector<Mismatch> locate_mismatches(const std::vector<ConfigurationResidual>
       const int sign = z > 0 ? 1 : -1;
       bool merged = false;
       for (std::size_t i = 0; i < found.size(); ++i)
-        if (found[i].sign == sign && a <= found[i].b + 1 && found[i].a <= b + 1) {
+        if (a <= found[i].b + 1 && found[i].a <= b + 1) {  // overlapping or touching: one mismatch
           found[i].a = std::min(found[i].a, a);
           found[i].b = std::max(found[i].b, b);
           if (std::fabs(z) > std::fabs(found_z[i])) found_z[i] = z;

@@ -59,7 +59,7 @@ ConfigurationResidual configuration_residual(const Subject& subject, const FitTa
 /// (runs closer than tau_int merged), each judged by Student's t of the trials' mean residuals
 /// over the window (n - 1 degrees of freedom: trials are independent, whatever the
 /// correlation in time), two-sided, Bonferroni-adjusted over the independent blocks
-/// (N / tau_int) of all configurations; those with adjusted p < alpha. A configuration whose chi2 test fails at
+/// (N / tau_int) of all configurations; those with adjusted p < alpha, overlapping ones joined. A configuration whose chi2 test fails at
 /// alpha / (configurations) without such a window contributes its strongest run.
 std::vector<Mismatch> locate_mismatches(const std::vector<ConfigurationResidual>& residuals,
                                         double alpha);
