@@ -10,6 +10,14 @@ target_compile_definitions(armfit_tests PRIVATE
   ARMFIT_SOURCE_DIR="${PROJECT_SOURCE_DIR}" ARMFIT_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data")
 catch_discover_tests(armfit_tests)
 
+# The diagnosis on the demo datasets (data/demo): one test per dataset, label "demo" (each
+# runs a full fit and diagnosis, 10-30 s).
+add_executable(armfit_demo_tests main.cpp demo/test_demo_diagnosis.cpp)
+target_link_libraries(armfit_demo_tests PRIVATE armfit::engine armfit_warnings Catch2::Catch2
+  nlohmann_json::nlohmann_json)
+target_compile_definitions(armfit_demo_tests PRIVATE ARMFIT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+catch_discover_tests(armfit_demo_tests TEST_PREFIX "demo: " PROPERTIES LABELS demo)
+
 # Allocation counting replaces global operator new, so it has a binary of its own.
 add_executable(armfit_alloc_tests alloc/main.cpp)
 target_link_libraries(armfit_alloc_tests PRIVATE armfit::engine armfit_warnings Catch2::Catch2)

@@ -25,4 +25,4 @@ not_relaxed: {experiment: 1, load: 0, trial: 3, muscle: biceps, force: 8}
 # Random marker gaps of 3-15 frames: 2 inside the analysis window (from 0.25 s before the release to 2 s after it) (the trial
 # is unusable), 1 outside it (harmless).
 gaps: 3
-effects: []   # hidden effects: none implemented yet
+effects: []   # hidden candidate terms (include/armfit/effects.hpp): none; see data/demo/truth/ for truths with one

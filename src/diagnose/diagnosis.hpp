@@ -168,7 +168,7 @@ inline LocalRunOptions refit_run_options() {
 
 struct DiagnosisOptions {
   int max_effects = 3;          ///< terms accepted at most
-  int refit_candidates = 2;     ///< best screened candidates refitted per round
+  int refit_candidates = 3;     ///< best screened candidates refitted per round
   double refit_score_ratio = 0.2;  ///< ... if their screening score is at least this fraction of the best's
   double alpha = 0.05;          ///< family-wise level of each test
   double window_s = 2.0;        ///< analysis window after release [s]

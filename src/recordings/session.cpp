@@ -2,6 +2,7 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <cmath>
 #include <fstream>
 #include <map>
@@ -52,7 +53,10 @@ RecordingsResult process_recordings(const LoadedSubject& subject, double window_
   std::vector<ProcessedTrial> processed;
   std::vector<std::pair<std::size_t, ProcessedTrial>> unreadable;  // entry index, record
   std::vector<std::size_t> entry_of;                                // processed -> entry index
-  std::map<double, std::size_t> rate_count;
+  // Frame rates and how many trials have each; rates within 1e-6 relative are one rate (an
+  // angle file's rate is inferred from its times, which carry rounding).
+  std::vector<std::pair<double, std::size_t>> rate_count;
+  const auto same_rate = [](double a, double b) { return std::abs(a - b) <= 1e-6 * std::max(a, b); };
   for (std::size_t i = 0; i < subject.recordings.size(); ++i) {
     const RecordingEntry& e = subject.recordings[i];
     try {
@@ -67,7 +71,12 @@ RecordingsResult process_recordings(const LoadedSubject& subject, double window_
         t = process_trial(m, subject.markers, e, window_s);
       }
       t.file = e.file_as_written;
-      ++rate_count[t.rate_hz];
+      const auto it = std::find_if(rate_count.begin(), rate_count.end(),
+                                   [&](const auto& rc) { return same_rate(rc.first, t.rate_hz); });
+      if (it == rate_count.end())
+        rate_count.emplace_back(t.rate_hz, 1);
+      else
+        ++it->second;
       processed.push_back(std::move(t));
       entry_of.push_back(i);
     } catch (const InputError& err) {
@@ -77,17 +86,17 @@ RecordingsResult process_recordings(const LoadedSubject& subject, double window_
 
   // Every trial must share one frame rate: the one most trials have.
   if (!rate_count.empty()) {
-    double common = rate_count.begin()->first;
-    for (const auto& [rate, n] : rate_count)
-      if (n > rate_count[common]) common = rate;
+    std::pair<double, std::size_t> common = rate_count.front();
+    for (const auto& rc : rate_count)
+      if (rc.second > common.second) common = rc;
     for (std::size_t k = processed.size(); k-- > 0;) {
-      if (processed[k].rate_hz == common) continue;
+      if (same_rate(processed[k].rate_hz, common.first)) continue;
       const RecordingEntry& e = subject.recordings[entry_of[k]];
       unreadable.emplace_back(entry_of[k],
                               left_out(e, window_s,
                                        fmt::format("frame rate {} Hz differs from the {} Hz of the "
                                                    "other trials",
-                                                   processed[k].rate_hz, common)));
+                                                   processed[k].rate_hz, common.first)));
       processed.erase(processed.begin() + static_cast<long>(k));
       entry_of.erase(entry_of.begin() + static_cast<long>(k));
     }

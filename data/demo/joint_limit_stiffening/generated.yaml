@@ -2,7 +2,7 @@
 # (release instant, resting angle, faults). Like the truth file it is the generator's
 # hidden side: the fit must never read it.
 synthetic: true
-subject: P1
+subject: P2
 subject_file: "data/demo/joint_limit_stiffening.yaml"
 truth_file: "data/demo/truth/joint_limit_stiffening.truth.yaml"
 seed: 105
@@ -16,479 +16,479 @@ trials:
     experiment: 1
     load: 0                    # kg
     trial: 1
-    release_time: 1.040297     # s after frame 1
-    release_frame: 210         # first frame at or after the release
-    theta0: 1.547304           # rad (88.65 deg), resting angle
-    trigger_accel: 24.214      # m/s^2, trigger block
+    release_time: 4.406545     # s after frame 1
+    release_frame: 883         # first frame at or after the release
+    theta0: 1.562153           # rad (89.50 deg), resting angle
+    trigger_accel: 16.182      # m/s^2, trigger block
     not_relaxed: false
     gaps: []
   - file: exp1_0kg_t02.csv
     experiment: 1
     load: 0                    # kg
     trial: 2
-    release_time: 2.912446     # s after frame 1
-    release_frame: 584         # first frame at or after the release
-    theta0: 1.571547           # rad (90.04 deg), resting angle
-    trigger_accel: 22.935      # m/s^2, trigger block
+    release_time: 1.711921     # s after frame 1
+    release_frame: 344         # first frame at or after the release
+    theta0: 1.564361           # rad (89.63 deg), resting angle
+    trigger_accel: 15.839      # m/s^2, trigger block
     not_relaxed: false
     gaps: []
   - file: exp1_0kg_t03.csv
     experiment: 1
     load: 0                    # kg
     trial: 3
-    release_time: 0.696600     # s after frame 1
-    release_frame: 141         # first frame at or after the release
-    theta0: 1.574090           # rad (90.19 deg), resting angle
-    trigger_accel: 22.609      # m/s^2, trigger block
+    release_time: 4.176689     # s after frame 1
+    release_frame: 837         # first frame at or after the release
+    theta0: 1.543560           # rad (88.44 deg), resting angle
+    trigger_accel: 19.398      # m/s^2, trigger block
     not_relaxed: false
     gaps: []
   - file: exp1_0kg_t04.csv
     experiment: 1
     load: 0                    # kg
     trial: 4
-    release_time: 2.581205     # s after frame 1
-    release_frame: 518         # first frame at or after the release
-    theta0: 1.568077           # rad (89.84 deg), resting angle
-    trigger_accel: 24.205      # m/s^2, trigger block
+    release_time: 4.579163     # s after frame 1
+    release_frame: 917         # first frame at or after the release
+    theta0: 1.602196           # rad (91.80 deg), resting angle
+    trigger_accel: 17.608      # m/s^2, trigger block
     not_relaxed: false
     gaps: []
   - file: exp1_0kg_t05.csv
     experiment: 1
     load: 0                    # kg
     trial: 5
-    release_time: 3.279353     # s after frame 1
-    release_frame: 657         # first frame at or after the release
-    theta0: 1.551070           # rad (88.87 deg), resting angle
-    trigger_accel: 17.708      # m/s^2, trigger block
+    release_time: 4.288309     # s after frame 1
+    release_frame: 859         # first frame at or after the release
+    theta0: 1.583548           # rad (90.73 deg), resting angle
+    trigger_accel: 16.083      # m/s^2, trigger block
     not_relaxed: false
     gaps: []
   - file: exp1_1kg_t06.csv
     experiment: 1
     load: 1                    # kg
     trial: 6
-    release_time: 4.299015     # s after frame 1
-    release_frame: 861         # first frame at or after the release
-    theta0: 1.572946           # rad (90.12 deg), resting angle
-    trigger_accel: 24.275      # m/s^2, trigger block
+    release_time: 0.836740     # s after frame 1
+    release_frame: 169         # first frame at or after the release
+    theta0: 1.568499           # rad (89.87 deg), resting angle
+    trigger_accel: 16.635      # m/s^2, trigger block
     not_relaxed: false
     gaps: []
   - file: exp1_1kg_t07.csv
     experiment: 1
     load: 1                    # kg
     trial: 7
-    release_time: 3.718064     # s after frame 1
-    release_frame: 745         # first frame at or after the release
-    theta0: 1.583134           # rad (90.71 deg), resting angle
-    trigger_accel: 23.460      # m/s^2, trigger block
+    release_time: 0.841371     # s after frame 1
+    release_frame: 170         # first frame at or after the release
+    theta0: 1.538349           # rad (88.14 deg), resting angle
+    trigger_accel: 16.118      # m/s^2, trigger block
     not_relaxed: false
     gaps: []
   - file: exp1_1kg_t08.csv
     experiment: 1
     load: 1                    # kg
     trial: 8
-    release_time: 3.623267     # s after frame 1
-    release_frame: 726         # first frame at or after the release
-    theta0: 1.548154           # rad (88.70 deg), resting angle
-    trigger_accel: 15.933      # m/s^2, trigger block
+    release_time: 1.666377     # s after frame 1
+    release_frame: 335         # first frame at or after the release
+    theta0: 1.574367           # rad (90.20 deg), resting angle
+    trigger_accel: 21.051      # m/s^2, trigger block
     not_relaxed: false
     gaps: []
   - file: exp1_1kg_t09.csv
     experiment: 1
     load: 1                    # kg
     trial: 9
-    release_time: 1.963057     # s after frame 1
-    release_frame: 394         # first frame at or after the release
-    theta0: 1.519930           # rad (87.09 deg), resting angle
-    trigger_accel: 15.515      # m/s^2, trigger block
+    release_time: 3.523961     # s after frame 1
+    release_frame: 706         # first frame at or after the release
+    theta0: 1.557976           # rad (89.27 deg), resting angle
+    trigger_accel: 21.214      # m/s^2, trigger block
     not_relaxed: false
     gaps: []
   - file: exp1_1kg_t10.csv
     experiment: 1
     load: 1                    # kg
     trial: 10
-    release_time: 1.570029     # s after frame 1
-    release_frame: 316         # first frame at or after the release
-    theta0: 1.561033           # rad (89.44 deg), resting angle
-    trigger_accel: 20.572      # m/s^2, trigger block
+    release_time: 3.919321     # s after frame 1
+    release_frame: 785         # first frame at or after the release
+    theta0: 1.601121           # rad (91.74 deg), resting angle
+    trigger_accel: 16.949      # m/s^2, trigger block
     not_relaxed: false
     gaps: []
   - file: exp1_2kg_t11.csv
     experiment: 1
     load: 2                    # kg
     trial: 11
-    release_time: 3.135326     # s after frame 1
-    release_frame: 629         # first frame at or after the release
-    theta0: 1.574101           # rad (90.19 deg), resting angle
-    trigger_accel: 17.298      # m/s^2, trigger block
+    release_time: 2.092114     # s after frame 1
+    release_frame: 420         # first frame at or after the release
+    theta0: 1.579286           # rad (90.49 deg), resting angle
+    trigger_accel: 15.453      # m/s^2, trigger block
     not_relaxed: false
     gaps: []
   - file: exp1_2kg_t12.csv
     experiment: 1
     load: 2                    # kg
     trial: 12
-    release_time: 0.829524     # s after frame 1
-    release_frame: 167         # first frame at or after the release
-    theta0: 1.565555           # rad (89.70 deg), resting angle
-    trigger_accel: 16.312      # m/s^2, trigger block
+    release_time: 1.673857     # s after frame 1
+    release_frame: 336         # first frame at or after the release
+    theta0: 1.557179           # rad (89.22 deg), resting angle
+    trigger_accel: 20.221      # m/s^2, trigger block
     not_relaxed: false
     gaps: []
   - file: exp1_2kg_t13.csv
     experiment: 1
     load: 2                    # kg
     trial: 13
-    release_time: 2.344894     # s after frame 1
-    release_frame: 470         # first frame at or after the release
-    theta0: 1.556285           # rad (89.17 deg), resting angle
-    trigger_accel: 21.013      # m/s^2, trigger block
+    release_time: 3.353265     # s after frame 1
+    release_frame: 672         # first frame at or after the release
+    theta0: 1.568964           # rad (89.90 deg), resting angle
+    trigger_accel: 21.999      # m/s^2, trigger block
     not_relaxed: false
     gaps: []
   - file: exp1_0kg_t14.csv
     experiment: 1
     load: 0                    # kg
     trial: 14
-    release_time: 1.713944     # s after frame 1
-    release_frame: 344         # first frame at or after the release
-    theta0: 1.564513           # rad (89.64 deg), resting angle
-    trigger_accel: 21.837      # m/s^2, trigger block
+    release_time: 2.079191     # s after frame 1
+    release_frame: 417         # first frame at or after the release
+    theta0: 1.541921           # rad (88.35 deg), resting angle
+    trigger_accel: 17.150      # m/s^2, trigger block
     not_relaxed: false
     gaps: []
   - file: exp1_0kg_t15.csv
     experiment: 1
     load: 0                    # kg
     trial: 15
-    release_time: 3.572788     # s after frame 1
-    release_frame: 716         # first frame at or after the release
-    theta0: 1.556728           # rad (89.19 deg), resting angle
-    trigger_accel: 18.972      # m/s^2, trigger block
+    release_time: 4.042347     # s after frame 1
+    release_frame: 810         # first frame at or after the release
+    theta0: 1.578175           # rad (90.42 deg), resting angle
+    trigger_accel: 24.888      # m/s^2, trigger block
     not_relaxed: false
     gaps: []
   - file: exp1_0kg_t16.csv
     experiment: 1
     load: 0                    # kg
     trial: 16
-    release_time: 3.979470     # s after frame 1
-    release_frame: 797         # first frame at or after the release
-    theta0: 1.588780           # rad (91.03 deg), resting angle
-    trigger_accel: 15.584      # m/s^2, trigger block
+    release_time: 3.492031     # s after frame 1
+    release_frame: 700         # first frame at or after the release
+    theta0: 1.572016           # rad (90.07 deg), resting angle
+    trigger_accel: 22.606      # m/s^2, trigger block
     not_relaxed: false
     gaps: []
   - file: exp2_0kg_t01.csv
     experiment: 2
     load: 0                    # kg
     trial: 1
-    release_time: 4.709095     # s after frame 1
-    release_frame: 943         # first frame at or after the release
-    theta0: 2.618230           # rad (150.01 deg), resting angle
-    trigger_accel: 15.220      # m/s^2, trigger block
+    release_time: 4.314663     # s after frame 1
+    release_frame: 864         # first frame at or after the release
+    theta0: 2.625664           # rad (150.44 deg), resting angle
+    trigger_accel: 17.882      # m/s^2, trigger block
     not_relaxed: false
     gaps: []
   - file: exp2_0kg_t02.csv
     experiment: 2
     load: 0                    # kg
     trial: 2
-    release_time: 3.686007     # s after frame 1
-    release_frame: 739         # first frame at or after the release
-    theta0: 2.580611           # rad (147.86 deg), resting angle
-    trigger_accel: 17.387      # m/s^2, trigger block
+    release_time: 1.846031     # s after frame 1
+    release_frame: 371         # first frame at or after the release
+    theta0: 2.644092           # rad (151.50 deg), resting angle
+    trigger_accel: 18.484      # m/s^2, trigger block
     not_relaxed: false
     gaps: []
   - file: exp2_0kg_t03.csv
     experiment: 2
     load: 0                    # kg
     trial: 3
-    release_time: 1.773221     # s after frame 1
-    release_frame: 356         # first frame at or after the release
-    theta0: 2.621502           # rad (150.20 deg), resting angle
-    trigger_accel: 18.611      # m/s^2, trigger block
+    release_time: 4.445147     # s after frame 1
+    release_frame: 891         # first frame at or after the release
+    theta0: 2.632250           # rad (150.82 deg), resting angle
+    trigger_accel: 23.466      # m/s^2, trigger block
     not_relaxed: false
     gaps: []
   - file: exp2_0kg_t04.csv
     experiment: 2
     load: 0                    # kg
     trial: 4
-    release_time: 2.540031     # s after frame 1
-    release_frame: 510         # first frame at or after the release
-    theta0: 2.641107           # rad (151.32 deg), resting angle
-    trigger_accel: 15.763      # m/s^2, trigger block
+    release_time: 1.870587     # s after frame 1
+    release_frame: 376         # first frame at or after the release
+    theta0: 2.618247           # rad (150.01 deg), resting angle
+    trigger_accel: 20.487      # m/s^2, trigger block
     not_relaxed: false
     gaps: []
   - file: exp2_0kg_t05.csv
     experiment: 2
     load: 0                    # kg
     trial: 5
-    release_time: 4.344356     # s after frame 1
-    release_frame: 870         # first frame at or after the release
-    theta0: 2.629982           # rad (150.69 deg), resting angle
-    trigger_accel: 18.311      # m/s^2, trigger block
+    release_time: 0.688327     # s after frame 1
+    release_frame: 139         # first frame at or after the release
+    theta0: 2.584692           # rad (148.09 deg), resting angle
+    trigger_accel: 15.826      # m/s^2, trigger block
     not_relaxed: false
     gaps: []
   - file: exp2_1kg_t06.csv
     experiment: 2
     load: 1                    # kg
     trial: 6
-    release_time: 1.042076     # s after frame 1
-    release_frame: 210         # first frame at or after the release
-    theta0: 2.583587           # rad (148.03 deg), resting angle
-    trigger_accel: 23.044      # m/s^2, trigger block
+    release_time: 3.395286     # s after frame 1
+    release_frame: 681         # first frame at or after the release
+    theta0: 2.613929           # rad (149.77 deg), resting angle
+    trigger_accel: 17.252      # m/s^2, trigger block
     not_relaxed: false
     gaps: []
   - file: exp2_1kg_t07.csv
     experiment: 2
     load: 1                    # kg
     trial: 7
-    release_time: 2.554887     # s after frame 1
-    release_frame: 512         # first frame at or after the release
-    theta0: 2.627328           # rad (150.53 deg), resting angle
-    trigger_accel: 23.933      # m/s^2, trigger block
+    release_time: 0.524614     # s after frame 1
+    release_frame: 106         # first frame at or after the release
+    theta0: 2.650022           # rad (151.84 deg), resting angle
+    trigger_accel: 18.206      # m/s^2, trigger block
     not_relaxed: false
     gaps: []
   - file: exp2_1kg_t08.csv
     experiment: 2
     load: 1                    # kg
     trial: 8
-    release_time: 4.014454     # s after frame 1
-    release_frame: 804         # first frame at or after the release
-    theta0: 2.642062           # rad (151.38 deg), resting angle
-    trigger_accel: 24.403      # m/s^2, trigger block
+    release_time: 1.347601     # s after frame 1
+    release_frame: 271         # first frame at or after the release
+    theta0: 2.608313           # rad (149.45 deg), resting angle
+    trigger_accel: 23.864      # m/s^2, trigger block
     not_relaxed: false
     gaps: []
   - file: exp2_1kg_t09.csv
     experiment: 2
     load: 1                    # kg
     trial: 9
-    release_time: 2.097995     # s after frame 1
-    release_frame: 421         # first frame at or after the release
-    theta0: 2.603562           # rad (149.17 deg), resting angle
-    trigger_accel: 21.167      # m/s^2, trigger block
+    release_time: 2.924369     # s after frame 1
+    release_frame: 586         # first frame at or after the release
+    theta0: 2.598171           # rad (148.86 deg), resting angle
+    trigger_accel: 19.548      # m/s^2, trigger block
     not_relaxed: false
     gaps: []
   - file: exp2_1kg_t10.csv
     experiment: 2
     load: 1                    # kg
     trial: 10
-    release_time: 3.409036     # s after frame 1
-    release_frame: 683         # first frame at or after the release
-    theta0: 2.616099           # rad (149.89 deg), resting angle
-    trigger_accel: 20.261      # m/s^2, trigger block
+    release_time: 3.558977     # s after frame 1
+    release_frame: 713         # first frame at or after the release
+    theta0: 2.648731           # rad (151.76 deg), resting angle
+    trigger_accel: 17.129      # m/s^2, trigger block
     not_relaxed: false
     gaps: []
   - file: exp2_2kg_t11.csv
     experiment: 2
     load: 2                    # kg
     trial: 11
-    release_time: 4.375827     # s after frame 1
-    release_frame: 877         # first frame at or after the release
-    theta0: 2.604423           # rad (149.22 deg), resting angle
-    trigger_accel: 19.911      # m/s^2, trigger block
+    release_time: 2.448791     # s after frame 1
+    release_frame: 491         # first frame at or after the release
+    theta0: 2.603463           # rad (149.17 deg), resting angle
+    trigger_accel: 17.246      # m/s^2, trigger block
     not_relaxed: false
     gaps: []
   - file: exp2_2kg_t12.csv
     experiment: 2
     load: 2                    # kg
     trial: 12
-    release_time: 1.578071     # s after frame 1
-    release_frame: 317         # first frame at or after the release
-    theta0: 2.625961           # rad (150.46 deg), resting angle
-    trigger_accel: 22.661      # m/s^2, trigger block
+    release_time: 3.300525     # s after frame 1
+    release_frame: 662         # first frame at or after the release
+    theta0: 2.618690           # rad (150.04 deg), resting angle
+    trigger_accel: 22.104      # m/s^2, trigger block
     not_relaxed: false
     gaps: []
   - file: exp2_2kg_t13.csv
     experiment: 2
     load: 2                    # kg
     trial: 13
-    release_time: 1.668693     # s after frame 1
-    release_frame: 335         # first frame at or after the release
-    theta0: 2.635680           # rad (151.01 deg), resting angle
-    trigger_accel: 20.172      # m/s^2, trigger block
+    release_time: 1.285592     # s after frame 1
+    release_frame: 259         # first frame at or after the release
+    theta0: 2.622759           # rad (150.27 deg), resting angle
+    trigger_accel: 21.108      # m/s^2, trigger block
     not_relaxed: false
     gaps: []
   - file: exp2_0kg_t14.csv
     experiment: 2
     load: 0                    # kg
     trial: 14
-    release_time: 1.590173     # s after frame 1
-    release_frame: 320         # first frame at or after the release
-    theta0: 2.616481           # rad (149.91 deg), resting angle
-    trigger_accel: 18.457      # m/s^2, trigger block
+    release_time: 2.794246     # s after frame 1
+    release_frame: 560         # first frame at or after the release
+    theta0: 2.609329           # rad (149.50 deg), resting angle
+    trigger_accel: 17.434      # m/s^2, trigger block
     not_relaxed: false
     gaps: []
   - file: exp2_0kg_t15.csv
     experiment: 2
     load: 0                    # kg
     trial: 15
-    release_time: 3.199333     # s after frame 1
-    release_frame: 641         # first frame at or after the release
-    theta0: 2.633531           # rad (150.89 deg), resting angle
-    trigger_accel: 21.015      # m/s^2, trigger block
+    release_time: 2.173027     # s after frame 1
+    release_frame: 436         # first frame at or after the release
+    theta0: 2.606795           # rad (149.36 deg), resting angle
+    trigger_accel: 23.878      # m/s^2, trigger block
     not_relaxed: false
     gaps: []
   - file: exp2_0kg_t16.csv
     experiment: 2
     load: 0                    # kg
     trial: 16
-    release_time: 0.991049     # s after frame 1
-    release_frame: 200         # first frame at or after the release
-    theta0: 2.604421           # rad (149.22 deg), resting angle
-    trigger_accel: 24.415      # m/s^2, trigger block
+    release_time: 4.534264     # s after frame 1
+    release_frame: 908         # first frame at or after the release
+    theta0: 2.620021           # rad (150.12 deg), resting angle
+    trigger_accel: 22.527      # m/s^2, trigger block
     not_relaxed: false
     gaps: []
   - file: exp3_0kg_t01.csv
     experiment: 3
     load: 0                    # kg
     trial: 1
-    release_time: 4.706764     # s after frame 1
-    release_frame: 943         # first frame at or after the release
-    theta0: 0.777518           # rad (44.55 deg), resting angle
-    trigger_accel: 16.656      # m/s^2, trigger block
+    release_time: 2.674095     # s after frame 1
+    release_frame: 536         # first frame at or after the release
+    theta0: 0.788545           # rad (45.18 deg), resting angle
+    trigger_accel: 17.439      # m/s^2, trigger block
     not_relaxed: false
     gaps: []
   - file: exp3_0kg_t02.csv
     experiment: 3
     load: 0                    # kg
     trial: 2
-    release_time: 1.374495     # s after frame 1
-    release_frame: 276         # first frame at or after the release
-    theta0: 0.760259           # rad (43.56 deg), resting angle
-    trigger_accel: 20.790      # m/s^2, trigger block
+    release_time: 1.858152     # s after frame 1
+    release_frame: 373         # first frame at or after the release
+    theta0: 0.782558           # rad (44.84 deg), resting angle
+    trigger_accel: 16.735      # m/s^2, trigger block
     not_relaxed: false
     gaps: []
   - file: exp3_0kg_t03.csv
     experiment: 3
     load: 0                    # kg
     trial: 3
-    release_time: 0.642667     # s after frame 1
-    release_frame: 130         # first frame at or after the release
-    theta0: 0.794015           # rad (45.49 deg), resting angle
-    trigger_accel: 23.729      # m/s^2, trigger block
+    release_time: 3.103394     # s after frame 1
+    release_frame: 622         # first frame at or after the release
+    theta0: 0.804006           # rad (46.07 deg), resting angle
+    trigger_accel: 24.046      # m/s^2, trigger block
     not_relaxed: false
     gaps: []
   - file: exp3_0kg_t04.csv
     experiment: 3
     load: 0                    # kg
     trial: 4
-    release_time: 3.290972     # s after frame 1
-    release_frame: 660         # first frame at or after the release
-    theta0: 0.795418           # rad (45.57 deg), resting angle
-    trigger_accel: 20.103      # m/s^2, trigger block
+    release_time: 3.583293     # s after frame 1
+    release_frame: 718         # first frame at or after the release
+    theta0: 0.771984           # rad (44.23 deg), resting angle
+    trigger_accel: 16.357      # m/s^2, trigger block
     not_relaxed: false
     gaps: []
   - file: exp3_0kg_t05.csv
     experiment: 3
     load: 0                    # kg
     trial: 5
-    release_time: 2.944768     # s after frame 1
-    release_frame: 590         # first frame at or after the release
-    theta0: 0.798779           # rad (45.77 deg), resting angle
-    trigger_accel: 18.710      # m/s^2, trigger block
+    release_time: 0.625289     # s after frame 1
+    release_frame: 127         # first frame at or after the release
+    theta0: 0.799948           # rad (45.83 deg), resting angle
+    trigger_accel: 22.260      # m/s^2, trigger block
     not_relaxed: false
     gaps: []
   - file: exp3_1kg_t06.csv
     experiment: 3
     load: 1                    # kg
     trial: 6
-    release_time: 0.799793     # s after frame 1
-    release_frame: 161         # first frame at or after the release
-    theta0: 0.806790           # rad (46.23 deg), resting angle
-    trigger_accel: 20.056      # m/s^2, trigger block
+    release_time: 1.385804     # s after frame 1
+    release_frame: 279         # first frame at or after the release
+    theta0: 0.773629           # rad (44.33 deg), resting angle
+    trigger_accel: 20.389      # m/s^2, trigger block
     not_relaxed: false
     gaps: []
   - file: exp3_1kg_t07.csv
     experiment: 3
     load: 1                    # kg
     trial: 7
-    release_time: 0.886765     # s after frame 1
-    release_frame: 179         # first frame at or after the release
-    theta0: 0.769508           # rad (44.09 deg), resting angle
-    trigger_accel: 21.481      # m/s^2, trigger block
+    release_time: 1.656911     # s after frame 1
+    release_frame: 333         # first frame at or after the release
+    theta0: 0.807484           # rad (46.27 deg), resting angle
+    trigger_accel: 21.103      # m/s^2, trigger block
     not_relaxed: false
     gaps: []
   - file: exp3_1kg_t08.csv
     experiment: 3
     load: 1                    # kg
     trial: 8
-    release_time: 1.754258     # s after frame 1
-    release_frame: 352         # first frame at or after the release
-    theta0: 0.769861           # rad (44.11 deg), resting angle
-    trigger_accel: 19.490      # m/s^2, trigger block
+    release_time: 3.472076     # s after frame 1
+    release_frame: 696         # first frame at or after the release
+    theta0: 0.772617           # rad (44.27 deg), resting angle
+    trigger_accel: 19.199      # m/s^2, trigger block
     not_relaxed: false
     gaps: []
   - file: exp3_1kg_t09.csv
     experiment: 3
     load: 1                    # kg
     trial: 9
-    release_time: 2.458055     # s after frame 1
-    release_frame: 493         # first frame at or after the release
-    theta0: 0.782250           # rad (44.82 deg), resting angle
-    trigger_accel: 17.335      # m/s^2, trigger block
+    release_time: 2.509983     # s after frame 1
+    release_frame: 503         # first frame at or after the release
+    theta0: 0.797626           # rad (45.70 deg), resting angle
+    trigger_accel: 19.366      # m/s^2, trigger block
     not_relaxed: false
     gaps: []
   - file: exp3_1kg_t10.csv
     experiment: 3
     load: 1                    # kg
     trial: 10
-    release_time: 2.519246     # s after frame 1
-    release_frame: 505         # first frame at or after the release
-    theta0: 0.804637           # rad (46.10 deg), resting angle
-    trigger_accel: 20.621      # m/s^2, trigger block
+    release_time: 2.463058     # s after frame 1
+    release_frame: 494         # first frame at or after the release
+    theta0: 0.795139           # rad (45.56 deg), resting angle
+    trigger_accel: 17.607      # m/s^2, trigger block
     not_relaxed: false
     gaps: []
   - file: exp3_2kg_t11.csv
     experiment: 3
     load: 2                    # kg
     trial: 11
-    release_time: 1.411962     # s after frame 1
-    release_frame: 284         # first frame at or after the release
-    theta0: 0.789600           # rad (45.24 deg), resting angle
-    trigger_accel: 20.891      # m/s^2, trigger block
+    release_time: 3.201508     # s after frame 1
+    release_frame: 642         # first frame at or after the release
+    theta0: 0.833699           # rad (47.77 deg), resting angle
+    trigger_accel: 19.550      # m/s^2, trigger block
     not_relaxed: false
     gaps: []
   - file: exp3_2kg_t12.csv
     experiment: 3
     load: 2                    # kg
     trial: 12
-    release_time: 1.452341     # s after frame 1
-    release_frame: 292         # first frame at or after the release
-    theta0: 0.748982           # rad (42.91 deg), resting angle
-    trigger_accel: 22.281      # m/s^2, trigger block
+    release_time: 0.715586     # s after frame 1
+    release_frame: 145         # first frame at or after the release
+    theta0: 0.761697           # rad (43.64 deg), resting angle
+    trigger_accel: 21.383      # m/s^2, trigger block
     not_relaxed: false
     gaps: []
   - file: exp3_2kg_t13.csv
     experiment: 3
     load: 2                    # kg
     trial: 13
-    release_time: 3.560040     # s after frame 1
-    release_frame: 714         # first frame at or after the release
-    theta0: 0.781009           # rad (44.75 deg), resting angle
-    trigger_accel: 17.241      # m/s^2, trigger block
+    release_time: 0.583485     # s after frame 1
+    release_frame: 118         # first frame at or after the release
+    theta0: 0.805798           # rad (46.17 deg), resting angle
+    trigger_accel: 19.907      # m/s^2, trigger block
     not_relaxed: false
     gaps: []
   - file: exp3_0kg_t14.csv
     experiment: 3
     load: 0                    # kg
     trial: 14
-    release_time: 1.196683     # s after frame 1
-    release_frame: 241         # first frame at or after the release
-    theta0: 0.746024           # rad (42.74 deg), resting angle
-    trigger_accel: 19.628      # m/s^2, trigger block
+    release_time: 4.302004     # s after frame 1
+    release_frame: 862         # first frame at or after the release
+    theta0: 0.791632           # rad (45.36 deg), resting angle
+    trigger_accel: 17.348      # m/s^2, trigger block
     not_relaxed: false
     gaps: []
   - file: exp3_0kg_t15.csv
     experiment: 3
     load: 0                    # kg
     trial: 15
-    release_time: 1.457119     # s after frame 1
-    release_frame: 293         # first frame at or after the release
-    theta0: 0.776352           # rad (44.48 deg), resting angle
-    trigger_accel: 15.525      # m/s^2, trigger block
+    release_time: 3.649364     # s after frame 1
+    release_frame: 731         # first frame at or after the release
+    theta0: 0.787746           # rad (45.13 deg), resting angle
+    trigger_accel: 24.893      # m/s^2, trigger block
     not_relaxed: false
     gaps: []
   - file: exp3_0kg_t16.csv
     experiment: 3
     load: 0                    # kg
     trial: 16
-    release_time: 2.134033     # s after frame 1
-    release_frame: 428         # first frame at or after the release
-    theta0: 0.777699           # rad (44.56 deg), resting angle
-    trigger_accel: 15.733      # m/s^2, trigger block
+    release_time: 2.833659     # s after frame 1
+    release_frame: 568         # first frame at or after the release
+    theta0: 0.805523           # rad (46.15 deg), resting angle
+    trigger_accel: 18.468      # m/s^2, trigger block
     not_relaxed: false
     gaps: []

@@ -1,4 +1,4 @@
-# recordings: list of the synthetic protocol of P1 (armfit_synth, seed 105), to paste into the
+# recordings: list of the synthetic protocol of P2 (armfit_synth, seed 105), to paste into the
 # subject file; paths relative to the subject file's folder.
 recordings:
   - {file: joint_limit_stiffening/exp1_0kg_t01.csv, experiment: 1, load: 0, note: synthetic}

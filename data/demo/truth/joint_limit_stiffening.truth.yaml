@@ -1,21 +1,21 @@
 # HIDDEN TRUTH of the demo dataset data/demo/joint_limit_stiffening.yaml (armfit_synth --seed 105):
 # the extension limit stiffens exponentially with depth (ligaments), the flexion limit does not;
 # the journal's story: felt mostly at maximum extension, which held-out experiment 1 reaches deepest.
-# The passive parameters and noise are those of data/synthetic/P1.truth.yaml; no
+# The passive parameters and noise are those of data/synthetic/P2.truth.yaml; no
 # not-relaxed trial and no marker gaps, so that the hidden effect is the only departure
 # from the journal's model. armfit's processing, fit and diagnosis never read this file.
 synthetic: true
-subject: P1
+subject: P2
 params:
-  b_arm: 0.08    # N m s/rad
-  k_m1:  380     # N/m, biceps
-  b_m1:  3.6     # N s/m
-  k_m2:  40      # N/m, triceps
-  b_m2:  4.0     # N s/m
-  k_lim: 50      # N m/rad (far above Table 3: with its values the arm swings far past the limit, model-notes.md)
-  b_lim: 2.8     # N m s/rad
+  b_arm: 0.21    # N m s/rad
+  k_m1:  360     # N/m, biceps
+  b_m1:  1.1     # N s/m
+  k_m2:  25      # N/m, triceps
+  b_m2:  1.2     # N s/m
+  k_lim: 65      # N m/rad (far above Table 3: with its values the arm swings far past the limit, model-notes.md)
+  b_lim: 2.9     # N m s/rad
 noise: {marker_sd_mm: 0.3, drift_mm: 3.0, theta0_sd_deg: 1.0}
 not_relaxed: null
 gaps: 0
 effects:
-  - {name: joint_limit_stiffening, k_lim_exp1: 3}
+  - {name: joint_limit_stiffening, k_lim_exp1: 30}

@@ -17,4 +17,4 @@ noise: {marker_sd_mm: 0.3, drift_mm: 3.0, theta0_sd_deg: 1.0}
 not_relaxed: null
 gaps: 0
 effects:
-  - {name: muscle_passive_nonlinear, k_e2: 1.2}
+  - {name: muscle_passive_nonlinear, k_e2: 2.5}

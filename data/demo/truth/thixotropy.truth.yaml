@@ -17,4 +17,4 @@ noise: {marker_sd_mm: 0.3, drift_mm: 3.0, theta0_sd_deg: 1.0}
 not_relaxed: null
 gaps: 0
 effects:
-  - {name: thixotropy, k_thix: 0.4}
+  - {name: thixotropy, k_thix: 1.0}

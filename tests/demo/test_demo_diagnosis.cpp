@@ -1,0 +1,94 @@
+// The diagnosis on the demo datasets (data/demo): each hides one catalogue term, or none.
+// For each: the right name comes first (or the verdict is "none"), the fitted magnitude's
+// 95 % interval holds the hidden truth, and the MAE improves. The truths are read here, by
+// the test, never by the diagnosis.
+#include <catch2/catch.hpp>
+
+#include <nlohmann/json.hpp>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+
+#include "armfit/effects.hpp"
+#include "pipeline/subject_fit.hpp"
+#include "synth/truth_file.hpp"
+
+namespace fs = std::filesystem;
+using nlohmann::json;
+
+namespace {
+
+json run_demo(const std::string& name) {
+  armfit::SubjectRunOptions o;
+  o.subject_file = fs::path(ARMFIT_SOURCE_DIR) / "data" / "demo" / (name + ".yaml");
+  o.out_dir = fs::temp_directory_path() / ("armfit_demo_test_" + name);
+  o.surfaces = false;
+  o.threads = 2;
+  armfit::run_subject_fit(o);
+  std::ifstream in(o.out_dir / "result.json");
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return json::parse(ss.str());
+}
+
+void check_demo(const std::string& name) {
+  const armfit::SyntheticTruth truth = armfit::load_truth(fs::path(ARMFIT_SOURCE_DIR) / "data" / "demo" / "truth" /
+                                                          (name + ".truth.yaml"));
+  const json r = run_demo(name);
+  const json& d = r.at("diagnosis");
+  INFO(name << ": verdict " << d.at("verdict") << ", summary " << d.at("summary").dump(1));
+  if (truth.effect_names.empty()) {
+    CHECK(d.at("verdict") == "none");
+    CHECK(d.at("effects").empty());
+    CHECK(d.at("mismatches").empty());
+    return;
+  }
+  REQUIRE(truth.effect_names.size() == 1);
+  REQUIRE(!d.at("effects").empty());
+  const json& e = d.at("effects").at(0);
+  CHECK(e.at("name") == truth.effect_names[0]);
+  CHECK(d.at("verdict") == "explained");
+  CHECK(e.at("mae_after").get<double>() < e.at("mae_before").get<double>());
+  CHECK(e.at("validation_mae_after").get<double>() < e.at("validation_mae_before").get<double>());
+  if (e.at("name") != truth.effect_names[0]) return;
+  // Every parameter of the term whose truth is non-zero: the truth inside the 95 % interval.
+  const auto values = truth.effects.as_array();
+  const armfit::EffectInfo& info = armfit::effect_catalogue()[armfit::find_effect(truth.effect_names[0])];
+  for (const json& p : e.at("parameters")) {
+    std::size_t index = armfit::EffectParams<>::size;
+    for (std::size_t q = 0; q < info.n_params; ++q)
+      if (p.at("name") == std::string(info.params[q].name)) index = info.params[q].index;
+    REQUIRE(index < armfit::EffectParams<>::size);
+    const double truth_value = values[index];
+    const double lo = p.at("ci95").at(0).get<double>(), hi = p.at("ci95").at(1).get<double>();
+    INFO(p.at("name") << " = " << p.at("value") << " [" << lo << ", " << hi << "], truth " << truth_value);
+    if (truth_value != 0) {
+      CHECK(lo <= truth_value);
+      CHECK(truth_value <= hi);
+    }
+  }
+}
+
+}  // namespace
+
+#define DEMO_CASE(name) \
+  TEST_CASE("demo " #name, "[demo]") { check_demo(#name); }
+
+DEMO_CASE(none_P1)
+DEMO_CASE(none_P2)
+DEMO_CASE(none_P3)
+DEMO_CASE(none_P4)
+DEMO_CASE(joint_coulomb_friction)
+DEMO_CASE(joint_limit_stiffening)
+DEMO_CASE(muscle_passive_nonlinear)
+DEMO_CASE(residual_muscle_tone)
+DEMO_CASE(inertia_error)
+DEMO_CASE(gravity_moment_error)
+DEMO_CASE(orientation_offset)
+DEMO_CASE(stretch_reflex)
+DEMO_CASE(quadratic_damping)
+DEMO_CASE(angle_offset)
+DEMO_CASE(thixotropy)
