@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <map>
 
 #include "diagnose/statistics.hpp"
 
@@ -220,9 +221,21 @@ Mismatch describe(const ConfigurationResidual& c, const Run& r, double z, double
 
 std::vector<Mismatch> locate_mismatches(const std::vector<ConfigurationResidual>& residuals,
                                         double alpha) {
-  std::size_t tests = 0;
-  for (const auto& c : residuals)
-    if (c.n_eff > 0 && c.noise_dof > 2.5) tests += test_windows(c).size();
+  // Half of alpha for the windows, half for the configurations' chi-square tests (which see
+  // a disagreement spread thinly over a whole configuration). The windows' Bonferroni count
+  // is their effective number: windows shorter than the noise's correlation time, or
+  // overlapping by half, are not independent tests; at each length L at most 2 N / max(L, tau).
+  double tests = 0;
+  std::size_t configs = 0;
+  for (const auto& c : residuals) {
+    if (!(c.n_eff > 0) || !(c.noise_dof > 2.5)) continue;
+    ++configs;
+    std::map<std::size_t, std::size_t> per_length;
+    for (const auto& [a, b] : test_windows(c)) ++per_length[b - a + 1];
+    for (const auto& [L, count] : per_length)
+      tests += std::min(static_cast<double>(count),
+                        std::ceil(2 * static_cast<double>(c.t.size()) / std::max(static_cast<double>(L), c.tau_int)));
+  }
   std::vector<Mismatch> out;
   for (const auto& c : residuals) {
     if (!(c.n_eff > 0) || !(c.noise_dof > 2.5)) continue;
@@ -230,9 +243,15 @@ std::vector<Mismatch> locate_mismatches(const std::vector<ConfigurationResidual>
     // oscillates is one mismatch, not one per half-cycle).
     std::vector<Run> found;
     std::vector<double> found_z, found_p;
+    double best_z = 0;
+    std::pair<std::size_t, std::size_t> best_w{0, 0};
     for (const auto& [a, b] : test_windows(c)) {
       const double z = window_statistic(c, a, b);
-      const double p = std::min(1.0, t_sf_two_sided(z, c.noise_dof) * static_cast<double>(tests));
+      if (std::fabs(z) > std::fabs(best_z)) {
+        best_z = z;
+        best_w = {a, b};
+      }
+      const double p = std::min(1.0, t_sf_two_sided(z, c.noise_dof) * tests * 2);
       if (!(p < alpha)) continue;
       const int sign = z > 0 ? 1 : -1;
       bool merged = false;
@@ -251,6 +270,9 @@ std::vector<Mismatch> locate_mismatches(const std::vector<ConfigurationResidual>
         found_p.push_back(p);
       }
     }
+    const double p_config = std::min(1.0, c.p_value * static_cast<double>(configs) * 2);
+    if (found.empty() && p_config < alpha)  // spread thinly: reported at its strongest window
+      out.push_back(describe(c, {best_w.first, best_w.second, best_z > 0 ? 1 : -1}, best_z, p_config));
     for (std::size_t i = 0; i < found.size(); ++i) out.push_back(describe(c, found[i], found_z[i], found_p[i]));
   }
   std::stable_sort(out.begin(), out.end(), [](const Mismatch& x, const Mismatch& y) { return x.p_value < y.p_value; });

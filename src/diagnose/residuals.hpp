@@ -46,7 +46,7 @@ class TrialSimulator {
 
 /// Smoothing of the trials' variance over time [s] (half width): more degrees of freedom for
 /// the noise estimate than n - 1 at each sample.
-inline constexpr double noise_smoothing_s = 0.25;
+inline constexpr double noise_smoothing_s = 0.5;
 
 /// Residual statistics of one configuration (see ConfigurationResidual). The noise of the
 /// mean residual at sample k is sqrt(s_k^2 / n), s_k^2 the trials' variance about their own
@@ -55,12 +55,13 @@ ConfigurationResidual configuration_residual(const Subject& subject, const FitTa
                                              const TargetSimulations& sims, const ModelPoint& point,
                                              bool held_out, double smooth_s = 0.1);
 
-/// Windows of systematic disagreement: runs of samples with |residual| > 2 noise of one sign
-/// (runs closer than tau_int merged), each judged by Student's t of the trials' mean residuals
-/// over the window (n - 1 degrees of freedom: trials are independent, whatever the
-/// correlation in time), two-sided, Bonferroni-adjusted over the independent blocks
-/// (N / tau_int) of all configurations; those with adjusted p < alpha, overlapping ones joined. A configuration whose chi2 test fails at
-/// alpha / (configurations) without such a window contributes its strongest run.
+/// Windows of systematic disagreement. Fixed windows (0.1-1.6 s, shifted by half their
+/// length, and the whole configuration) are each tested by their mean residual against its
+/// SD under the noise (per-sample SDs and autocorrelation rho), Student's t with the noise
+/// estimate's degrees of freedom, two-sided, Bonferroni-adjusted over the effective number of
+/// windows of all configurations, at alpha / 2; significant windows that overlap are one
+/// mismatch. A configuration whose chi-square test fails at alpha / 2 (Bonferroni over the
+/// configurations) without such a window is reported at its strongest window.
 std::vector<Mismatch> locate_mismatches(const std::vector<ConfigurationResidual>& residuals,
                                         double alpha);
 
