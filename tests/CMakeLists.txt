@@ -21,7 +21,13 @@ catch_discover_tests(armfit_demo_tests TEST_PREFIX "demo: " PROPERTIES LABELS de
 # Allocation counting replaces global operator new, so it has a binary of its own.
 add_executable(armfit_alloc_tests alloc/main.cpp)
 target_link_libraries(armfit_alloc_tests PRIVATE armfit::engine armfit_warnings Catch2::Catch2)
-catch_discover_tests(armfit_alloc_tests TEST_PREFIX "alloc: ")
+# Not under ASan: its allocator and a replaced global operator new do not mix (ASan reports
+# an alloc-dealloc mismatch inside SUNDIALS' vector destruction); label no_asan.
+if(ARMFIT_SANITIZE)
+  catch_discover_tests(armfit_alloc_tests TEST_PREFIX "alloc: " PROPERTIES LABELS no_asan)
+else()
+  catch_discover_tests(armfit_alloc_tests TEST_PREFIX "alloc: ")
+endif()
 
 if(ARMFIT_BUILD_APPS)
   include(${CMAKE_CURRENT_SOURCE_DIR}/apps_smoke.cmake)
