@@ -55,11 +55,15 @@ TEST_CASE("moving average keeps constants and averages neighbours", "[diagnose][
 
 // Pure noise, strongly correlated in time (as soft-tissue drift is): the windows located in
 // it must be rare. Trials are the truth plus AR(1) noise; the simulation is the truth, so any
-// located mismatch is a false positive.
+// located mismatch is a false positive. As in the journal's protocol the configurations have
+// 8, 5 or 3 trials, and their noise levels differ (a factor 4 from quietest to noisiest), so
+// the pooled noise estimate is no better than it is in practice.
 TEST_CASE("correlated pure noise locates few mismatches", "[diagnose][statistics]") {
   std::mt19937_64 rng(11);
   std::normal_distribution<double> n01;
-  const std::size_t N = 401, n_trials = 5, configs = 6;
+  const std::size_t N = 401, configs = 6;
+  const std::size_t trials_of[configs] = {8, 5, 3, 8, 5, 3};
+  const double level_of[configs] = {1.0, 1.0, 2.0, 0.5, 1.5, 2.0};
   const int draws = 200;
   int false_positives = 0, config_level = 0;
   for (int d = 0; d < draws; ++d) {
@@ -74,13 +78,14 @@ TEST_CASE("correlated pure noise locates few mismatches", "[diagnose][statistics
       sims.mean.theta.assign(N, 1.0);
       sims.mean.omega.assign(N, 0.0);
       t.mean.assign(N, 0.0);
+      const std::size_t n_trials = trials_of[c];
       for (std::size_t j = 0; j < n_trials; ++j) {
         std::vector<double> trial(N);
         double x = n01(rng);
         for (std::size_t k = 0; k < N; ++k) {
-          trial[k] = 1.0 + 0.01 * x;
+          trial[k] = 1.0 + 0.01 * level_of[c] * x;
           x = rho * x + std::sqrt(1 - rho * rho) * n01(rng);
-          t.mean[k] += trial[k] / n_trials;
+          t.mean[k] += trial[k] / static_cast<double>(n_trials);
         }
         t.trials.push_back(trial);
         t.trial_theta0.push_back(1.0);
@@ -92,6 +97,7 @@ TEST_CASE("correlated pure noise locates few mismatches", "[diagnose][statistics
       s.limits = {2.618, 0.873};
       rs.push_back(configuration_residual(s, t, sims, ModelPoint{}, false));
     }
+    moderate_noise(rs);
     if (!locate_mismatches(rs, 0.05).empty()) ++false_positives;
     bool cfg = false;
     for (const auto& r : rs) cfg = cfg || r.p_value * configs < 0.05;

@@ -104,6 +104,7 @@ class Engine {
       a.residuals.push_back(configuration_residual(subject_, all_[i], a.sims[i], point, held_out_[i]));
       if (moments) a.moments.push_back(moment_deviation(subject_, all_[i], a.sims[i], point, held_out_[i]));
     }
+    moderate_noise(a.residuals);
     return a;
   }
 
@@ -294,7 +295,14 @@ Diagnosis diagnose(const DiagnosisInput& input, ThreadPool& pool, const Diagnosi
     for (std::size_t i = 0; i < all.size(); ++i) rows.push_back({&engine.all()[i], &analysis.moments[i]});
     const ScreeningProblem problem = build_screening_problem(*input.subject, rows, current);
     const std::vector<CandidateScore> scores = screen_candidates(problem, current);
-    const double alpha_each = opt.alpha / static_cast<double>(std::max<std::size_t>(scores.size(), 1));
+    // The candidates refitted: the best few by the screen. Each is tested at alpha over their
+    // number (Bonferroni); the screen's choice among all terms is guarded by the prediction
+    // check, and a false alarm on clean data is decided by the location, not here.
+    std::size_t n_refit = 0;
+    while (n_refit < scores.size() && static_cast<int>(n_refit) < opt.refit_candidates &&
+           scores[n_refit].score > 1e-3 && scores[n_refit].score >= opt.refit_score_ratio * scores[0].score)
+      ++n_refit;
+    const double alpha_each = opt.alpha / static_cast<double>(std::max<std::size_t>(n_refit, 1));
 
     struct Tried {
       CandidateScore score;
@@ -312,10 +320,7 @@ Diagnosis diagnose(const DiagnosisInput& input, ThreadPool& pool, const Diagnosi
       c.screening_score = s.score;
       round.candidates.push_back(c);
     }
-    for (std::size_t k = 0; k < scores.size() && static_cast<int>(k) < opt.refit_candidates; ++k) {
-      if (!(scores[k].score > 1e-3) || scores[k].score < opt.refit_score_ratio * scores[0].score ||
-          engine.stopped())
-        break;
+    for (std::size_t k = 0; k < n_refit && !engine.stopped(); ++k) {
       Tried t;
       t.score = scores[k];
       const EffectInfo& info = effect_catalogue()[scores[k].effect];

@@ -41,8 +41,8 @@ struct ConfigurationResidual {
   double noise_dof = 0;      ///< degrees of freedom of the noise estimate
   double tau_int = 1;   ///< integrated autocorrelation time of the noise [samples]
   double n_eff = 0;     ///< effective independent samples = N / tau_int
-  double chi2 = 0;      ///< sum (residual / noise)^2 (nu - 2) / nu / tau_int: ~ chi^2(n_eff) under the null (nu: dof of the noise estimate)
-  double p_value = 1;   ///< of chi2 against chi^2(n_eff)
+  double chi2 = 0;      ///< sum (residual / noise)^2 / tau_int: ~ n_eff F(n_eff, noise_dof) under the null
+  double p_value = 1;   ///< of chi2 / n_eff against F(n_eff, noise_dof)
   double mae = 0;       ///< mean |measured - simulated| (configuration_mae of the averaged fit) [rad]
   std::size_t n_trials = 0;
 };

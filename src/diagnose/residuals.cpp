@@ -125,13 +125,46 @@ ConfigurationResidual configuration_residual(const Subject& subject, const FitTa
   // z_k = residual / noise is Student- rather than normal-distributed, and E z^2 = nu / (nu - 2).
   const double nu = static_cast<double>(n - 1) *
                     std::max(1.0, static_cast<double>(std::min(N, 2 * half + 1)) / c.tau_int);
-  double sum = 0;
-  for (std::size_t k = 0; k < N; ++k) sum += (c.residual[k] / c.noise[k]) * (c.residual[k] / c.noise[k]);
   c.noise_dof = nu;
-  c.chi2 = nu > 2.5 ? sum * (nu - 2) / nu / c.tau_int : 0.0;
-  c.p_value = nu > 2.5 ? chi2_sf(c.chi2, c.n_eff) : 1.0;
+  update_chi2(c);
   c.trial_residuals = std::move(r);
   return c;
+}
+
+void update_chi2(ConfigurationResidual& c) {
+  const double nu = c.noise_dof;
+  double sum = 0;
+  for (std::size_t k = 0; k < c.t.size(); ++k) sum += (c.residual[k] / c.noise[k]) * (c.residual[k] / c.noise[k]);
+  // The noise estimate's error is common to all samples (it is smoothed over a second), so
+  // (chi2 / n_eff) / (s^2 / sigma^2) ~ F(n_eff, nu).
+  c.chi2 = sum / c.tau_int;
+  c.p_value = nu > 0 && c.n_eff > 0 ? f_sf(c.chi2 / c.n_eff, c.n_eff, nu) : 1.0;
+}
+
+void moderate_noise(std::vector<ConfigurationResidual>& residuals, double prior_dof) {
+  // The prior: the trials' variance pooled over the configurations and their samples,
+  // weighted by each estimate's degrees of freedom.
+  double num = 0, den = 0;
+  for (const auto& c : residuals) {
+    if (!(c.noise_dof > 0) || c.n_trials < 2) continue;
+    double mean_var = 0;
+    for (double s : c.noise) mean_var += s * s * static_cast<double>(c.n_trials);
+    mean_var /= static_cast<double>(c.noise.size());
+    num += c.noise_dof * mean_var;
+    den += c.noise_dof;
+  }
+  if (!(den > 0)) return;
+  const double prior_var = num / den;
+  for (auto& c : residuals) {
+    if (!(c.noise_dof > 0) || c.n_trials < 2) continue;
+    const double n = static_cast<double>(c.n_trials);
+    for (double& s : c.noise) {
+      const double v = s * s * n;
+      s = std::sqrt((c.noise_dof * v + prior_dof * prior_var) / (c.noise_dof + prior_dof) / n);
+    }
+    c.noise_dof += prior_dof;
+    update_chi2(c);
+  }
 }
 
 namespace {
@@ -228,7 +261,7 @@ std::vector<Mismatch> locate_mismatches(const std::vector<ConfigurationResidual>
   double tests = 0;
   std::size_t configs = 0;
   for (const auto& c : residuals) {
-    if (!(c.n_eff > 0) || !(c.noise_dof > 2.5)) continue;
+    if (!(c.n_eff > 0) || !(c.noise_dof > 0)) continue;
     ++configs;
     std::map<std::size_t, std::size_t> per_length;
     for (const auto& [a, b] : test_windows(c)) ++per_length[b - a + 1];
@@ -238,7 +271,7 @@ std::vector<Mismatch> locate_mismatches(const std::vector<ConfigurationResidual>
   }
   std::vector<Mismatch> out;
   for (const auto& c : residuals) {
-    if (!(c.n_eff > 0) || !(c.noise_dof > 2.5)) continue;
+    if (!(c.n_eff > 0) || !(c.noise_dof > 0)) continue;
     // Significant windows; overlapping or touching ones join into one (a residual that
     // oscillates is one mismatch, not one per half-cycle).
     std::vector<Run> found;

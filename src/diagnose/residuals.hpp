@@ -55,6 +55,16 @@ ConfigurationResidual configuration_residual(const Subject& subject, const FitTa
                                              const TargetSimulations& sims, const ModelPoint& point,
                                              bool held_out, double smooth_s = 0.1);
 
+/// Recomputes chi2 and p_value from residual, noise, noise_dof and tau_int.
+void update_chi2(ConfigurationResidual& c);
+
+/// Moderates each configuration's noise estimate with the subject's pooled one (empirical
+/// Bayes, as the moderated t-statistic of Smyth 2004): s^2 -> (nu s^2 + d0 s0^2) / (nu + d0),
+/// nu -> nu + d0, s0^2 the trials' variance pooled over all configurations. Three trials
+/// alone say little about their noise; the same markers and skin in the other
+/// configurations say more.
+void moderate_noise(std::vector<ConfigurationResidual>& residuals, double prior_dof = 4);
+
 /// Windows of systematic disagreement. Fixed windows (0.1-1.6 s, shifted by half their
 /// length, and the whole configuration) are each tested by their mean residual against its
 /// SD under the noise (per-sample SDs and autocorrelation rho), Student's t with the noise
