@@ -162,7 +162,7 @@ inline LocalRunOptions refit_run_options() {
   LocalRunOptions o;
   o.ftol_rel = 1e-5;
   o.xtol_rel = 1e-5;
-  o.max_evaluations = 4000;
+  o.max_evaluations = 2500;
   return o;
 }
 
