@@ -39,6 +39,25 @@ double beta_continued_fraction(double x, double a, double b) {
   return h;
 }
 
+// Q(a, x) = 1 - P(a, x) by its continued fraction (modified Lentz), for x >= a + 1.
+double gamma_q_continued_fraction(double a, double x) {
+  constexpr double tiny = 1e-300;
+  double b = x + 1 - a, c = 1 / tiny, d = 1 / b, h = d;
+  for (int i = 1; i < 1000; ++i) {
+    const double an = -i * (i - a);
+    b += 2;
+    d = an * d + b;
+    if (std::fabs(d) < tiny) d = tiny;
+    c = b + an / c;
+    if (std::fabs(c) < tiny) c = tiny;
+    d = 1 / d;
+    const double delta = d * c;
+    h *= delta;
+    if (std::fabs(delta - 1) < 1e-16) break;
+  }
+  return std::exp(a * std::log(x) - x - std::lgamma(a)) * h;
+}
+
 }  // namespace
 
 double incomplete_beta(double x, double a, double b) {
@@ -63,22 +82,7 @@ double incomplete_gamma_p(double a, double x) {
     }
     return std::min(1.0, sum * std::exp(log_front));
   }
-  // Continued fraction for Q (modified Lentz).
-  constexpr double tiny = 1e-300;
-  double b = x + 1 - a, c = 1 / tiny, d = 1 / b, h = d;
-  for (int i = 1; i < 1000; ++i) {
-    const double an = -i * (i - a);
-    b += 2;
-    d = an * d + b;
-    if (std::fabs(d) < tiny) d = tiny;
-    c = b + an / c;
-    if (std::fabs(c) < tiny) c = tiny;
-    d = 1 / d;
-    const double delta = d * c;
-    h *= delta;
-    if (std::fabs(delta - 1) < 1e-16) break;
-  }
-  return std::max(0.0, 1 - std::exp(log_front) * h);
+  return std::max(0.0, 1 - gamma_q_continued_fraction(a, x));
 }
 
 double chi2_sf(double x, double k) {
@@ -86,23 +90,7 @@ double chi2_sf(double x, double k) {
   if (!(x > 0)) return 1;
   const double a = k / 2, z = x / 2;
   if (z < a + 1) return 1 - incomplete_gamma_p(a, z);
-  // Q directly from the continued fraction, accurate far in the tail.
-  const double log_front = a * std::log(z) - z - std::lgamma(a);
-  constexpr double tiny = 1e-300;
-  double b = z + 1 - a, c = 1 / tiny, d = 1 / b, h = d;
-  for (int i = 1; i < 1000; ++i) {
-    const double an = -i * (i - a);
-    b += 2;
-    d = an * d + b;
-    if (std::fabs(d) < tiny) d = tiny;
-    c = b + an / c;
-    if (std::fabs(c) < tiny) c = tiny;
-    d = 1 / d;
-    const double delta = d * c;
-    h *= delta;
-    if (std::fabs(delta - 1) < 1e-16) break;
-  }
-  return std::exp(log_front) * h;
+  return gamma_q_continued_fraction(a, z);  // directly: accurate far in the tail
 }
 
 double f_sf(double f, double d1, double d2) {
