@@ -294,7 +294,13 @@ Diagnosis diagnose(const DiagnosisInput& input, ThreadPool& pool, const Diagnosi
     std::vector<ScreeningRows> rows;
     for (std::size_t i = 0; i < all.size(); ++i) rows.push_back({&engine.all()[i], &analysis.moments[i]});
     const ScreeningProblem problem = build_screening_problem(*input.subject, rows, current);
-    const std::vector<CandidateScore> scores = screen_candidates(problem, current);
+    std::vector<CandidateScore> scores = screen_candidates(problem, current);
+    scores.erase(std::remove_if(scores.begin(), scores.end(),
+                                [&](const CandidateScore& c) {
+                                  return std::find(opt.excluded_terms.begin(), opt.excluded_terms.end(),
+                                                   effect_catalogue()[c.effect].name) != opt.excluded_terms.end();
+                                }),
+                 scores.end());
     // The candidates refitted: the best few by the screen. Each is tested at alpha over their
     // number (Bonferroni); the screen's choice among all terms is guarded by the prediction
     // check, and a false alarm on clean data is decided by the location, not here.
@@ -453,17 +459,22 @@ Diagnosis diagnose(const DiagnosisInput& input, ThreadPool& pool, const Diagnosi
     std::vector<ScreeningRows> rows;
     for (std::size_t i = 0; i < all.size(); ++i) rows.push_back({&engine.all()[i], &d.moment_after[i]});
     const ScreeningProblem problem = build_screening_problem(*input.subject, rows, current);
+    // The shape of dM over all configurations: missing physics acts everywhere, and one
+    // configuration alone has too few effective samples to describe it.
+    std::vector<std::size_t> configs;
+    double n_eff = 0;
+    for (std::size_t i = 0; i < all.size(); ++i) {
+      configs.push_back(i);
+      n_eff += analysis.residuals[i].n_eff;
+    }
+    double explained = 0;
+    const std::vector<SparseTerm> description =
+        sparse_description(problem, rows, configs, input.subject->limits, n_eff, explained);
     for (const Mismatch& m : located) {
       UnexplainedMismatch u;
       u.where = m;
-      std::vector<std::size_t> configs;
-      double n_eff = 0;
-      for (std::size_t i = 0; i < all.size(); ++i)
-        if (all[i].experiment == m.experiment && std::abs(all[i].load_kg - m.load_kg) < 1e-9) {
-          configs.push_back(i);
-          n_eff += analysis.residuals[i].n_eff;
-        }
-      u.description = sparse_description(problem, rows, configs, input.subject->limits, n_eff, u.explained_fraction);
+      u.description = description;
+      u.explained_fraction = explained;
       d.unexplained.push_back(u);
     }
   }
@@ -509,7 +520,7 @@ Diagnosis diagnose(const DiagnosisInput& input, ThreadPool& pool, const Diagnosi
     s.push_back(fmt::format(
         "Unexplained: {} remains and no catalogue term explains it{}.", describe_mismatch(u.where),
         formula.empty() ? ""
-                        : fmt::format("; dM(t) ~ {} there (explains {:.0f} % of its variance)", formula,
+                        : fmt::format("; over all configurations dM(t) ~ {} (explains {:.0f} % of its variance)", formula,
                                       100 * u.explained_fraction)));
   }
   if (d.interrupted) s.push_back("The diagnosis was interrupted; what it reached is reported.");

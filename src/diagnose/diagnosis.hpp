@@ -126,8 +126,8 @@ struct SparseTerm {
 
 struct UnexplainedMismatch {
   Mismatch where;
-  std::vector<SparseTerm> description;  ///< sparse fit of dM(t) over a generic library
-  double explained_fraction = 0;        ///< of the weighted dM variance in the mismatch's configurations
+  std::vector<SparseTerm> description;  ///< sparse fit of dM(t) over a generic library (all configurations)
+  double explained_fraction = 0;        ///< of the weighted dM variance of all configurations
 };
 
 enum class Verdict { none, explained, unexplained };
@@ -175,6 +175,9 @@ struct DiagnosisOptions {
   LocalRunOptions local = refit_run_options();  ///< optimiser runs of the refits
   int refit_restarts = 1;       ///< restarts after the first run of a refit
   double left_out_load_kg = 1;  ///< the load left out to check the prediction
+  /// Catalogue terms not to consider (names): to rule out physics known to be absent, or to
+  /// see what the diagnosis says of an effect outside the catalogue.
+  std::vector<std::string> excluded_terms;
 };
 
 /// Everything the diagnosis needs: the subject, its averaged configurations (all

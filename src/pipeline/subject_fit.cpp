@@ -174,7 +174,7 @@ SubjectRunSummary run_subject_fit(const SubjectRunOptions& o) {
       fmt::print(*log, "  {}\n", line);
       log->flush();
     };
-    diagnosis = diagnose(in, pool, DiagnosisOptions{}, o.solver, o.stop, say);
+    diagnosis = diagnose(in, pool, o.diagnosis, o.solver, o.stop, say);
     r.diagnosis = &diagnosis;
   }
   r.outcome.interrupted = r.outcome.interrupted || (o.stop && o.stop->load());

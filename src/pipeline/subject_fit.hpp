@@ -7,6 +7,7 @@
 #include <filesystem>
 #include <ostream>
 
+#include "diagnose/diagnosis.hpp"
 #include "simulate/simulator.hpp"
 
 namespace armfit {
@@ -17,6 +18,7 @@ struct SubjectRunOptions {
   unsigned threads = 0;               ///< 0: the hardware's
   bool surfaces = true;               ///< compute and draw the MAE surfaces
   bool diagnose = true;               ///< run the diagnosis of model mismatch after the fit
+  DiagnosisOptions diagnosis{};       ///< its settings
   int surface_points = 11;            ///< per axis
   SolverOptions solver{};
   const std::atomic<bool>* stop = nullptr;  ///< set by Ctrl-C: finish cleanly with what was reached

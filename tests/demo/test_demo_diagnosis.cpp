@@ -21,10 +21,11 @@ using nlohmann::json;
 
 namespace {
 
-json run_demo(const std::string& name) {
+json run_demo(const std::string& name, const std::vector<std::string>& excluded = {}) {
   armfit::SubjectRunOptions o;
+  o.diagnosis.excluded_terms = excluded;
   o.subject_file = fs::path(ARMFIT_SOURCE_DIR) / "data" / "demo" / (name + ".yaml");
-  o.out_dir = fs::temp_directory_path() / ("armfit_demo_test_" + name);
+  o.out_dir = fs::temp_directory_path() / ("armfit_demo_test_" + name + (excluded.empty() ? "" : "_excluded"));
   o.surfaces = false;
   o.threads = 2;
   armfit::run_subject_fit(o);
@@ -92,3 +93,22 @@ DEMO_CASE(stretch_reflex)
 DEMO_CASE(quadratic_damping)
 DEMO_CASE(angle_offset)
 DEMO_CASE(thixotropy)
+
+// An effect outside the catalogue: the Coulomb-friction demo diagnosed with that term ruled
+// out. The mismatch is still located; no other term may take its name; what remains is
+// reported as unexplained, its dM described by the generic library, whose first term is the
+// friction's own signature, a torque against the motion: sign(theta') with a negative
+// coefficient.
+TEST_CASE("demo joint_coulomb_friction with friction outside the catalogue", "[demo]") {
+  const json r = run_demo("joint_coulomb_friction", {"joint_coulomb_friction"});
+  const json& d = r.at("diagnosis");
+  INFO(d.at("summary").dump(1));
+  REQUIRE(d.at("verdict") == "unexplained");
+  REQUIRE(!d.at("unexplained").empty());
+  CHECK(!d.at("mismatches").empty());
+  bool friction_like = false;
+  for (const json& u : d.at("unexplained"))
+    for (const json& t : u.at("description"))
+      if (t.at("term") == "sign(theta')" && t.at("coefficient").get<double>() < 0) friction_like = true;
+  CHECK(friction_like);
+}
