@@ -358,8 +358,9 @@ std::string format_diagnosis_text(const Diagnosis& d, const std::string& subject
 
   if (!d.unexplained.empty()) {
     put("## What the catalogue does not explain\n\n");
-    put("A sparse fit of the moment deviation dM(t) [N m] over a generic library of terms, in "
-        "the configurations of each remaining mismatch:\n\n");
+    put("A sparse fit of the moment deviation dM(t) [N m] over a generic library of terms, over "
+        "all configurations (missing physics acts everywhere; one configuration alone has too few "
+        "effective samples), for each remaining mismatch:\n\n");
     for (const UnexplainedMismatch& u : d.unexplained) {
       put(fmt::format("- {} (size {} mrad, {} noise, p {}):\n\n      {}\n\n", where_text(u.where),
                       mrad(u.where.size_rad), fixed(u.where.size_noise, 1), p_text(u.where.p_value),
