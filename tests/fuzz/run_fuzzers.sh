@@ -29,7 +29,7 @@ for t in subject params vicon; do
     "$work" "${seeds[@]}" "$here/regressions/$t" > "$build/fuzz-$t.log" 2>&1
   rc=$?
   runs=$(grep -oE 'stat::number_of_executed_units: *[0-9]+' "$build/fuzz-$t.log" | grep -oE '[0-9]+$')
-  cov=$(grep -E '^#[0-9]+ *DONE' "$build/fuzz-$t.log" | grep -oE 'cov: [0-9]+ ft: [0-9]+')
+  cov=$(grep -E '^#[0-9]+[[:space:]]+DONE' "$build/fuzz-$t.log" | grep -oE 'cov: [0-9]+ ft: [0-9]+')
   echo "fuzz_$t: $(( $(date +%s) - start )) s, ${runs:-?} inputs executed, ${cov:-}, $(ls "$work" | wc -l) new corpus inputs, exit $rc"
   if [ "$rc" -ne 0 ]; then
     status=1
