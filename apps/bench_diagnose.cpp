@@ -64,7 +64,6 @@ void run_diagnose_benchmark(const DiagnoseBenchOptions& o) {
   const char* subjects[] = {"P1", "P2", "P3", "P4"};
   std::vector<Draw> plan;
   for (const MagnitudeRange& r : ranges) {
-    if (!o.only.empty() && o.only != r.effect) continue;
     for (int i = 0; i < o.draws_per_effect; ++i) {
       Draw d;
       d.truth_effect = r.effect;
@@ -76,14 +75,17 @@ void run_diagnose_benchmark(const DiagnoseBenchOptions& o) {
       plan.push_back(d);
     }
   }
-  if (o.only.empty() || o.only == "none")
-    for (int i = 0; i < o.null_draws; ++i) {
-      Draw d;
-      d.truth_effect = "none";
-      d.subject = subjects[static_cast<std::size_t>(rng.uniform() * 4) % 4];
-      d.seed = 1000 + static_cast<std::uint64_t>(rng.uniform() * 1e6);
-      plan.push_back(d);
-    }
+  for (int i = 0; i < o.null_draws; ++i) {
+    Draw d;
+    d.truth_effect = "none";
+    d.subject = subjects[static_cast<std::size_t>(rng.uniform() * 4) % 4];
+    d.seed = 1000 + static_cast<std::uint64_t>(rng.uniform() * 1e6);
+    plan.push_back(d);
+  }
+  // --only keeps the draws of one term: the same draws as in the full run.
+  if (!o.only.empty())
+    plan.erase(std::remove_if(plan.begin(), plan.end(), [&](const Draw& d) { return d.truth_effect != o.only; }),
+               plan.end());
   armfit::ThreadPool pool(2);
   fmt::print("diagnosis benchmark: {} draws ({} per term, {} without), 2 threads\n", plan.size(), o.draws_per_effect,
              o.null_draws);

@@ -12,6 +12,8 @@
 #include <sstream>
 #include <string>
 
+#include <unistd.h>
+
 #include "armfit/effects.hpp"
 #include "pipeline/subject_fit.hpp"
 #include "synth/truth_file.hpp"
@@ -25,7 +27,9 @@ json run_demo(const std::string& name, const std::vector<std::string>& excluded 
   armfit::SubjectRunOptions o;
   o.diagnosis.excluded_terms = excluded;
   o.subject_file = fs::path(ARMFIT_SOURCE_DIR) / "data" / "demo" / (name + ".yaml");
-  o.out_dir = fs::temp_directory_path() / ("armfit_demo_test_" + name + (excluded.empty() ? "" : "_excluded"));
+  // Per process: two test runs at once (a release and a sanitizer build) must not share it.
+  o.out_dir = fs::temp_directory_path() / ("armfit_demo_test_" + std::to_string(::getpid()) + "_" + name +
+                                           (excluded.empty() ? "" : "_excluded"));
   o.surfaces = false;
   o.threads = 2;
   armfit::run_subject_fit(o);
