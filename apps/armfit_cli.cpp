@@ -49,6 +49,10 @@ int run_simulate(const SimulateOptions& o) {
     throw armfit::InputError("--duration", 0, "", "duration must be a positive number of seconds");
   if (!(o.rate > 0) || !std::isfinite(o.rate))
     throw armfit::InputError("--rate", 0, "", "rate must be a positive number of Hz");
+  if (o.duration * o.rate > 1e7)
+    throw armfit::InputError("--duration", 0, "",
+                             fmt::format("{:g} s at {:g} Hz is {:.3g} samples; at most 1e7 are written", o.duration,
+                                         o.rate, o.duration * o.rate));
 
   armfit::LoadedSubject loaded = armfit::load_subject(o.subject);
   for (const auto& w : loaded.warnings) fmt::print(stderr, "warning: {}\n", w);
@@ -131,7 +135,7 @@ int main(int argc, char** argv) {
                  "recordings, fits the seven passive parameters, predicts the held-out experiment "
                  "and writes params.yaml, result.json, CSVs and figures");
   app.add_option("--out", mo.out, "Results folder (default results/<subject>/)");
-  app.add_option("--threads", mo.threads, "Threads for the objective (default: the hardware's)");
+  app.add_option("--threads", mo.threads, "Threads for the objective, 1-256 (default: the hardware's)");
   app.add_flag("--no-surfaces", mo.no_surfaces, "Skip the MAE surfaces (21 pairs of parameters)");
   app.add_flag("--no-diagnose", mo.no_diagnose,
                "Skip the diagnosis of model mismatch (locate, name and model missing physics)");
@@ -165,6 +169,10 @@ int main(int argc, char** argv) {
     return app.exit(e);
   } catch (const CLI::ParseError& e) {
     fmt::print(stderr, "armfit_cli: error: {}\n", e.what());
+    return exit_usage;
+  }
+  if (mo.threads > 256) {  // a pool of thousands of threads is a typo, not a wish
+    fmt::print(stderr, "armfit_cli: error: --threads: {} threads requested; at most 256\n", mo.threads);
     return exit_usage;
   }
   try {

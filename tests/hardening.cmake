@@ -36,6 +36,15 @@ add_test(NAME "hardening: identical results across runs and thread counts"
 set_tests_properties("hardening: identical results across runs and thread counts" PROPERTIES
   LABELS hardening TIMEOUT 900)
 
+# ... and with the diagnosis, on a demo dataset where it accepts a term (refits, screening,
+# confidence intervals, figures): three runs of about 10 s.
+add_test(NAME "hardening: identical diagnosis across runs and thread counts"
+  COMMAND ${CMAKE_COMMAND} -DCLI=$<TARGET_FILE:armfit_cli>
+          -DSUBJECT=${PROJECT_SOURCE_DIR}/data/demo/thixotropy.yaml -DDIAGNOSE=ON
+          -DWORK=${ARMFIT_HARDENING_DIR}/determinism_diagnosis -P ${CMAKE_CURRENT_SOURCE_DIR}/determinism.cmake)
+set_tests_properties("hardening: identical diagnosis across runs and thread counts" PROPERTIES
+  LABELS "hardening;demo" TIMEOUT 900)
+
 # valgrind memcheck on a small fit: no error, no definite or indirect leak. Slow (minutes),
 # so only with -DARMFIT_VALGRIND_TESTS=ON (CI: .ci/run); not in a sanitizer build.
 option(ARMFIT_VALGRIND_TESTS "Add the valgrind memcheck test (label valgrind)" OFF)

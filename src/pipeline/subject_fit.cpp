@@ -90,6 +90,15 @@ SubjectRunSummary run_subject_fit(const SubjectRunOptions& o) {
   std::optional<PassiveParams<double>> earlier;
   if (fs.earlier_fit) earlier = load_params(*fs.earlier_fit);  // checked before any work
 
+  SubjectRunSummary summary;
+  summary.out_dir = o.out_dir.empty() ? std::filesystem::path("results") / loaded.subject.name : o.out_dir;
+  {  // The results folder, before any work: a folder that cannot be made is bad input.
+    std::error_code ec;
+    std::filesystem::create_directories(summary.out_dir, ec);
+    if (ec || !std::filesystem::is_directory(summary.out_dir))
+      throw InputError(summary.out_dir.string(), 0, "",
+                       "cannot create the results folder: " + (ec ? ec.message() : std::string("not a folder")));
+  }
   const double window = std::max(fs.window_s, fs.validation_window_s);
   const RecordingsResult recordings = process_recordings(loaded, window);
   std::vector<FitTarget> fit_targets = make_targets(recordings.averages, fs.experiments, fs.loads, fs.window_s,
@@ -100,8 +109,6 @@ SubjectRunSummary run_subject_fit(const SubjectRunOptions& o) {
   std::vector<FitTarget> val_targets =
       make_targets(recordings.averages, fs.validation_experiments, {0.0, 1.0, 2.0}, fs.validation_window_s, false);
 
-  SubjectRunSummary summary;
-  summary.out_dir = o.out_dir.empty() ? std::filesystem::path("results") / loaded.subject.name : o.out_dir;
   write_recordings_report(summary.out_dir, loaded.subject.name, recordings);
   if (log) print_recordings(*log, loaded.subject.name, recordings);
 
