@@ -108,6 +108,13 @@ class Engine {
     return a;
   }
 
+  /// The moment deviations of an analysis made without them (from its simulations).
+  void add_moments(Analysis& a, const ModelPoint& point) {
+    a.moments.clear();
+    for (std::size_t i = 0; i < all_.size(); ++i)
+      a.moments.push_back(moment_deviation(subject_, all_[i], a.sims[i], point, held_out_[i]));
+  }
+
   std::vector<FitTarget> subset(const std::vector<std::size_t>& idx) const {
     std::vector<FitTarget> out;
     for (std::size_t i : idx) out.push_back(all_[i]);
@@ -155,14 +162,7 @@ class Engine {
     std::vector<ConfigurationFit> scratch;
     const SampleFunction simulate = [&](const std::vector<double>& x, std::vector<double>& out) {
       const ModelPoint m = layout.unpack(x, point);
-      objective.evaluate(m.passive, m.effects, scratch);
-      out.clear();
-      bool ok = true;
-      for (const ConfigurationFit& c : scratch) {
-        ok = ok && c.sim.ok();
-        out.insert(out.end(), c.trajectory.theta.begin(), c.trajectory.theta.end());
-      }
-      return ok;
+      return simulated_samples(objective, m.passive, m.effects, out, scratch);
     };
     const std::vector<double> x = layout.pack(point);
     const VectorUncertainty u =
@@ -435,12 +435,13 @@ Diagnosis diagnose(const DiagnosisInput& input, ThreadPool& pool, const Diagnosi
       d.effects.push_back(a);
       say(fmt::format("diagnosis: accepted {}", a.name));
       current = t.fit.point;
+      analysis = std::move(t.analysis);  // the accepted refit's simulations: not run again
+      engine.add_moments(analysis, current);
       accepted = true;
       break;
     }
     d.rounds.push_back(round);
     if (!accepted) break;
-    analysis = engine.analyse(current);
     located = locate_mismatches(analysis.residuals, opt.alpha);
     for (Mismatch& m : d.mismatches)
       if (m.explained_by.empty() &&

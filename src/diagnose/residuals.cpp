@@ -51,8 +51,7 @@ std::vector<TargetSimulations> TrialSimulator::run(const std::vector<FitTarget>&
 
 ConfigurationResidual configuration_residual(const Subject& subject, const FitTarget& target,
                                              const TargetSimulations& sims, const ModelPoint& point,
-                                             bool held_out, double smooth_s) {
-  (void)smooth_s;
+                                             bool held_out) {
   ConfigurationResidual c;
   c.experiment = target.experiment;
   c.load_kg = target.load_kg;
@@ -215,7 +214,6 @@ Mismatch describe(const ConfigurationResidual& c, const Run& r, double z, double
   m.t_end = c.t[r.b];
   m.theta_min = m.theta_max = c.measured[r.a];
   std::size_t ext = 0, flex = 0, in_ext = 0, in_flex = 0, between = 0;
-  unsigned taut_or = 0;
   std::array<std::size_t, 2> taut_count{0, 0};
   double sum_abs = 0, sum_noise = 0;
   for (std::size_t k = r.a; k <= r.b; ++k) {
@@ -224,7 +222,6 @@ Mismatch describe(const ConfigurationResidual& c, const Run& r, double z, double
     if (c.omega[k] > 0) ++ext;
     if (c.omega[k] < 0) ++flex;
     (c.zone[k] == 1 ? in_ext : c.zone[k] == 2 ? in_flex : between)++;
-    taut_or |= c.taut[k];
     if (c.taut[k] & 1) ++taut_count[0];
     if (c.taut[k] & 2) ++taut_count[1];
     sum_abs += std::fabs(c.residual[k]);
@@ -242,7 +239,6 @@ Mismatch describe(const ConfigurationResidual& c, const Run& r, double z, double
                                                     : "mixed (partly in the flexion limit)");
   const bool b = static_cast<double>(taut_count[0]) > L / 2, t = static_cast<double>(taut_count[1]) > L / 2;
   m.taut = b && t ? "both" : b ? "biceps" : t ? "triceps" : "neither";
-  (void)taut_or;
   m.size_rad = sum_abs / L;
   m.size_noise = sum_abs / sum_noise;
   m.z = z;

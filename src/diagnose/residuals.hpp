@@ -53,7 +53,7 @@ inline constexpr double noise_smoothing_s = 0.5;
 /// simulations averaged over +-noise_smoothing_s; tau_int from the standardised deviations.
 ConfigurationResidual configuration_residual(const Subject& subject, const FitTarget& target,
                                              const TargetSimulations& sims, const ModelPoint& point,
-                                             bool held_out, double smooth_s = 0.1);
+                                             bool held_out);
 
 /// Recomputes chi2 and p_value from residual, noise, noise_dof and tau_int.
 void update_chi2(ConfigurationResidual& c);

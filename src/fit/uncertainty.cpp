@@ -10,12 +10,9 @@
 
 namespace armfit {
 
-namespace {
-
-// Simulated angles of all targets, concatenated, and whether every simulation succeeded.
-bool simulated_samples(Objective& objective, const PassiveParams<double>& p, std::vector<double>& out,
-                       std::vector<ConfigurationFit>& scratch) {
-  objective.evaluate(p, scratch);
+bool simulated_samples(Objective& objective, const PassiveParams<double>& p, const EffectParams<double>& e,
+                       std::vector<double>& out, std::vector<ConfigurationFit>& scratch) {
+  objective.evaluate(p, e, scratch);
   out.clear();
   bool ok = true;
   for (const ConfigurationFit& c : scratch) {
@@ -24,8 +21,6 @@ bool simulated_samples(Objective& objective, const PassiveParams<double>& p, std
   }
   return ok;
 }
-
-}  // namespace
 
 VectorUncertainty estimate_uncertainty_vector(const std::vector<FitTarget>& targets,
                                               const SampleFunction& simulate,
@@ -146,7 +141,7 @@ ParameterUncertainty estimate_uncertainty(Objective& objective, const PassivePar
   const SampleFunction simulate = [&](const std::vector<double>& x, std::vector<double>& out) {
     std::array<double, n> v{};
     std::copy(x.begin(), x.end(), v.begin());
-    return simulated_samples(objective, PassiveParams<double>::from_array(v), out, scratch);
+    return simulated_samples(objective, PassiveParams<double>::from_array(v), {}, out, scratch);
   };
   const auto lo = lower_bounds(), hi = upper_bounds(), scale = typical_scale();
   const auto x = p.as_array();

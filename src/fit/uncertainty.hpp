@@ -44,6 +44,11 @@ ParameterUncertainty estimate_uncertainty(Objective& objective, const PassivePar
 /// simulated angles of all `targets`, concatenated in order, and false if a simulation
 /// failed. 2 x.size() + 1 calls. (estimate_uncertainty is this for the seven parameters.)
 using SampleFunction = std::function<bool(const std::vector<double>& x, std::vector<double>& samples)>;
+
+/// The simulated angles of all of the objective's targets for (p, e), concatenated in target
+/// order into `out`; false if a simulation failed. `scratch` is reused between calls.
+bool simulated_samples(Objective& objective, const PassiveParams<double>& p, const EffectParams<double>& e,
+                       std::vector<double>& out, std::vector<ConfigurationFit>& scratch);
 struct VectorUncertainty {
   std::vector<double> se, se_residuals, se_trials;  ///< as in ParameterUncertainty
   std::vector<std::vector<double>> correlation;
