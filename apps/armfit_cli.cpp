@@ -132,8 +132,9 @@ int main(int argc, char** argv) {
   MainOptions mo;
   app.add_option("--subject", mo.subject,
                  "Subject file listing its recordings (YAML, e.g. data/P1.yaml): processes the "
-                 "recordings, fits the seven passive parameters, predicts the held-out experiment "
-                 "and writes params.yaml, result.json, CSVs and figures");
+                 "recordings, fits the seven passive parameters, predicts the held-out experiment, "
+                 "diagnoses what the model leaves out and writes params.yaml, result.json, "
+                 "diagnosis.md, CSVs and figures");
   app.add_option("--out", mo.out, "Results folder (default results/<subject>/)");
   app.add_option("--threads", mo.threads, "Threads for the objective, 1-256 (default: the hardware's)");
   app.add_flag("--no-surfaces", mo.no_surfaces, "Skip the MAE surfaces (21 pairs of parameters)");
