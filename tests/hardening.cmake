@@ -1,4 +1,4 @@
-# Hardening tests (README "Hardening"): the bad-input catalogue, the kill test, the
+# Hardening tests (docs/hardening.md): the bad-input catalogue, the kill test, the
 # determinism test and the valgrind run. Included from tests/CMakeLists.txt with the apps.
 set(ARMFIT_HARDENING_DIR ${CMAKE_CURRENT_BINARY_DIR}/hardening)
 file(MAKE_DIRECTORY ${ARMFIT_HARDENING_DIR})

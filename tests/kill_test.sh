@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # Killing armfit_cli --subject at any moment leaves, for every file of its results folder,
-# the previous complete result, a complete file of the new run, or nothing (README
-# "Hardening"). A reference run fills the folder; then KILLS runs into the same folder are
+# the previous complete result, a complete file of the new run, or nothing (docs/hardening.md).
+# A reference run fills the folder; then KILLS runs into the same folder are
 # each SIGKILLed at a moment spread over the run's duration (with jitter), and after each
 # kill every file is checked: byte-identical to the reference, or complete by its kind
 # (JSON parses, PNG ends in its IEND chunk, CSV has its header and ends in a newline,

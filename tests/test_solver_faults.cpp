@@ -1,4 +1,4 @@
-// Solver faults inside a fit (README "Hardening"): parameter sets on which CVODE takes too
+// Solver faults inside a fit (docs/hardening.md): parameter sets on which CVODE takes too
 // many steps, meets too many switching events or cannot evaluate the model are caught,
 // counted in ObjectiveCounters::failures and charged failed_simulation_mae per
 // configuration; nothing throws, and the optimiser started next to such a region finishes on

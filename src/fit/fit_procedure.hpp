@@ -4,7 +4,7 @@
 //
 // Departure from the journal: its stage 2 stops when the MAE is unchanged in 3 significant
 // figures. On data that follow the model exactly that rule stops far above the noise floor
-// (model-notes.md: a rebuilt fminsearch stops at 0.19 rad where the truth gives 0.011), so
+// (docs/model.md, "The journal's stopping rule"), so
 // armfit restarts, alternating Nelder-Mead and Subplex, until two restarts in a row improve
 // the MAE by less than `restart_rtol` (relative), and reports the restart at which the
 // journal's rule would have stopped.

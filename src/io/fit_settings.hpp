@@ -32,7 +32,7 @@ struct FitSettings {
   /// subject file's folder); absent: that seed is skipped.
   std::optional<std::filesystem::path> earlier_fit;
   /// Nelder-Mead by measurement: on the synthetic P1 protocol it reached the same MAE as
-  /// Subplex (0.0081188 vs 0.0081187 rad) with 2171 instead of 6088 evaluations (README).
+  /// Subplex (0.0081188 vs 0.0081187 rad) with 2171 instead of 6088 evaluations (docs/benchmarks-2026-12-13.md).
   FitAlgorithm algorithm = FitAlgorithm::nelder_mead;
   /// Overrides the subject file's model.muscle_torque_sign for the fit, when given.
   std::optional<MuscleTorqueSign> muscle_torque_sign;

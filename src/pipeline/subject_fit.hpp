@@ -31,7 +31,7 @@ struct SubjectRunSummary {
   std::filesystem::path out_dir;
 };
 
-/// Runs everything and writes the results (see README "armfit_cli --subject"). Throws
+/// Runs everything and writes the results (README "Outputs"). Throws
 /// InputError for bad input (before any work is done where it can be detected up front).
 SubjectRunSummary run_subject_fit(const SubjectRunOptions& options);
 

@@ -28,7 +28,7 @@
 
 namespace armfit {
 
-/// Integration method of CVODE (chosen by measurement, see README "Solver choice").
+/// Integration method of CVODE (chosen by measurement, see docs/solver-choice.md).
 enum class IntegrationMethod {
   adams_fixed_point,  ///< Adams-Moulton with fixed-point iteration: no Jacobian, no matrix
   adams_newton,       ///< Adams-Moulton with Newton iteration and a dense 2x2 solve

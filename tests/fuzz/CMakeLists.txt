@@ -1,4 +1,4 @@
-# Fuzz targets of the input readers (README "Hardening"). Each target is one source file
+# Fuzz targets of the input readers (docs/hardening.md). Each target is one source file
 # with LLVMFuzzerTestOneInput:
 #   fuzz_subject  io/subject_file.hpp load_subject
 #   fuzz_params   io/subject_file.hpp load_params (+ the format_params_yaml round trip)
