@@ -13,7 +13,7 @@ params:
   b_m1:  3.6     # N s/m
   k_m2:  40      # N/m, triceps
   b_m2:  4.0     # N s/m
-  k_lim: 50      # N m/rad (far above Table 3: with its values the arm swings far past the limit, model-notes.md)
+  k_lim: 50      # N m/rad (far above Table 3: with its values the arm swings far past the limit, docs/model.md)
   b_lim: 2.8     # N m s/rad
 noise:
   marker_sd_mm: 0.3   # white noise per coordinate, every marker
