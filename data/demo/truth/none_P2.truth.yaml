@@ -11,7 +11,7 @@ params:
   b_m1:  1.1     # N s/m
   k_m2:  25      # N/m, triceps
   b_m2:  1.2     # N s/m
-  k_lim: 65      # N m/rad (far above Table 3: with its values the arm swings far past the limit, model-notes.md)
+  k_lim: 65      # N m/rad (far above Table 3: with its values the arm swings far past the limit, docs/model.md)
   b_lim: 2.9     # N m s/rad
 noise: {marker_sd_mm: 0.3, drift_mm: 3.0, theta0_sd_deg: 1.0}
 not_relaxed: null

@@ -11,7 +11,7 @@ params:
   b_m1:  0.4     # N s/m
   k_m2:  35      # N/m, triceps
   b_m2:  0.6     # N s/m
-  k_lim: 90      # N m/rad (far above Table 3: with its values the arm swings far past the limit, model-notes.md)
+  k_lim: 90      # N m/rad (far above Table 3: with its values the arm swings far past the limit, docs/model.md)
   b_lim: 2.8     # N m s/rad
 noise: {marker_sd_mm: 0.3, drift_mm: 3.0, theta0_sd_deg: 1.0}
 not_relaxed: null
