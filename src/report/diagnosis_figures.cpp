@@ -292,8 +292,8 @@ void plot_diagnosis_residuals(const Diagnosis& d, const std::string& subject,
     for (int c = 0; c < cols; ++c)
       if (!used[r][c])
         script += fmt::format(
-            "set label {} '{}: not recorded' at screen {:.5f},{:.5f} center font ',11' tc rgb '#a0a0a0'\n",
-            label++, configuration_label(grid.experiments[r], grid.loads[c]), s.x(left + (c + 0.5) * cell_w),
+            "set label {} {} at screen {:.5f},{:.5f} center font ',11' tc rgb '#a0a0a0'\n",
+            label++, gnuplot_quote(configuration_label(grid.experiments[r], grid.loads[c]) + ": not recorded"), s.x(left + (c + 0.5) * cell_w),
             s.y(top + (r + 0.5) * cell_h));
   script += fmt::format(
       "set key at screen 0.5,{:.5f} center top horizontal reverse Left noenhanced "

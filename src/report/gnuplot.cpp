@@ -39,18 +39,39 @@ std::string gnuplot_datablock(const std::string& name, const std::vector<std::ve
   return fmt::to_string(out);
 }
 
-std::string gnuplot_quote(const std::string& text) {
-  std::string q = "\"";
-  for (char ch : text) {
-    if (ch == '"' || ch == '\\') q.push_back('\\');
-    if (ch == '\n') {
-      q += "\\n";
-      continue;
+std::string gnuplot_quote(std::string_view text) {
+  // gnuplot substitutes `command` and @macro in the command line and processes escapes in
+  // double quotes; inside single quotes it does none of that. A control byte cannot stand
+  // there as is (a newline ends the command), so it goes into a double-quoted piece as an
+  // octal escape, and so does the single quote itself: gnuplot 5.4 mis-reads the doubled ''
+  // it documents after the opening quote or another '', and a raw ' in double quotes makes
+  // its macro scanner expand @name in the single-quoted piece after it. Double-quoted pieces
+  // hold nothing but octal escapes. The pieces are joined by gnuplot's concatenation '.'.
+  std::vector<std::string> pieces;
+  char open = 0;  // the quote of the piece being written, 0 before the first
+  const auto piece = [&](char quote) {
+    if (open == quote) return;
+    if (open) pieces.back().push_back(open);
+    pieces.emplace_back(1, quote);
+    open = quote;
+  };
+  for (const char ch : text) {
+    const unsigned char c = static_cast<unsigned char>(ch);
+    if (c == 0) {  // a gnuplot string ends at NUL: U+FFFD stands for it
+      piece('\'');
+      pieces.back() += "\xEF\xBF\xBD";
+    } else if (c < 0x20 || c == 0x7f || ch == '\'') {
+      piece('"');
+      pieces.back() += fmt::format("\\{:03o}", c);
+    } else {
+      piece('\'');
+      pieces.back().push_back(ch);
     }
-    q.push_back(ch);
   }
-  q.push_back('"');
-  return q;
+  if (open) pieces.back().push_back(open);
+  if (pieces.empty()) return "''";
+  if (pieces.size() == 1) return pieces.front();
+  return fmt::format("({})", fmt::join(pieces, "."));
 }
 
 namespace {

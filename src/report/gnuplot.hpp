@@ -4,6 +4,7 @@
 
 #include <filesystem>
 #include <string>
+#include <string_view>
 #include <vector>
 
 namespace armfit {
@@ -12,8 +13,13 @@ namespace armfit {
 /// as given. Non-finite values are written as NaN, which gnuplot leaves out of the line.
 std::string gnuplot_datablock(const std::string& name, const std::vector<std::vector<double>>& columns);
 
-/// Quotes text for a gnuplot string literal in double quotes.
-std::string gnuplot_quote(const std::string& text);
+/// A gnuplot string expression whose value is exactly `text`, for any bytes: text from input
+/// files (a subject's name, a recording's file name, a reason) is data, never code. Printable
+/// runs go in single quotes, where gnuplot substitutes nothing (no `command`, no @macro, no
+/// escapes); control bytes (newline included) and single quotes become octal escapes in
+/// double quotes; several pieces are joined as ('a'."\012".'b'). The result holds no newline, so it cannot end the
+/// command. NUL, which a gnuplot string cannot hold, becomes U+FFFD.
+std::string gnuplot_quote(std::string_view text);
 
 /// Runs gnuplot on `script` (which must not set the terminal or output: this function sets
 /// a pngcairo terminal of width x height pixels) and writes the PNG atomically to `png`
