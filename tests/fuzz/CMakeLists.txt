@@ -3,11 +3,12 @@
 #   fuzz_subject  io/subject_file.hpp load_subject
 #   fuzz_params   io/subject_file.hpp load_params (+ the format_params_yaml round trip)
 #   fuzz_vicon    recordings/vicon_csv.hpp and angle_csv.hpp parsers + recordings/trial.hpp
+#   fuzz_gnuplot  report/gnuplot.hpp gnuplot_quote (reads back through a model of gnuplot's lexer)
 # With ARMFIT_BUILD_FUZZERS (clang; the "fuzz" preset) each becomes a libFuzzer binary; with
 # the tests each also becomes a replay binary (any compiler) that a ctest test runs over its
 # seed corpus, the bad-input files of tests/data and its regression corpus (every crash the
 # fuzzers ever found, tests/fuzz/regressions/<target>/).
-set(ARMFIT_FUZZ_TARGETS subject params vicon)
+set(ARMFIT_FUZZ_TARGETS subject params vicon gnuplot)
 set(ARMFIT_FUZZ_DIR ${CMAKE_CURRENT_SOURCE_DIR})
 set(ARMFIT_TESTDATA ${PROJECT_SOURCE_DIR}/tests/data)
 # The seed corpora: the target's own folder plus the repository's good and bad files.
@@ -15,6 +16,8 @@ set(ARMFIT_FUZZ_SEEDS_subject ${ARMFIT_FUZZ_DIR}/corpus/subject ${ARMFIT_TESTDAT
 set(ARMFIT_FUZZ_SEEDS_params ${ARMFIT_FUZZ_DIR}/corpus/params ${ARMFIT_TESTDATA}/bad)
 set(ARMFIT_FUZZ_SEEDS_vicon ${ARMFIT_FUZZ_DIR}/corpus/vicon ${ARMFIT_TESTDATA}/vicon/good
     ${ARMFIT_TESTDATA}/vicon/bad ${ARMFIT_TESTDATA}/vicon/angle/bad)
+# Names as they reach the figures: the hostile names and the subject files (any bytes).
+set(ARMFIT_FUZZ_SEEDS_gnuplot ${ARMFIT_FUZZ_DIR}/corpus/gnuplot ${ARMFIT_TESTDATA}/bad)
 
 foreach(t ${ARMFIT_FUZZ_TARGETS})
   if(ARMFIT_BUILD_FUZZERS)

@@ -1,5 +1,6 @@
 #!/usr/bin/env bash
-# Runs each libFuzzer target of the "fuzz" preset for SECONDS (default 60) from its seed
+# Runs each libFuzzer target of the "fuzz" preset for SECONDS (default 60; fuzz_gnuplot, one
+# small function whose coverage saturates in seconds, for a third of it) from its seed
 # corpus (tests/fuzz/corpus/<target>, the good and bad files of tests/data, the regression
 # inputs), under ASan + UBSan. A crash, sanitizer report, leak, timeout (> 10 s for one
 # input) or out-of-memory (> 2 GB) fails the run; the input is kept in
@@ -14,17 +15,20 @@ mkdir -p "$findings"
 export ASAN_OPTIONS=${ASAN_OPTIONS:-detect_leaks=1:halt_on_error=1:print_stacktrace=1}
 export UBSAN_OPTIONS=${UBSAN_OPTIONS:-halt_on_error=1:print_stacktrace=1}
 status=0
-for t in subject params vicon; do
+for t in subject params vicon gnuplot; do
+  time_limit=$seconds
   case $t in
     subject) seeds=("$here/corpus/subject" "$data/good" "$data/bad"); dict=$here/yaml.dict ;;
     params) seeds=("$here/corpus/params" "$data/bad"); dict=$here/yaml.dict ;;
     vicon) seeds=("$here/corpus/vicon" "$data/vicon/good" "$data/vicon/bad" "$data/vicon/angle/bad"); dict=$here/csv.dict ;;
+    gnuplot) seeds=("$here/corpus/gnuplot" "$data/bad"); dict=$here/gnuplot.dict
+             time_limit=$(( (seconds + 2) / 3 )) ;;
   esac
   work=$build/fuzz-corpus/$t  # new inputs found this run (scratch)
   rm -rf "$work"
   mkdir -p "$work"
   start=$(date +%s)
-  "$build/tests/fuzz/fuzz_$t" -max_total_time="$seconds" -timeout=10 -rss_limit_mb=2048 \
+  "$build/tests/fuzz/fuzz_$t" -max_total_time="$time_limit" -timeout=10 -rss_limit_mb=2048 \
     -print_final_stats=1 -dict="$dict" -artifact_prefix="$findings/$t-" \
     "$work" "${seeds[@]}" "$here/regressions/$t" > "$build/fuzz-$t.log" 2>&1
   rc=$?
