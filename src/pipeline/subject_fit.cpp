@@ -14,6 +14,7 @@
 #include "fit/uncertainty.hpp"
 #include "io/input_error.hpp"
 #include "io/subject_file.hpp"
+#include "pipeline/results_folder_name.hpp"
 #include "recordings/session.hpp"
 #include "report/fit_report.hpp"
 #include "report/recordings_report.hpp"
@@ -91,7 +92,15 @@ SubjectRunSummary run_subject_fit(const SubjectRunOptions& o) {
   if (fs.earlier_fit) earlier = load_params(*fs.earlier_fit);  // checked before any work
 
   SubjectRunSummary summary;
-  summary.out_dir = o.out_dir.empty() ? std::filesystem::path("results") / loaded.subject.name : o.out_dir;
+  summary.out_dir = o.out_dir;
+  if (summary.out_dir.empty()) {  // results/<subject>/, the name made one safe path component
+    const std::string folder = results_folder_name(loaded.subject.name);
+    summary.out_dir = std::filesystem::path("results") / folder;
+    if (log && folder != loaded.subject.name)
+      fmt::print(*log, "warning: subject name {} is not usable as a folder name; results go to {}/ (--out "
+                       "chooses the folder)\n",
+                 quoted_name(loaded.subject.name), summary.out_dir.string());
+  }
   {  // The results folder, before any work: a folder that cannot be made is bad input.
     std::error_code ec;
     std::filesystem::create_directories(summary.out_dir, ec);
