@@ -1,5 +1,6 @@
 // Subject and parameters files: the shipped data equal the journal's tables, written
 // parameters read back bit-exactly, and every kind of bad input gets its own clear message.
+#include <fmt/format.h>
 #include <yaml-cpp/yaml.h>
 
 #include <catch2/catch.hpp>
@@ -24,6 +25,7 @@
 #include "io/atomic_file.hpp"
 #include "io/input_error.hpp"
 #include "io/subject_file.hpp"
+#include "fit/optimizer.hpp"
 
 namespace fs = std::filesystem;
 using armfit::InputError;
@@ -474,18 +476,19 @@ TEST_CASE("params file: format_params_yaml round-trips bit-exactly", "[io]") {
   std::vector<PassiveParams<double>> cases;
   for (const auto& [name, v] : table3) cases.push_back(PassiveParams<double>::from_array(v));
   const double tiny = std::numeric_limits<double>::denorm_min();
-  cases.push_back({0.0, 1000.0, 100.0, std::nextafter(1000.0, 2000.0), 1.0 / 3.0, tiny,
-                   std::numeric_limits<double>::max()});
-  cases.push_back({0.1 + 0.2, 2.0 / 3.0, 1e-300, 123456789.123456789, 5e-324 * 3, 1e22, M_PI});
-  // Random bit patterns of non-negative finite doubles cover what an optimiser may produce.
+  cases.push_back({0.0, 1000.0, 100.0, std::nextafter(1000.0, 0.0), 1.0 / 3.0, tiny, 100.0});
+  cases.push_back({0.1 + 0.2, 2.0 / 3.0, 1e-300, 123.456789123456789, 5e-324 * 3, 999.999999999, M_PI});
+  // Random bit patterns of non-negative finite doubles within the valid ranges cover what an
+  // optimiser may produce.
   std::mt19937_64 rng(20240611);
   for (int i = 0; i < 200; ++i) {
     std::array<double, 7> v{};
-    for (double& x : v) {
+    for (std::size_t k = 0; k < v.size(); ++k) {
+      double& x = v[k];
       do {
         const std::uint64_t bits = rng() & ~(std::uint64_t{1} << 63);
         std::memcpy(&x, &bits, sizeof x);
-      } while (!std::isfinite(x));
+      } while (!std::isfinite(x) || x > armfit::passive_param_ranges[k].upper);
     }
     cases.push_back(PassiveParams<double>::from_array(v));
   }
@@ -518,9 +521,29 @@ TEST_CASE("params file: format_params_yaml round-trips bit-exactly", "[io]") {
     spit(file, text);
     CHECK(armfit::load_params(file).as_array() == cases[0].as_array());
   }
-  SECTION("values above the fit bounds are accepted") {
-    spit(file, armfit::format_params_yaml({200, 5000, 0, 0, 0, 0, 1e6}, "", ""));
-    CHECK(armfit::load_params(file).k_m1 == 5000);
+  SECTION("values outside the one valid range are refused, at both ends") {
+    // The range is the fit's bounds: whatever the fit could write, load_params reads back.
+    const auto lo = armfit::lower_bounds(), hi = armfit::upper_bounds();
+    for (std::size_t k = 0; k < 7; ++k) {
+      const armfit::PassiveParamRange& r = armfit::passive_param_ranges[k];
+      CHECK(lo[k] == r.lower);
+      CHECK(hi[k] == r.upper);
+      std::array<double, 7> v = cases[0].as_array();
+      v[k] = r.upper;
+      spit(file, armfit::format_params_yaml(PassiveParams<double>::from_array(v), "", ""));
+      CHECK(armfit::load_params(file).as_array()[k] == r.upper);
+      v[k] = std::nextafter(r.upper, 2 * r.upper);
+      spit(file, armfit::format_params_yaml(PassiveParams<double>::from_array(v), "", ""));
+      CHECK_THROWS_WITH(armfit::load_params(file),
+                        Catch::Contains(fmt::format("{}: must be <= {} (valid range [{}, {}] {}), got", r.name,
+                                                    r.upper, r.lower, r.upper, r.unit)));
+    }
+    spit(file, armfit::format_params_yaml({80, 5000, 0, 0, 0, 0, 1}, "", ""));
+    CHECK_THROWS_WITH(armfit::load_params(file),
+                      Catch::Contains("k_m1: must be <= 1000 (valid range [0, 1000] N/m), got 5000"));
+    spit(file, armfit::format_params_yaml({150, 1, 0, 0, 0, 0, 1}, "", ""));
+    CHECK_THROWS_WITH(armfit::load_params(file),
+                      Catch::Contains("b_arm: must be <= 100 (valid range [0, 100] N m s/rad), got 150"));
   }
 }
 

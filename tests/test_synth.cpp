@@ -335,6 +335,19 @@ TEST_CASE("synth: truth files are checked with file, line and key", "[synth]") {
             .find("t.yaml:6: gaps[0].marker: expected one of") == 0);
   CHECK(error_of(replace("gaps: 3", "gaps: many")).find("t.yaml:6: gaps: expected a whole number") == 0);
   CHECK(error_of(replace("effects: []\n", "")).find("t.yaml:1: effects: missing key") == 0);
+  // The one valid range of a passive parameter (armfit/parameters.hpp), as in parameters files.
+  CHECK(error_of(replace("k_lim: 80", "k_lim: 5000")) ==
+        "t.yaml:3: params.k_lim: must be <= 1000 (valid range [0, 1000] N m/rad), got 5000");
+  CHECK(error_of(replace("b_arm: 0.1", "b_arm: 150")) ==
+        "t.yaml:3: params.b_arm: must be <= 100 (valid range [0, 100] N m s/rad), got 150");
+  // Read like every YAML input (io/yaml_document.hpp): a document that begins with ',' (on
+  // which yaml-cpp's LoadAll never returns), a second document, binary and UTF-16 text.
+  CHECK(error_of(",") == "t.yaml:1: invalid YAML: unexpected ',' (a separator outside a [...] list or {...} map)");
+  CHECK(error_of(", " + base).find("t.yaml:1: invalid YAML: unexpected ','") == 0);
+  CHECK(error_of("--- ,\n").find("invalid YAML: unexpected ','") != std::string::npos);
+  CHECK(error_of(base + "---\nsynthetic: true\n").find("more than one YAML document") != std::string::npos);
+  CHECK(error_of(std::string("synthetic: true\n\x01\x02")).find("t.yaml:2: not a text file") == 0);
+  CHECK(error_of(std::string("\xff\xfes\0y\0", 6)).find("t.yaml:1: UTF-16 text") == 0);
 
   const armfit::SyntheticTruth nr_null = armfit::parse_truth(
       replace("not_relaxed: {experiment: 3, load: 0, trial: 2, muscle: biceps, force: 10}", "not_relaxed: null"),

@@ -46,7 +46,7 @@ struct JointLimits {
 };
 
 /// The seven passive parameters the fit estimates (journal sec. 5, Table 3).
-/// Bounds used by the fit: springs [0, 1000], dampers [0, 100].
+/// Valid ranges (passive_param_ranges): springs [0, 1000], dampers [0, 100].
 template <typename T = double>
 struct PassiveParams {
   T b_arm;  ///< joint soft-tissue damping [N m s/rad], [0, 100]
@@ -71,5 +71,26 @@ struct PassiveParams {
     return {U(b_arm), U(k_m1), U(b_m1), U(k_m2), U(b_m2), U(k_lim), U(b_lim)};
   }
 };
+
+/// Unit and valid range of one passive parameter.
+struct PassiveParamRange {
+  std::string_view name;  ///< as in PassiveParams::names
+  std::string_view unit;
+  double lower, upper;
+};
+
+/// The one valid range of each passive parameter, in PassiveParams order: the fit's bounds
+/// (journal sec. 5: springs 0-1000, dampers 0-100) and what every reader of a parameter
+/// value accepts (parameters files for `simulate` and fit.earlier_fit, truth files), so that
+/// a value the fit could never reach is refused wherever it is typed.
+inline constexpr std::array<PassiveParamRange, PassiveParams<>::size> passive_param_ranges = {{
+    {"b_arm", "N m s/rad", 0, 100},
+    {"k_m1", "N/m", 0, 1000},
+    {"b_m1", "N s/m", 0, 100},
+    {"k_m2", "N/m", 0, 1000},
+    {"b_m2", "N s/m", 0, 100},
+    {"k_lim", "N m/rad", 0, 1000},
+    {"b_lim", "N m s/rad", 0, 100},
+}};
 
 }  // namespace armfit

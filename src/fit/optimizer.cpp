@@ -11,11 +11,17 @@
 
 namespace armfit {
 
-std::array<double, PassiveParams<>::size> lower_bounds() { return {0, 0, 0, 0, 0, 0, 0}; }
+// The parameters' one valid range (armfit/parameters.hpp), which the readers enforce too.
+std::array<double, PassiveParams<>::size> lower_bounds() {
+  std::array<double, PassiveParams<>::size> lo{};
+  for (std::size_t i = 0; i < lo.size(); ++i) lo[i] = passive_param_ranges[i].lower;
+  return lo;
+}
 
 std::array<double, PassiveParams<>::size> upper_bounds() {
-  // b_arm, k_m1, b_m1, k_m2, b_m2, k_lim, b_lim: dampers 100, springs 1000 (journal sec. 5).
-  return {100, 1000, 100, 1000, 100, 1000, 100};
+  std::array<double, PassiveParams<>::size> hi{};
+  for (std::size_t i = 0; i < hi.size(); ++i) hi[i] = passive_param_ranges[i].upper;
+  return hi;
 }
 
 std::array<double, PassiveParams<>::size> typical_scale() {

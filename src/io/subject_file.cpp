@@ -5,6 +5,7 @@
 #include "io/subject_file.hpp"
 
 #include "io/text_file.hpp"
+#include "io/yaml_document.hpp"
 
 #include <yaml-cpp/eventhandler.h>
 #include <yaml-cpp/yaml.h>
@@ -32,43 +33,6 @@ namespace {
 
 namespace fs = std::filesystem;
 using Keys = std::initializer_list<std::string_view>;
-
-int line_of(const YAML::Node& n) {
-  const YAML::Mark m = n.Mark();
-  return m.is_null() ? 0 : m.line + 1;
-}
-
-/// A scalar as it may appear in a one-line message: quoted, control characters escaped,
-/// long text cut.
-std::string quote_text(std::string_view s) {
-  constexpr std::size_t max_len = 40;
-  std::string out = "\"";
-  for (std::size_t i = 0; i < s.size() && i < max_len; ++i) {
-    const unsigned char c = static_cast<unsigned char>(s[i]);
-    if (c == '"' || c == '\\') {
-      out += '\\';
-      out += static_cast<char>(c);
-    } else if (c < 0x20 || c == 0x7f) {
-      out += fmt::format("\\x{:02x}", c);
-    } else {
-      out += static_cast<char>(c);
-    }
-  }
-  if (s.size() > max_len) out += "...";
-  return out + "\"";
-}
-
-/// What a node holds, for "expected X, got Y".
-std::string describe(const YAML::Node& n) {
-  switch (n.Type()) {
-    case YAML::NodeType::Null: return "no value";
-    case YAML::NodeType::Sequence: return "a list";
-    case YAML::NodeType::Map: return "a map";
-    case YAML::NodeType::Scalar: return quote_text(n.Scalar());
-    case YAML::NodeType::Undefined: break;
-  }
-  return "nothing";
-}
 
 /// Optimal string alignment distance (Levenshtein plus adjacent transpositions): "hieght"
 /// is one edit from "height", as a typist would count it.
@@ -114,90 +78,6 @@ std::string unknown_key_reason(std::string_view key, Keys known) {
   }
   if (!nearest.empty()) return fmt::format("unknown key (did you mean {}?)", fmt::join(nearest, " or "));
   return fmt::format("unknown key (known keys: {})", fmt::join(known, ", "));
-}
-
-/// Where each document's first node starts, from yaml-cpp's event parser: the number of
-/// documents without building them, stopping at the second one.
-class DocumentStarts : public YAML::EventHandler {
- public:
-  struct Stop {};  // thrown to stop the parser at the second document's first node
-  std::vector<YAML::Mark> first_node;  ///< per document seen
-  bool in_document = false;
-
-  void OnDocumentStart(const YAML::Mark&) override { in_document = true; }
-  void OnDocumentEnd() override {}
-  void OnNull(const YAML::Mark& m, YAML::anchor_t) override { node(m); }
-  void OnAlias(const YAML::Mark& m, YAML::anchor_t) override { node(m); }
-  void OnScalar(const YAML::Mark& m, const std::string&, YAML::anchor_t, const std::string&) override { node(m); }
-  void OnSequenceStart(const YAML::Mark& m, const std::string&, YAML::anchor_t, YAML::EmitterStyle::value) override {
-    node(m);
-  }
-  void OnSequenceEnd() override {}
-  void OnMapStart(const YAML::Mark& m, const std::string&, YAML::anchor_t, YAML::EmitterStyle::value) override {
-    node(m);
-  }
-  void OnMapEnd() override {}
-
- private:
-  void node(const YAML::Mark& m) {
-    if (!in_document) return;
-    in_document = false;
-    first_node.push_back(m);
-    if (first_node.size() == 2) throw Stop{};
-  }
-};
-
-/// The single YAML document of a file, which must be a map.
-YAML::Node parse_map_document(const fs::path& file) {
-  const std::string name = file.string();
-  const std::string bytes = read_text_file(file);
-  if (bytes.find_first_not_of(" \t\r\n") == std::string::npos) {
-    throw InputError(name, 0, "", "file is empty");
-  }
-  // Before yaml-cpp sees it: UTF-8 text only.
-  const std::string text(checked_utf8_text(bytes, name));
-  const auto invalid = [&](const YAML::Mark& mark, const std::string& what) {
-    return InputError(name, mark.is_null() ? 0 : mark.line + 1, "", "invalid YAML: " + what);
-  };
-  // First the documents' structure with the event parser, never YAML::LoadAll: yaml-cpp
-  // 0.7 does not consume a ',' that begins a document, so LoadAll returns an endless series
-  // of empty documents (",", "--- ,", "&a ,": found by fuzzing, tests/fuzz/regressions/
-  // subject/). Such a document's first node has the position of the next one's.
-  DocumentStarts starts;
-  try {
-    std::istringstream in(text);
-    YAML::Parser parser(in);
-    while (parser.HandleNextDocument(starts)) {
-    }
-  } catch (const DocumentStarts::Stop&) {
-  } catch (const YAML::ParserException& e) {
-    throw invalid(e.mark, e.msg);
-  } catch (const YAML::Exception& e) {
-    throw InputError(name, 0, "", std::string("invalid YAML: ") + e.what());
-  }
-  if (starts.first_node.size() == 2) {
-    const YAML::Mark& second = starts.first_node[1];
-    if (second.pos == starts.first_node[0].pos) {
-      throw invalid(second, "unexpected ',' (a separator outside a [...] list or {...} map)");
-    }
-    throw InputError(name, second.line + 1, "", "more than one YAML document (a second '---')");
-  }
-  YAML::Node doc;
-  try {
-    doc = YAML::Load(text);  // the one document
-  } catch (const YAML::ParserException& e) {
-    throw invalid(e.mark, e.msg);
-  } catch (const YAML::Exception& e) {
-    throw InputError(name, 0, "", std::string("invalid YAML: ") + e.what());
-  }
-  if (starts.first_node.empty() || doc.IsNull()) {
-    throw InputError(name, 0, "", "file is empty (only comments)");
-  }
-  if (!doc.IsMap()) {
-    throw InputError(name, line_of(doc), "",
-                     fmt::format("expected a map of keys at the top level, got {}", describe(doc)));
-  }
-  return doc;
 }
 
 /// Plausibility limits of the subject file's values, generous for any adult: a value above
@@ -805,20 +685,11 @@ FitSettings read_fit(const MapReader& top, const fs::path& subject_file) {
   return fit;
 }
 
-/// Units and valid range of each parameter, for messages and the written file's comments.
-struct ParamInfo {
-  std::string_view unit;
-  std::string_view range;
-};
-
-ParamInfo param_info(std::string_view name) {
-  const bool spring = name[0] == 'k';
-  std::string_view unit;
-  if (name == "b_arm" || name == "b_lim") unit = "N m s/rad";
-  else if (name == "k_lim") unit = "N m/rad";
-  else if (spring) unit = "N/m";
-  else unit = "N s/m";
-  return {unit, spring ? "[0, 1000]" : "[0, 100]"};
+/// A passive parameter's unit and valid range (armfit/parameters.hpp), by name.
+const PassiveParamRange& param_range(std::string_view name) {
+  for (const PassiveParamRange& r : passive_param_ranges)
+    if (r.name == name) return r;
+  throw std::logic_error("no passive parameter " + std::string(name));
 }
 
 std::string yaml_quoted(const std::string& s) {
@@ -832,7 +703,7 @@ std::string yaml_quoted(const std::string& s) {
 
 LoadedSubject load_subject(const std::filesystem::path& file) {
   const std::string name = file.string();
-  const MapReader top(name, parse_map_document(file), "");
+  const MapReader top(name, read_yaml_map_file(file), "");
   top.check_keys({"subject", "body", "arm", "limits", "model", "markers", "recordings", "fit"});
 
   LoadedSubject out;
@@ -868,7 +739,7 @@ LoadedSubject load_subject(const std::filesystem::path& file) {
 }
 
 PassiveParams<double> load_params(const std::filesystem::path& file) {
-  const MapReader top(file.string(), parse_map_document(file), "");
+  const MapReader top(file.string(), read_yaml_map_file(file), "");
   const auto& names = PassiveParams<double>::names;
   top.check_keys({"subject", "note", names[0], names[1], names[2], names[3], names[4], names[5],
                   names[6]});
@@ -878,13 +749,19 @@ PassiveParams<double> load_params(const std::filesystem::path& file) {
   for (std::size_t i = 0; i < v.size(); ++i) {
     const YAML::Node n = top.required(names[i]);
     v[i] = top.number(n, names[i]);
-    if (v[i] < 0) {
-      const ParamInfo info = param_info(names[i]);
-      top.fail(n, names[i],
-               fmt::format("must be >= 0 (valid range {} {}), got {}", info.range, info.unit, n.Scalar()));
+    if (const std::string problem = passive_param_range_problem(i, v[i], n.Scalar()); !problem.empty()) {
+      top.fail(n, names[i], problem);
     }
   }
   return PassiveParams<double>::from_array(v);
+}
+
+std::string passive_param_range_problem(std::size_t index, double value, std::string_view text) {
+  const PassiveParamRange& r = passive_param_ranges.at(index);
+  if (value >= r.lower && value <= r.upper) return "";
+  const bool low = value < r.lower;
+  return fmt::format("must be {} {} (valid range [{}, {}] {}), got {}", low ? ">=" : "<=", low ? r.lower : r.upper,
+                     r.lower, r.upper, r.unit, text);
 }
 
 std::string format_params_yaml(const PassiveParams<double>& p, const std::string& subject,
@@ -898,7 +775,7 @@ std::string format_params_yaml(const PassiveParams<double>& p, const std::string
     const std::string_view name = PassiveParams<double>::names[i];
     // "{}" is the shortest text that reads back as the same double.
     out += fmt::format("{:<7}{:<24} # {}\n", fmt::format("{}:", name), fmt::format("{}", values[i]),
-                       param_info(name).unit);
+                       param_range(name).unit);
   }
   return out;
 }

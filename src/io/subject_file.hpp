@@ -48,7 +48,8 @@
 // here; weight_by_spread takes the same booleans as exclude.
 //
 // Parameters file (flat): optional `subject` and `note`, and b_arm, k_m1, b_m1, k_m2, b_m2,
-// k_lim, b_lim, all required.
+// k_lim, b_lim, all required, each within its range of armfit/parameters.hpp
+// (passive_param_ranges: springs [0, 1000], dampers [0, 100]).
 //
 // Values must also be plausible in their unit: height <= 2.5 m, body mass <= 300 kg,
 // m_arm <= 10 kg, every arm length <= 1 m, J <= 5 kg m^2, gravity <= 100 m/s^2 (a height of
@@ -93,10 +94,15 @@ struct LoadedSubject {
 /// files nor fit.earlier_fit are opened.
 LoadedSubject load_subject(const std::filesystem::path& file);
 
-/// Reads and checks a parameters file: each of the seven values a finite number >= 0.
-/// Values above the fit's bounds are accepted (they are not physically wrong). Throws
-/// InputError.
+/// Reads and checks a parameters file: each of the seven values a finite number within its
+/// valid range (passive_param_ranges, the fit's bounds: a value the fit could never reach is
+/// a typo or a wrong unit). Throws InputError.
 PassiveParams<double> load_params(const std::filesystem::path& file);
+
+/// Why `value` (written `text` in a file) is not valid for passive parameter `index` (its
+/// range in passive_param_ranges), e.g. "must be <= 1000 (valid range [0, 1000] N/m), got
+/// 5000"; empty when it is valid. Every reader of a parameter value reports through this.
+std::string passive_param_range_problem(std::size_t index, double value, std::string_view text);
 
 /// A parameters file's text in the format load_params reads: a header comment, `subject` and
 /// `note` (each omitted when empty), and the seven keys with their units as comments. Numbers

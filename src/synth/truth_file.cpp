@@ -1,21 +1,22 @@
-// Reading and checking truth files of the synthetic-recording generator. The checks are
-// local (the subject-file reader keeps its helpers private) but follow its rules: unknown
-// and duplicated keys are errors, numbers are parsed locale-independently, every message
+// Reading and checking truth files of the synthetic-recording generator. The document is read
+// like every YAML input (io/yaml_document.hpp); the checks of its values are local but follow
+// the subject-file reader's rules: unknown and duplicated keys are errors, numbers are parsed
+// locale-independently, the passive parameters have their one valid range, every message
 // names file, line and dotted key.
 #include "synth/truth_file.hpp"
 
+#include "io/subject_file.hpp"
 #include "io/text_file.hpp"
+#include "io/yaml_document.hpp"
 
 #include <yaml-cpp/yaml.h>
 
 #include <algorithm>
 #include <charconv>
 #include <cmath>
-#include <fstream>
 #include <initializer_list>
 #include <limits>
 #include <map>
-#include <sstream>
 #include <stdexcept>
 
 #include <fmt/format.h>
@@ -35,26 +36,6 @@ double protocol_trial_load(int trial) {
 namespace {
 
 using Keys = std::initializer_list<std::string_view>;
-
-int line_of(const YAML::Node& n) {
-  const YAML::Mark m = n.Mark();
-  return m.is_null() ? 0 : m.line + 1;
-}
-
-std::string describe(const YAML::Node& n) {
-  switch (n.Type()) {
-    case YAML::NodeType::Null: return "no value";
-    case YAML::NodeType::Sequence: return "a list";
-    case YAML::NodeType::Map: return "a map";
-    case YAML::NodeType::Scalar: {
-      std::string s = n.Scalar();
-      if (s.size() > 40) s = s.substr(0, 40) + "...";
-      return "\"" + s + "\"";
-    }
-    case YAML::NodeType::Undefined: break;
-  }
-  return "nothing";
-}
 
 /// One map of the truth file with its dotted path.
 class Reader {
@@ -299,30 +280,10 @@ void read_effects(const Reader& top, SyntheticTruth& t) {
   t.effects = EffectParams<double>::from_array(values);
 }
 
-YAML::Node parse_document(std::string_view text, const std::string& file) {
-  if (text.find_first_not_of(" \t\r\n") == std::string_view::npos)
-    throw InputError(file, 0, "", "file is empty");
-  std::vector<YAML::Node> docs;
-  try {
-    docs = YAML::LoadAll(std::string(text));
-  } catch (const YAML::ParserException& e) {
-    throw InputError(file, e.mark.is_null() ? 0 : e.mark.line + 1, "", "invalid YAML: " + e.msg);
-  } catch (const YAML::Exception& e) {
-    throw InputError(file, 0, "", std::string("invalid YAML: ") + e.what());
-  }
-  if (docs.empty() || (docs.size() == 1 && docs[0].IsNull()))
-    throw InputError(file, 0, "", "file is empty (only comments)");
-  if (docs.size() > 1) throw InputError(file, line_of(docs[1]), "", "more than one YAML document");
-  if (!docs[0].IsMap())
-    throw InputError(file, line_of(docs[0]), "",
-                     fmt::format("expected a map of keys at the top level, got {}", describe(docs[0])));
-  return docs[0];
-}
-
 }  // namespace
 
 SyntheticTruth parse_truth(std::string_view text, const std::string& file) {
-  const Reader top(file, parse_document(text, file), "");
+  const Reader top(file, parse_yaml_map(text, file), "");
   top.check_keys({"synthetic", "subject", "params", "noise", "not_relaxed", "gaps", "effects"});
   SyntheticTruth t;
   t.file = file;
@@ -342,7 +303,12 @@ SyntheticTruth parse_truth(std::string_view text, const std::string& file) {
   const auto& names = PassiveParams<double>::names;
   params.check_keys({names[0], names[1], names[2], names[3], names[4], names[5], names[6]});
   std::array<double, PassiveParams<double>::size> v{};
-  for (std::size_t i = 0; i < v.size(); ++i) v[i] = params.non_negative(names[i], "a passive parameter");
+  for (std::size_t i = 0; i < v.size(); ++i) {
+    const YAML::Node n = params.required(names[i]);
+    v[i] = params.number(n, names[i]);
+    if (const std::string problem = passive_param_range_problem(i, v[i], n.Scalar()); !problem.empty())
+      params.fail(n, names[i], problem);
+  }
   t.params = PassiveParams<double>::from_array(v);
 
   const Reader noise = top.section("noise");
