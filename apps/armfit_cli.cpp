@@ -38,6 +38,19 @@ struct SimulateOptions {
   std::string sign;
 };
 
+// An elbow angle [rad] lies in [0, pi] (pi: the straight arm). A number above pi but not
+// above 180 is most likely degrees typed by habit: the message gives it in radians.
+void check_theta0(double theta0) {
+  if (!std::isfinite(theta0)) throw armfit::InputError("--theta0", 0, "", "initial angle must be finite");
+  if (theta0 >= 0 && theta0 <= M_PI) return;
+  std::string reason = fmt::format("{:g} is not a plausible elbow angle (in rad, within [0, pi] = [0, {:.4f}]; pi "
+                                   "is the straight arm)",
+                                   theta0, M_PI);
+  if (theta0 > M_PI && theta0 <= 180)
+    reason += fmt::format("; if {:g} is in degrees, give --theta0 {:.4f}", theta0, theta0 * M_PI / 180);
+  throw armfit::InputError("--theta0", 0, "", reason);
+}
+
 int run_simulate(const SimulateOptions& o) {
   const auto experiment = armfit::experiment_from_number(o.experiment);
   if (!experiment)
@@ -45,6 +58,12 @@ int run_simulate(const SimulateOptions& o) {
                              fmt::format("unknown experiment {} (expected 1, 2 or 3)", o.experiment));
   if (!(o.load >= 0) || !std::isfinite(o.load))
     throw armfit::InputError("--load", 0, "", "hand load must be a finite number of kg >= 0");
+  if (o.load > armfit::max_hand_load_kg)  // the limit of the subject files' loads too
+    throw armfit::InputError("--load", 0, "",
+                             fmt::format("{:g} is not a plausible value (a hand load in kg, at most {:g}; g or lb "
+                                         "instead of kg?)",
+                                         o.load, armfit::max_hand_load_kg));
+  if (o.theta0) check_theta0(*o.theta0);
   if (!(o.duration > 0) || !std::isfinite(o.duration))
     throw armfit::InputError("--duration", 0, "", "duration must be a positive number of seconds");
   if (!(o.rate > 0) || !std::isfinite(o.rate))
@@ -67,7 +86,6 @@ int run_simulate(const SimulateOptions& o) {
   const armfit::ArmModel<double> model = armfit::make_model(loaded.subject, params, *experiment, o.load);
   const double theta0 =
       o.theta0.value_or(armfit::nominal_theta0(*experiment, loaded.subject.limits.theta_lim1));
-  if (!std::isfinite(theta0)) throw armfit::InputError("--theta0", 0, "", "initial angle must be finite");
 
   armfit::Simulator sim;
   armfit::Trajectory traj;
@@ -135,8 +153,11 @@ int main(int argc, char** argv) {
                  "recordings, fits the seven passive parameters, predicts the held-out experiment, "
                  "diagnoses what the model leaves out and writes params.yaml, result.json, "
                  "diagnosis.md, CSVs and figures");
-  app.add_option("--out", mo.out, "Results folder (default results/<subject>/)");
-  app.add_option("--threads", mo.threads, "Threads for the objective, 1-256 (default: the hardware's)");
+  app.add_option("--out", mo.out,
+                 "Results folder (default results/<subject>/, the subject's name made one safe folder "
+                 "name: no separators, no '..')");
+  CLI::Option* threads_option =
+      app.add_option("--threads", mo.threads, "Threads for the objective, 1-256 (default: the hardware's)");
   app.add_flag("--no-surfaces", mo.no_surfaces, "Skip the MAE surfaces (21 pairs of parameters)");
   app.add_flag("--no-diagnose", mo.no_diagnose,
                "Skip the diagnosis of model mismatch (locate, name and model missing physics)");
@@ -151,11 +172,11 @@ int main(int argc, char** argv) {
   simulate->add_option("--experiment", so.experiment,
                        "1: upper arm vertical, 2: horizontal (flexion), 3: leaned 45 deg")
       ->required();
-  simulate->add_option("--load", so.load, "Hand load [kg]")->default_val(0.0);
+  simulate->add_option("--load", so.load, "Hand load [kg], 0-10")->default_val(0.0);
   simulate->add_option("--out", so.out, "Output CSV file")->required();
   simulate->add_option("--theta0", so.theta0,
-                       "Initial elbow angle [rad] (default: 90 deg for experiment 1, theta_lim1 for "
-                       "2, 45 deg for 3)");
+                       "Initial elbow angle [rad], 0-pi (pi: straight arm; default: 90 deg for "
+                       "experiment 1, theta_lim1 for 2, 45 deg for 3)");
   simulate->add_option("--duration", so.duration, "Simulated time after release [s]")->default_val(2.0);
   simulate->add_option("--rate", so.rate, "Output sample rate [Hz]")->default_val(200.0);
   simulate->add_option("--sign", so.sign,
@@ -174,6 +195,11 @@ int main(int argc, char** argv) {
   }
   if (mo.threads > 256) {  // a pool of thousands of threads is a typo, not a wish
     fmt::print(stderr, "armfit_cli: error: --threads: {} threads requested; at most 256\n", mo.threads);
+    return exit_usage;
+  }
+  if (threads_option->count() > 0 && mo.threads == 0) {  // 0 is the default's meaning, not a count
+    fmt::print(stderr, "armfit_cli: error: --threads: 0 threads requested; give 1-256 (leave the option out "
+                       "for the hardware's count)\n");
     return exit_usage;
   }
   try {

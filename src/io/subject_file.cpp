@@ -88,6 +88,8 @@ constexpr double max_forearm_mass_kg = 10;
 constexpr double max_arm_length_m = 1.0;
 constexpr double max_inertia_kg_m2 = 5.0;
 constexpr double max_gravity_m_s2 = 100;
+constexpr std::string_view hand_load = "a hand load in kg";
+constexpr std::string_view hand_load_hint = "g or lb instead of kg";
 
 /// One YAML map of a file being read, with its dotted path, and the checks on its values.
 class MapReader {
@@ -269,6 +271,10 @@ std::map<double, double> read_listed_J(const MapReader& arm) {
                                    describe(k)));
     }
     if (load < 0) arm.fail(k, "J", fmt::format("load key {} must be >= 0 kg", k.Scalar()));
+    if (load > max_hand_load_kg) {
+      arm.fail(k, "J", fmt::format("load key {} is not a plausible hand load (kg, at most {}; {}?)", k.Scalar(),
+                                   max_hand_load_kg, hand_load_hint));
+    }
     if (const auto it = load_line.find(load); it != load_line.end()) {
       arm.fail(k, "J", fmt::format("load {} kg listed twice (first on line {})", load, it->second));
     }
@@ -493,6 +499,7 @@ std::vector<RecordingEntry> read_recordings(const MapReader& top, const fs::path
     if (r.load_kg < 0) {
       entry.fail(load, "load", fmt::format("must be >= 0 (a hand load in kg), got {}", load.Scalar()));
     }
+    if (r.load_kg > max_hand_load_kg) entry.upper_check(load, "load", hand_load, max_hand_load_kg, hand_load_hint);
     r.load_kg += 0.0;  // -0 -> +0
 
     if (const YAML::Node x = entry.optional("exclude"); x.IsDefined()) r.exclude = read_boolean(entry, x, "exclude");
@@ -598,6 +605,7 @@ FitSettings read_fit(const MapReader& top, const fs::path& subject_file) {
       if (load < 0) {
         map.fail(item, field, fmt::format("must be >= 0 (a hand load in kg), got {}", item.Scalar()));
       }
+      if (load > max_hand_load_kg) map.upper_check(item, field, hand_load, max_hand_load_kg, hand_load_hint);
       load += 0.0;  // -0 -> +0
       // Compared as numbers, so 1 and 1.0 are one load.
       if (const auto it = std::find(fit.loads.begin(), fit.loads.end(), load); it != fit.loads.end()) {

@@ -52,7 +52,8 @@
 // (passive_param_ranges: springs [0, 1000], dampers [0, 100]).
 //
 // Values must also be plausible in their unit: height <= 2.5 m, body mass <= 300 kg,
-// m_arm <= 10 kg, every arm length <= 1 m, J <= 5 kg m^2, gravity <= 100 m/s^2 (a height of
+// m_arm <= 10 kg, every arm length <= 1 m, J <= 5 kg m^2, gravity <= 100 m/s^2, a hand load
+// (recordings' load, fit.loads, the keys of J) <= max_hand_load_kg (a height of
 // 165 is in cm; the message says "165 is not a plausible value (a length in m, at most 2.5;
 // cm instead of m?)").
 //
@@ -74,6 +75,11 @@
 #include "io/marker_names.hpp"
 
 namespace armfit {
+
+/// Largest plausible hand load [kg], for every reader of one (subject files, `simulate
+/// --load`): the journal's protocol uses 0-2 kg, and a forearm in free fall with more than
+/// this in the hand is no longer the experiment; 50 or 1e6 is a wrong unit or a typo.
+inline constexpr double max_hand_load_kg = 10;
 
 struct LoadedSubject {
   Subject subject;
