@@ -84,11 +84,26 @@ RecordingsResult process_recordings(const LoadedSubject& subject, double window_
     }
   }
 
-  // Every trial must share one frame rate: the one most trials have.
+  // Every trial must share one frame rate: the one most trials have. With no such rate (a
+  // tie) the file order would decide which trials are used: that is for the user to say.
   if (!rate_count.empty()) {
     std::pair<double, std::size_t> common = rate_count.front();
     for (const auto& rc : rate_count)
       if (rc.second > common.second) common = rc;
+    std::vector<std::string> tied;
+    for (const auto& rc : rate_count) {
+      if (rc.second != common.second) continue;
+      std::vector<std::string> files;
+      for (const ProcessedTrial& t : processed)
+        if (same_rate(t.rate_hz, rc.first)) files.push_back(t.file);
+      tied.push_back(fmt::format("{} Hz ({} trial{}: {})", rc.first, rc.second, rc.second == 1 ? "" : "s",
+                                 fmt::join(files, ", ")));
+    }
+    if (tied.size() > 1)
+      throw InputError(subject_file, 0, "recordings",
+                       fmt::format("mixed frame rates and none is the majority: {}; every trial of a subject must "
+                                   "have one rate (exclude one group, or resample it)",
+                                   fmt::join(tied, " and ")));
     for (std::size_t k = processed.size(); k-- > 0;) {
       if (same_rate(processed[k].rate_hz, common.first)) continue;
       const RecordingEntry& e = subject.recordings[entry_of[k]];
