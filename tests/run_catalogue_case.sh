@@ -2,7 +2,12 @@
 # One case of the bad-input catalogue (tests/data/catalogue/cases.txt): runs armfit_cli with
 # the case's arguments and checks its exit status, that its output (stderr, then stdout)
 # holds the case's message fragment exactly (parts separated by " ... " each), that no sanitizer or runtime report appears, and
-# that a run that failed on its input left nothing in its output folder.
+# that a run that failed on its input left nothing in its output folder. The program runs in
+# the case's own scratch folder (a relative results/ lands there), for at most 300 s. Args
+# that begin with @SYNTH@ run armfit_synth (next to CLI) instead of armfit_cli. A line
+# "@after NAME | absent:PATH present:PATH ..." adds checks on the files after the run (PATH
+# relative to the scratch folder, or absolute; @OUT@ allowed): absent ones must not exist
+# before or after it, present ones must exist after it.
 # Usage: run_catalogue_case.sh CLI CASES_FILE NAME SCRATCH_DIR REPO_DIR
 set -u
 cli=$1 cases=$2 name=$3 scratch=$4 repo=$5
@@ -28,12 +33,28 @@ args=${args//@OUT@/$out}
 args=${args//@FILE@/$plain_file}
 args=${args//@FAST@/$fast}
 read -r -a argv <<< "$args"
+program=$cli
+if [ "${argv[0]:-}" = "@SYNTH@" ]; then
+  program=$(dirname "$cli")/armfit_synth
+  argv=("${argv[@]:1}")
+fi
+after=$(grep -E "^@after ${name} +\|" "$cases" | cut -d'|' -f2-)
+after=${after//@OUT@/$out}
+read -r -a checks <<< "$after"
+for c in "${checks[@]}"; do
+  case $c in
+    absent:*) p=${c#absent:}; [[ $p = /* ]] || p=$work/$p
+              if [ -e "$p" ]; then echo "case $name: $p exists before the run; remove it"; exit 1; fi ;;
+    present:*) ;;
+    *) echo "case $name: unknown @after check '$c'"; exit 2 ;;
+  esac
+done
 
-"$cli" "${argv[@]}" > "$work/stdout" 2> "$work/stderr" < /dev/null
+(cd "$work" && exec timeout 300 "$program" "${argv[@]}") > "$work/stdout" 2> "$work/stderr" < /dev/null
 rc=$?
 fail() {
   echo "case $name: $1"
-  echo "command: $cli ${argv[*]}"
+  echo "command: $program ${argv[*]}"
   echo "--- stderr"; cat "$work/stderr"
   echo "--- stdout (last 20 lines)"; tail -20 "$work/stdout"
   exit 1
@@ -53,4 +74,12 @@ done
 if [ "$rc" -eq 1 ] && [ -d "$out" ] && [ -n "$(ls -A "$out")" ]; then
   fail "failed on its input but left files in $out: $(ls -A "$out" | tr '\n' ' ')"
 fi
-echo "case $name: exit $rc, message found: $message"
+for c in "${checks[@]}"; do
+  p=${c#*:}
+  [[ $p = /* ]] || p=$work/$p
+  case $c in
+    absent:*) [ -e "$p" ] && fail "the run created $p" ;;
+    present:*) [ -e "$p" ] || fail "the run did not create $p" ;;
+  esac
+done
+echo "case $name: exit $rc, message found: $message${after:+; after the run: $after}"
