@@ -19,15 +19,26 @@ set(ARMFIT_FUZZ_SEEDS_vicon ${ARMFIT_FUZZ_DIR}/corpus/vicon ${ARMFIT_TESTDATA}/v
 # Names as they reach the figures: the hostile names and the subject files (any bytes).
 set(ARMFIT_FUZZ_SEEDS_gnuplot ${ARMFIT_FUZZ_DIR}/corpus/gnuplot ${ARMFIT_TESTDATA}/bad)
 
+# fuzz_gnuplot needs only report/gnuplot.cpp: it builds in seconds, without the engine.
+function(armfit_fuzz_link target t)
+  if(t STREQUAL "gnuplot")
+    target_sources(${target} PRIVATE ${PROJECT_SOURCE_DIR}/src/report/gnuplot.cpp)
+    target_include_directories(${target} PRIVATE ${PROJECT_SOURCE_DIR}/src)
+    target_link_libraries(${target} PRIVATE fmt::fmt)
+  else()
+    target_link_libraries(${target} PRIVATE armfit::engine)
+  endif()
+endfunction()
+
 foreach(t ${ARMFIT_FUZZ_TARGETS})
   if(ARMFIT_BUILD_FUZZERS)
     add_executable(fuzz_${t} fuzz_${t}.cpp)
-    target_link_libraries(fuzz_${t} PRIVATE armfit::engine)
+    armfit_fuzz_link(fuzz_${t} ${t})
     target_link_options(fuzz_${t} PRIVATE -fsanitize=fuzzer)
   endif()
   if(ARMFIT_BUILD_TESTS)
     add_executable(fuzz_replay_${t} fuzz_${t}.cpp replay_main.cpp)
-    target_link_libraries(fuzz_replay_${t} PRIVATE armfit::engine)
+    armfit_fuzz_link(fuzz_replay_${t} ${t})
     add_test(NAME "fuzz: replay ${t} corpus and regressions"
       COMMAND fuzz_replay_${t} ${ARMFIT_FUZZ_SEEDS_${t}} ${ARMFIT_FUZZ_DIR}/regressions/${t})
     set_tests_properties("fuzz: replay ${t} corpus and regressions" PROPERTIES
