@@ -1,5 +1,6 @@
 // Subject and parameters files: the shipped data equal the journal's tables, written
 // parameters read back bit-exactly, and every kind of bad input gets its own clear message.
+#include <fmt/format.h>
 #include <yaml-cpp/yaml.h>
 
 #include <catch2/catch.hpp>
@@ -24,6 +25,7 @@
 #include "io/atomic_file.hpp"
 #include "io/input_error.hpp"
 #include "io/subject_file.hpp"
+#include "fit/optimizer.hpp"
 
 namespace fs = std::filesystem;
 using armfit::InputError;
@@ -474,18 +476,19 @@ TEST_CASE("params file: format_params_yaml round-trips bit-exactly", "[io]") {
   std::vector<PassiveParams<double>> cases;
   for (const auto& [name, v] : table3) cases.push_back(PassiveParams<double>::from_array(v));
   const double tiny = std::numeric_limits<double>::denorm_min();
-  cases.push_back({0.0, 1000.0, 100.0, std::nextafter(1000.0, 2000.0), 1.0 / 3.0, tiny,
-                   std::numeric_limits<double>::max()});
-  cases.push_back({0.1 + 0.2, 2.0 / 3.0, 1e-300, 123456789.123456789, 5e-324 * 3, 1e22, M_PI});
-  // Random bit patterns of non-negative finite doubles cover what an optimiser may produce.
+  cases.push_back({0.0, 1000.0, 100.0, std::nextafter(1000.0, 0.0), 1.0 / 3.0, tiny, 100.0});
+  cases.push_back({0.1 + 0.2, 2.0 / 3.0, 1e-300, 123.456789123456789, 5e-324 * 3, 999.999999999, M_PI});
+  // Random bit patterns of non-negative finite doubles within the valid ranges cover what an
+  // optimiser may produce.
   std::mt19937_64 rng(20240611);
   for (int i = 0; i < 200; ++i) {
     std::array<double, 7> v{};
-    for (double& x : v) {
+    for (std::size_t k = 0; k < v.size(); ++k) {
+      double& x = v[k];
       do {
         const std::uint64_t bits = rng() & ~(std::uint64_t{1} << 63);
         std::memcpy(&x, &bits, sizeof x);
-      } while (!std::isfinite(x));
+      } while (!std::isfinite(x) || x > armfit::passive_param_ranges[k].upper);
     }
     cases.push_back(PassiveParams<double>::from_array(v));
   }
@@ -518,9 +521,29 @@ TEST_CASE("params file: format_params_yaml round-trips bit-exactly", "[io]") {
     spit(file, text);
     CHECK(armfit::load_params(file).as_array() == cases[0].as_array());
   }
-  SECTION("values above the fit bounds are accepted") {
-    spit(file, armfit::format_params_yaml({200, 5000, 0, 0, 0, 0, 1e6}, "", ""));
-    CHECK(armfit::load_params(file).k_m1 == 5000);
+  SECTION("values outside the one valid range are refused, at both ends") {
+    // The range is the fit's bounds: whatever the fit could write, load_params reads back.
+    const auto lo = armfit::lower_bounds(), hi = armfit::upper_bounds();
+    for (std::size_t k = 0; k < 7; ++k) {
+      const armfit::PassiveParamRange& r = armfit::passive_param_ranges[k];
+      CHECK(lo[k] == r.lower);
+      CHECK(hi[k] == r.upper);
+      std::array<double, 7> v = cases[0].as_array();
+      v[k] = r.upper;
+      spit(file, armfit::format_params_yaml(PassiveParams<double>::from_array(v), "", ""));
+      CHECK(armfit::load_params(file).as_array()[k] == r.upper);
+      v[k] = std::nextafter(r.upper, 2 * r.upper);
+      spit(file, armfit::format_params_yaml(PassiveParams<double>::from_array(v), "", ""));
+      CHECK_THROWS_WITH(armfit::load_params(file),
+                        Catch::Contains(fmt::format("{}: must be <= {} (valid range [{}, {}] {}), got", r.name,
+                                                    r.upper, r.lower, r.upper, r.unit)));
+    }
+    spit(file, armfit::format_params_yaml({80, 5000, 0, 0, 0, 0, 1}, "", ""));
+    CHECK_THROWS_WITH(armfit::load_params(file),
+                      Catch::Contains("k_m1: must be <= 1000 (valid range [0, 1000] N/m), got 5000"));
+    spit(file, armfit::format_params_yaml({150, 1, 0, 0, 0, 0, 1}, "", ""));
+    CHECK_THROWS_WITH(armfit::load_params(file),
+                      Catch::Contains("b_arm: must be <= 100 (valid range [0, 100] N m s/rad), got 150"));
   }
 }
 
@@ -594,6 +617,7 @@ TEST_CASE("subject file: every bad input is rejected with its own message", "[io
       {"J_not_map.yaml", subject, "arm.J: expected a map of hand load [kg] to J [kg m^2], got a list"},
       {"J_bad_key.yaml", subject, "arm.J: load key \"none\" is not a hand load"},
       {"J_negative_key.yaml", subject, "arm.J: load key -1 must be >= 0 kg"},
+      {"J_absurd_key.yaml", subject, "J_absurd_key.yaml:6: arm.J: load key 1000 is not a plausible hand load (kg, at most 10; g or lb instead of kg?)"},
       {"J_duplicate_load.yaml", subject, "J_duplicate_load.yaml:7: arm.J: load 1 kg listed twice (first on line 6)"},
       {"J_zero_value.yaml", subject, "arm.J.0: must be > 0 (a moment of inertia in kg m^2), got 0"},
       {"sign_unknown.yaml", subject, "model.muscle_torque_sign: unknown value \"printed\" (expected consistent|as_printed)"},
@@ -601,6 +625,8 @@ TEST_CASE("subject file: every bad input is rejected with its own message", "[io
       {"gravity_inf.yaml", subject, "model.gravity: must be a finite number, got .inf"},
       {"model_misspelt.yaml", subject, "model.graviti: unknown key (did you mean gravity?)"},
       {"params_negative_spring.yaml", params, "params_negative_spring.yaml:4: k_m1: must be >= 0 (valid range [0, 1000] N/m), got -1"},
+      {"params_spring_above_range.yaml", params, "params_spring_above_range.yaml:4: k_m1: must be <= 1000 (valid range [0, 1000] N/m), got 1e4"},
+      {"params_damper_above_range.yaml", params, "params_damper_above_range.yaml:9: b_lim: must be <= 100 (valid range [0, 100] N m s/rad), got 100.5"},
       {"params_negative_damper.yaml", params, "b_m2: must be >= 0 (valid range [0, 100] N s/m), got -0.5"},
       {"params_missing.yaml", params, ": b_lim: missing key"},
       {"params_misspelt.yaml", params, "params_misspelt.yaml:8: k_lin: unknown key (did you mean k_lim?)"},
@@ -624,6 +650,7 @@ TEST_CASE("subject file: every bad input is rejected with its own message", "[io
       {"recordings_experiment_fraction.yaml", subject, "recordings[1].experiment: unknown experiment 2.5 (expected 1, 2 or 3)"},
       {"recordings_experiment_text.yaml", subject, "recordings[1].experiment: expected the experiment number 1, 2 or 3, got \"flexion\""},
       {"recordings_load_negative.yaml", subject, "recordings_load_negative.yaml:8: recordings[1].load: must be >= 0 (a hand load in kg), got -1"},
+      {"recordings_load_absurd.yaml", subject, "recordings_load_absurd.yaml:8: recordings[1].load: 50 is not a plausible value (a hand load in kg, at most 10; g or lb instead of kg?)"},
       {"recordings_load_nan.yaml", subject, "recordings[1].load: must be a finite number, got .nan"},
       {"recordings_load_unit.yaml", subject, "recordings[1].load: expected a number, got \"1kg\""},
       {"recordings_exclude_yes.yaml", subject, "recordings[1].exclude: expected true or false, got \"yes\" (yes/no/on/off are not accepted as booleans; write true or false)"},
@@ -652,6 +679,7 @@ TEST_CASE("subject file: every bad input is rejected with its own message", "[io
       {"fit_loads_empty.yaml", subject, "fit.loads: must list at least one entry (hand loads in kg, e.g. [0, 1, 2])"},
       {"fit_loads_duplicate.yaml", subject, "fit_loads_duplicate.yaml:11: fit.loads[3]: load 1 kg listed twice (also fit.loads[2])"},
       {"fit_load_negative.yaml", subject, "fit.loads[2]: must be >= 0 (a hand load in kg), got -1"},
+      {"fit_load_absurd.yaml", subject, "fit.loads[2]: 2000 is not a plausible value (a hand load in kg, at most 10; g or lb instead of kg?)"},
       {"fit_load_unit.yaml", subject, "fit.loads[2]: expected a number, got \"1kg\""},
       {"fit_window_zero.yaml", subject, "fit_window_zero.yaml:8: fit.window: must be > 0 and <= 10 (a time window in s), got 0"},
       {"fit_window_ms.yaml", subject, "fit.window: must be > 0 and <= 10 (a time window in s), got 2000"},
