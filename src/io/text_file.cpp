@@ -1,5 +1,10 @@
 #include "io/text_file.hpp"
 
+#include <fcntl.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
+#include <algorithm>
 #include <cerrno>
 #include <cstdint>
 #include <cstring>
@@ -13,24 +18,72 @@
 
 namespace armfit {
 
-std::string read_text_file(const std::filesystem::path& file) {
-  namespace fs = std::filesystem;
+namespace {
+
+/// "a FIFO", "a character device", ... for the "not a regular file" message.
+const char* file_kind(mode_t mode) {
+  if (S_ISFIFO(mode)) return "a FIFO";
+  if (S_ISCHR(mode)) return "a character device";
+  if (S_ISBLK(mode)) return "a block device";
+  if (S_ISSOCK(mode)) return "a socket";
+  return "not a plain file";
+}
+
+std::string size_text(std::uintmax_t bytes) {
+  constexpr std::uintmax_t mib = std::uintmax_t{1} << 20;
+  return bytes % mib == 0 ? fmt::format("{} MiB", bytes / mib) : fmt::format("{} bytes", bytes);
+}
+
+/// Closes the descriptor on every way out.
+struct Descriptor {
+  int fd;
+  ~Descriptor() {
+    if (fd >= 0) ::close(fd);
+  }
+};
+
+}  // namespace
+
+std::string read_text_file(const std::filesystem::path& file, std::uintmax_t max_bytes, const char* what) {
   const std::string name = file.string();
-  std::error_code ec;
-  const fs::file_status st = fs::status(file, ec);
-  if (st.type() == fs::file_type::not_found) throw InputError(name, 0, "", "file not found");
-  if (st.type() == fs::file_type::directory) throw InputError(name, 0, "", "is a directory, not a file");
-  if (!ec && st.type() != fs::file_type::regular) throw InputError(name, 0, "", "is not a regular file");
-  std::FILE* f = std::fopen(file.c_str(), "rb");
-  if (f == nullptr) throw InputError(name, 0, "", "cannot read: " + std::generic_category().message(errno));
+  const auto os_error = [&](int err) {
+    if (err == ENOENT || err == ENOTDIR) return InputError(name, 0, "", "file not found");
+    if (err == EISDIR) return InputError(name, 0, "", "is a directory, not a file");
+    return InputError(name, 0, "", "cannot read: " + std::generic_category().message(err));
+  };
+  // O_NONBLOCK: opening a FIFO for reading would otherwise wait for a writer. The type is
+  // checked on the open descriptor (fstat), so the file checked is the file read.
+  Descriptor d{::open(file.c_str(), O_RDONLY | O_NONBLOCK | O_NOCTTY | O_CLOEXEC)};
+  if (d.fd < 0) throw os_error(errno);
+  struct stat st {};
+  if (::fstat(d.fd, &st) != 0) throw os_error(errno);
+  if (S_ISDIR(st.st_mode)) throw InputError(name, 0, "", "is a directory, not a file");
+  if (!S_ISREG(st.st_mode))
+    throw InputError(name, 0, "", fmt::format("is not a regular file ({})", file_kind(st.st_mode)));
+  const auto too_large = [&] {
+    return InputError(name, 0, "",
+                      fmt::format("file too large: more than {} (the limit for {})", size_text(max_bytes), what));
+  };
+  if (static_cast<std::uintmax_t>(st.st_size) > max_bytes) throw too_large();
+  // Back to blocking reads (a regular file never blocks long, but O_NONBLOCK may give EAGAIN
+  // on some file systems).
+  if (const int flags = ::fcntl(d.fd, F_GETFL); flags >= 0) ::fcntl(d.fd, F_SETFL, flags & ~O_NONBLOCK);
   std::string text;
+  text.reserve(static_cast<std::size_t>(st.st_size));
   char buf[65536];
-  std::size_t n;
-  while ((n = std::fread(buf, 1, sizeof buf, f)) > 0) text.append(buf, n);
-  const bool failed = std::ferror(f) != 0;
-  const int err = errno;
-  std::fclose(f);
-  if (failed) throw InputError(name, 0, "", "cannot read: " + std::generic_category().message(err));
+  // Bounded even when the size was 0 or the file grows while read (/proc, a log being
+  // written): at most max_bytes + 1 bytes are ever read.
+  while (true) {
+    const std::uintmax_t room = max_bytes + 1 - text.size();
+    const ssize_t n = ::read(d.fd, buf, static_cast<std::size_t>(std::min<std::uintmax_t>(sizeof buf, room)));
+    if (n < 0) {
+      if (errno == EINTR) continue;
+      throw os_error(errno);
+    }
+    if (n == 0) break;
+    text.append(buf, static_cast<std::size_t>(n));
+    if (text.size() > max_bytes) throw too_large();
+  }
   return text;
 }
 

@@ -121,8 +121,13 @@ AngleRecording parse_angle_csv(std::string_view raw, const std::string& file) {
   std::vector<double> sorted = steps;
   std::nth_element(sorted.begin(), sorted.begin() + static_cast<std::ptrdiff_t>(sorted.size() / 2), sorted.end());
   const double step = sorted[sorted.size() / 2];
+  // A step of m > 1 spacings is a hole (rows deleted): kept, and reported by the trial's
+  // quality control when it lies inside the analysis window, like deleted Vicon rows.
+  double spacings = 0;
   for (std::size_t i = 0; i + 1 < n; ++i) {
-    if (std::abs(steps[i] - step) > spacing_tolerance * step) {
+    const double m = std::max(1.0, std::round(steps[i] / step));
+    spacings += m;
+    if (std::abs(steps[i] - m * step) > spacing_tolerance * m * step) {
       fail(rec.line[i + 1], "t",
            fmt::format("non-uniform spacing: t = {} is {:.9g} s after the previous sample, the usual step is {:.9g} s",
                        rec.t[i + 1], steps[i], step));
@@ -131,7 +136,7 @@ AngleRecording parse_angle_csv(std::string_view raw, const std::string& file) {
   if (rec.t.back() < 0) {
     fail(rec.line.back(), "t", fmt::format("no sample at or after t = 0 (the release); the last is t = {}", rec.t.back()));
   }
-  rec.rate_hz = static_cast<double>(n - 1) / (rec.t.back() - rec.t.front());
+  rec.rate_hz = spacings / (rec.t.back() - rec.t.front());
   return rec;
 }
 

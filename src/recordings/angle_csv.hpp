@@ -23,15 +23,16 @@ namespace armfit {
 /// theta[i] [rad], read from 1-based file line line[i].
 struct AngleRecording {
   std::string file;            ///< where it came from, for messages
-  std::vector<double> t;       ///< [s], strictly increasing, uniformly spaced
+  std::vector<double> t;       ///< [s], strictly increasing, on a uniform grid (holes allowed)
   std::vector<double> theta;   ///< [rad]
   std::vector<int> line;       ///< 1-based file line of each sample
-  double rate_hz = 0;          ///< (samples - 1) / (t.back() - t.front())
+  double rate_hz = 0;          ///< grid spacings / (t.back() - t.front())
 };
 
 /// Reads a CSV with the header `t,theta` (seconds, radians). t must be strictly increasing
-/// and uniformly spaced (each step within 1e-6 relative of the median step; rate_hz
-/// inferred), with at least 2 samples and at least one at or after t = 0. Blank lines, CRLF,
+/// and on a uniform grid (each step a whole number m of the median step, within 1e-6 relative
+/// of m steps; rate_hz inferred; a step of m > 1 is a hole of m - 1 missing samples, which the
+/// trial's quality control judges like deleted rows), with at least 2 samples and at least one at or after t = 0. Blank lines, CRLF,
 /// a UTF-8 byte order mark, trailing empty cells and '#' comment lines before the header are
 /// tolerated. |theta| > 2 pi is rejected as not an angle in radians (degrees?). Throws
 /// InputError (file, line, field "t" / "theta", reason).

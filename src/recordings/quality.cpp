@@ -79,7 +79,7 @@ void apply_quality_control(std::vector<ProcessedTrial>& trials, const QualityOpt
   std::vector<double> S(n, std::numeric_limits<double>::quiet_NaN());
   std::vector<bool> candidate(n, false);
 
-  // Rules 1-3.
+  // Rules 1-5.
   for (std::size_t i = 0; i < n; ++i) {
     ProcessedTrial& p = trials[i];
     p.quality = QualityOutcome{};
@@ -88,11 +88,26 @@ void apply_quality_control(std::vector<ProcessedTrial>& trials, const QualityOpt
     if (!p.release_found) {
       p.quality.check = QualityCheck::no_release;
       why = "no release detected: " + p.release.reason;
+    } else if (!p.rest_complete) {
+      p.quality.check = QualityCheck::incomplete_rest;
+      why = p.recorded_before_release_s > 0
+                ? fmt::format("the recording starts only {:.3f} s before the release, short of the {:g} s "
+                              "rest window (its first frames missing?): theta0 cannot be measured",
+                              p.recorded_before_release_s, rest_window_s)
+                : fmt::format("the recording starts {:.3f} s after the release (its first frames missing?): "
+                              "no rest before the release, theta0 cannot be measured",
+                              -p.recorded_before_release_s);
     } else if (!p.window_complete) {
       p.quality.check = QualityCheck::incomplete_window;
       why = fmt::format(
           "the recording ends {:.3f} s after the release, before the end of the {:g} s "
           "analysis window", p.recorded_after_release_s, p.window_s);
+    } else if (!p.missing_frames.empty()) {
+      p.quality.check = QualityCheck::missing_frames;
+      long count = 0;
+      for (const auto& [a, b] : p.missing_frames) count += b - a + 1;
+      why = fmt::format("no rows for {} ({:.3f} s of the recording missing), inside the analysis window",
+                        describe_frame_runs(p.missing_frames), static_cast<double>(count) / p.rate_hz);
     } else if (p.gap_in_window) {
       p.quality.check = QualityCheck::gap_in_window;
       why = "missing samples of " + describe_gaps(p.gaps) + ", inside the analysis window";
@@ -138,7 +153,7 @@ void apply_quality_control(std::vector<ProcessedTrial>& trials, const QualityOpt
     }
   }
 
-  // Rule 4, per configuration, leave-one-out median.
+  // Rule 6, per configuration, leave-one-out median.
   for (std::size_t i = 0; i < n; ++i) {
     if (!candidate[i]) continue;
     ProcessedTrial& p = trials[i];
@@ -178,7 +193,7 @@ void apply_quality_control(std::vector<ProcessedTrial>& trials, const QualityOpt
     }
   }
 
-  // Rule 5: the subject file's override, last.
+  // Rule 7: the subject file's override, last.
   for (ProcessedTrial& p : trials) {
     const QualityCheck c = p.quality.check;
     const bool auto_used = c == QualityCheck::ok || c == QualityCheck::not_checked;

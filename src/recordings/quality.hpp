@@ -3,10 +3,16 @@
 //
 // Rules, in order; the first that applies decides:
 //  1. no release detected                       -> out ("no release detected: ...")
-//  2. the recording ends before release + window -> out
-//  3. a marker gap inside [release - 0.25 s, release + window] -> out ("missing samples of
+//  2. the recording starts after release - 0.25 s (its first frames missing; an angle
+//     recording that starts at t = 0 exactly is complete) -> out ("the recording starts only
+//     0.035 s before the release, short of the 0.25 s rest window ...")
+//  3. the recording ends before release + window -> out
+//  4. frame numbers without a row (deleted rows; in an angle recording a hole in t) inside
+//     [release - 0.25 s, release + window] -> out ("no rows for frames 350-409 (0.300 s of
+//     the recording missing), inside the analysis window")
+//  5. a marker gap inside [release - 0.25 s, release + window] -> out ("missing samples of
 //     ElbIn in frames 812-815, inside the analysis window"); gaps outside are harmless
-//  4. not relaxed -> out. Journal sec. 7.3 and Fig. 9: with a muscle not fully relaxed "the
+//  6. not relaxed -> out. Journal sec. 7.3 and Fig. 9: with a muscle not fully relaxed "the
 //     initial rate of change is less steep as a result of the active contractile element
 //     exerting a resistive force". Two statistics of the first swing, W = the first turning
 //     point of the median |theta - theta0| of the configuration's trials (trial.hpp): the mean
@@ -15,14 +21,14 @@
 //     excursion P = max |theta - theta0| over (0, 1.5 W] (the amplitude of the swing, which the
 //     short push of a limit zone at the start hardly changes, as in experiment 3, whose 45 deg
 //     start lies inside the flexion-limit zone). Within one configuration (experiment, load),
-//     trial i is compared with the OTHER trials that passed rules 1-3, whatever their exclude
+//     trial i is compared with the OTHER trials that passed rules 1-5, whatever their exclude
 //     flag (leave-one-out, so a tense trial does not pull its own reference down): the
 //     deficit of a statistic X is the smaller of 1 - X_i / median_{j != i} X_j and
 //     1 - X_i / (their Theil-Sen line over theta0, at theta0_i), since where the start lies in
 //     a limit zone the swing depends on the resting angle; d_i = max(deficit of S, of P);
 //     out when d_i > max_swing_deficit (default 0.12). One usable trial: nothing to compare
 //     with, the trial is kept and the reason says that relaxation was not checked.
-//  5. the subject file's exclude flag (RecordingEntry::exclude), applied last: true forces
+//  7. the subject file's exclude flag (RecordingEntry::exclude), applied last: true forces
 //     out, false forces in; the reason keeps the automatic verdict ("forced in by the subject
 //     file (automatic check: ...)"). A trial without a release or trajectory cannot be
 //     forced in.

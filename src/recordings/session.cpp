@@ -4,7 +4,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <fstream>
 #include <map>
 #include <set>
 
@@ -16,15 +15,16 @@ namespace armfit {
 
 namespace {
 
-// A plain angle recording starts (after optional '#' comments) with the header t,theta.
-bool looks_like_angle_csv(const std::filesystem::path& file) {
-  std::ifstream in(file);
-  std::string line;
-  while (std::getline(in, line)) {
-    if (!line.empty() && line.back() == '\r') line.pop_back();
-    if (line.rfind("\xEF\xBB\xBF", 0) == 0) line.erase(0, 3);
-    if (line.empty() || line[0] == '#') continue;
-    return line.rfind("t,theta", 0) == 0;
+// A plain angle recording starts (after optional '#' comments and blank lines) with the
+// header t,theta. Decided on the bytes already read: the file is opened once, by the bounded
+// reader (opening it a second time to peek would read a FIFO or /dev/zero without bound).
+bool looks_like_angle_csv(std::string_view text) {
+  if (text.substr(0, 3) == "\xEF\xBB\xBF") text.remove_prefix(3);
+  std::size_t pos = 0;
+  std::string_view line;
+  while (csv_detail::next_line(text, pos, line)) {
+    if (csv_detail::is_blank(line) || csv_detail::trim(line).substr(0, 1) == "#") continue;
+    return csv_detail::trim(line).substr(0, 7) == "t,theta";
   }
   return false;
 }
@@ -61,13 +61,14 @@ RecordingsResult process_recordings(const LoadedSubject& subject, double window_
     const RecordingEntry& e = subject.recordings[i];
     try {
       ProcessedTrial t;
-      if (looks_like_angle_csv(e.file)) {
-        const AngleRecording a = read_angle_csv(e.file);
+      const std::string text = csv_detail::read_text_file(e.file);
+      if (looks_like_angle_csv(text)) {
+        const AngleRecording a = parse_angle_csv(text, e.file.string());
         t = process_angle_trial(a.t, a.theta, e.experiment, e.load_kg, window_s, a.rate_hz,
                                 e.file_as_written);
         t.exclude = e.exclude;
       } else {
-        const MarkerData m = read_vicon_csv(e.file);
+        const MarkerData m = parse_vicon_csv(text, e.file.string());
         t = process_trial(m, subject.markers, e, window_s);
       }
       t.file = e.file_as_written;

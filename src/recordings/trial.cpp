@@ -81,11 +81,20 @@ void finish_trial(ProcessedTrial& p, const std::vector<double>& tt, const std::v
   }
   p.recorded_after_release_s = n ? tt[n - 1] - tr : 0.0;
   p.window_complete = p.recorded_after_release_s >= p.t.back() - eps;
+  p.recorded_before_release_s = n ? tr - tt[0] : 0.0;
+  p.rest_complete = n && tt[0] <= tr - rest_window_s + eps;
 
   // Gaps inside [tr - rest_window_s, tr + window], the window closed by the first frame at
   // or after tr + window (the end of the last interpolation interval).
   std::size_t k_end = 0;
   while (k_end + 1 < n && tt[k_end] < tr + p.t.back() - eps) ++k_end;
+
+  // Frame numbers without a row, from the last frame at or before the window's start (so a
+  // hole across the start counts) to its end.
+  std::size_t k_start = 0;
+  while (k_start + 1 < n && tt[k_start + 1] <= tr - rest_window_s + eps) ++k_start;
+  for (std::size_t k = k_start + 1; k < n && k <= k_end; ++k)
+    if (frames[k] > frames[k - 1] + 1) p.missing_frames.emplace_back(frames[k - 1] + 1, frames[k] - 1);
   std::map<std::string, std::vector<long>> by_marker;
   std::vector<std::string> order;
   for (std::size_t k = 0; k < n && k <= k_end; ++k) {
@@ -120,7 +129,9 @@ const char* to_string(QualityCheck c) {
     case QualityCheck::ok: return "ok";
     case QualityCheck::not_checked: return "not_checked";
     case QualityCheck::no_release: return "no_release";
+    case QualityCheck::incomplete_rest: return "incomplete_rest";
     case QualityCheck::incomplete_window: return "incomplete_window";
+    case QualityCheck::missing_frames: return "missing_frames";
     case QualityCheck::gap_in_window: return "gap_in_window";
     case QualityCheck::not_relaxed: return "not_relaxed";
   }
@@ -179,6 +190,17 @@ std::string describe_gaps(const std::vector<MarkerGap>& gaps) {
   return out;
 }
 
+std::string describe_frame_runs(const std::vector<std::pair<long, long>>& runs) {
+  std::string out;
+  const std::size_t shown = std::min<std::size_t>(runs.size(), 4);
+  for (std::size_t i = 0; i < shown; ++i) {
+    const auto [a, b] = runs[i];
+    out += (i ? ", " : "") + (a == b ? fmt::format("frame {}", a) : fmt::format("frames {}-{}", a, b));
+  }
+  if (runs.size() > shown) out += fmt::format(" and {} more runs", runs.size() - shown);
+  return out;
+}
+
 ProcessedTrial process_trial(const MarkerData& data, const MarkerNameMap& names,
                              Experiment experiment, double load_kg, double window_s) {
   ProcessedTrial p;
@@ -233,8 +255,11 @@ ProcessedTrial process_angle_trial(const std::vector<double>& t, const std::vect
   p.angle.rate_hz = rate_hz;
   p.angle.t.assign(t.begin(), t.begin() + static_cast<std::ptrdiff_t>(n));
   p.angle.theta.assign(theta.begin(), theta.begin() + static_cast<std::ptrdiff_t>(n));
+  // Sample numbers on the uniform grid: a step of m spacings skips m - 1 numbers (a hole in
+  // the time column, found like deleted rows of a Vicon export).
   p.angle.frame.resize(n);
-  for (std::size_t k = 0; k < n; ++k) p.angle.frame[k] = static_cast<long>(k);
+  for (std::size_t k = 0; k < n; ++k)
+    p.angle.frame[k] = k == 0 ? 0L : p.angle.frame[k - 1] + std::max(1L, std::lround((t[k] - t[k - 1]) * rate_hz));
   p.release.found = true;
   p.release.t = 0.0;
   p.release.clarity = nan_v;  // not measured: the release is given
@@ -250,6 +275,9 @@ ProcessedTrial process_angle_trial(const std::vector<double>& t, const std::vect
   }
   finish_trial(p, p.angle.t, p.angle.theta, p.angle.frame, 0.0,
                [](std::size_t) { return std::vector<std::string>{"theta"}; });
+  // A file that begins at the release itself gives theta0 as its first sample, measured, not
+  // guessed (a simulated trajectory cut to t,theta); one that begins after it has lost it.
+  if (std::fabs(t[0]) <= 1e-9 / rate_hz) p.rest_complete = true;
   return p;
 }
 

@@ -12,9 +12,12 @@
 //              samples after; samples before the release are rest and are not used.
 //
 // The analysis window is [release - rest_s, release + window], closed by the first frame at
-// or after release + window (the end of the last interpolation interval): a gap (a frame
-// where one of the seven angle markers is missing) inside it takes the trial out
-// (quality.hpp); gaps outside it are harmless (a gap in the frame just after the window
+// or after release + window (the end of the last interpolation interval). It must be complete
+// in frame numbers: the recording must start at or before release - rest_s (else its first
+// frames are missing and theta0 would be read from the swing) and every frame number in it
+// must have a row (deleted rows would be bridged by the interpolation); either takes the trial
+// out (quality.hpp), as does a gap (a frame where one of the seven angle markers is missing)
+// inside it; missing frames and gaps outside it are harmless (a gap in the frame just after the window
 // only changes the finite-difference slope at its end, from the remaining samples).
 #pragma once
 
@@ -22,6 +25,7 @@
 #include <limits>
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "armfit/experiment.hpp"
@@ -72,13 +76,18 @@ struct MarkerGap {
 /// "ElbIn in frames 812-815, WriA in frame 900" (empty list: "").
 std::string describe_gaps(const std::vector<MarkerGap>& gaps);
 
+/// "frames 350-409" / "frame 12, frames 30-31" (at most 4 runs, then "and N more runs").
+std::string describe_frame_runs(const std::vector<std::pair<long, long>>& runs);
+
 /// Which rule of quality control decided (quality.hpp).
 enum class QualityCheck {
   pending,            ///< apply_quality_control not run yet
   ok,                 ///< passed every check
   not_checked,        ///< kept; relaxation could not be checked (no other trial to compare)
   no_release,         ///< left out: no release detected
+  incomplete_rest,    ///< left out: the recording starts after release - rest window (first frames missing)
   incomplete_window,  ///< left out: the recording ends before release + window
+  missing_frames,     ///< left out: frame numbers without a row inside the analysis window
   gap_in_window,      ///< left out: marker gap inside the analysis window
   not_relaxed,        ///< left out: initial swing too slow for a relaxed arm
 };
@@ -119,6 +128,16 @@ struct ProcessedTrial {
   std::vector<double> theta;        ///< trajectory [rad]; theta[0] = theta0; NaN past the data
   bool window_complete = false;     ///< the recording covers release + window
   double recorded_after_release_s = 0;  ///< how long the recording runs after the release [s]
+  /// The recording covers the rest window [release - rest_window_s, release]: its first frame
+  /// lies at or before the window's start (angle recordings: also when the first sample is at
+  /// t = 0 exactly, the release itself). A recording that starts later has lost its first
+  /// frames: its "rest" is the start of the swing (or none), and theta0 is wrong.
+  bool rest_complete = false;
+  double recorded_before_release_s = 0;  ///< how long the recording runs before the release [s]
+  /// Frame numbers with no row at all (rows deleted, not empty cells) between the last frame
+  /// at or before the rest window's start and the end of the analysis window, as inclusive
+  /// runs; angle recordings: samples of the uniform time grid, numbered from the first.
+  std::vector<std::pair<long, long>> missing_frames;
 
   bool gap_in_window = false;       ///< a needed marker missing inside the analysis window
   std::vector<long> gap_frames;     ///< those frames (sorted, unique)
@@ -144,7 +163,11 @@ ProcessedTrial process_trial(const MarkerData& data, const MarkerNameMap& names,
 /// A recording of the angle itself (t [s], theta [rad]; NaN = missing) with the release at
 /// t = 0: samples with t <= 0 are rest (theta0 = their median over the last rest_window_s;
 /// none, i.e. the recording starts just after the release: theta0 = the first sample). rate_hz 0:
-/// the rate is taken from the median sample spacing. Gaps are reported by sample index.
+/// the rate is taken from the median sample spacing. Samples are numbered on the uniform grid
+/// from the first (a time step of m sample spacings leaves m - 1 numbers without a sample,
+/// reported as missing frames); gaps (NaN) are reported by that number. A recording whose
+/// first sample is after t = 0 misses its rest window (rest_complete false), one whose first
+/// sample is at t = 0 exactly starts at the release, theta0 being that sample.
 ProcessedTrial process_angle_trial(const std::vector<double>& t, const std::vector<double>& theta,
                                    Experiment experiment, double load_kg, double window_s,
                                    double rate_hz = 0, const std::string& file = "");

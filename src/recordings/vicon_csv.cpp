@@ -28,7 +28,7 @@ namespace fs = std::filesystem;
 namespace csv_detail {
 
 std::string read_text_file(const fs::path& file) {
-  std::string text = armfit::read_text_file(file);
+  std::string text = armfit::read_text_file(file, max_recording_file_bytes, "a recording");
   if (text.empty()) throw InputError(file.string(), 0, "", "file is empty");
   return text;
 }

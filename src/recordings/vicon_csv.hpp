@@ -58,8 +58,9 @@ std::string format_vicon_csv(const MarkerData& m);
 /// Not a stable interface.
 namespace csv_detail {
 
-/// The whole file. InputError "file not found", "is a directory, not a file",
-/// "cannot read: REASON", "file is empty" (zero bytes).
+/// The whole file (io/text_file.hpp's read_text_file, bounded by max_recording_file_bytes):
+/// InputError "file not found", "is a directory, not a file", "is not a regular file (a
+/// FIFO)", "cannot read: REASON", "file too large: ...", "file is empty" (zero bytes).
 std::string read_text_file(const std::filesystem::path& file);
 
 /// io/text_file.hpp's checked_utf8_text (no byte order mark, UTF-8 text: "UTF-16 text",
