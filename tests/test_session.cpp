@@ -109,8 +109,12 @@ TEST_CASE("session: with no usable trial the run stops, naming the subject file"
     armfit::process_recordings(s, 2.0);
     FAIL("no error");
   } catch (const armfit::InputError& e) {
-    CHECK_THAT(std::string(e.what()), Catch::Contains(subject.string()) &&
-                                          Catch::Contains("no usable trial in any experiment (2 listed"));
+    // Every trial with its own reason, one per line, not only the first.
+    CHECK_THAT(std::string(e.what()),
+               Catch::Contains(subject.string()) &&
+                   Catch::Contains("no usable trial in any experiment: all 2 listed were left out:\n") &&
+                   Catch::Contains("\n  recordings[1] (line ") && Catch::Contains("empty.csv: file is empty") &&
+                   Catch::Contains("\n  recordings[2] (line ") && Catch::Contains("missing.csv: file not found"));
   }
   // A subject file without recordings cannot be fitted either.
   const fs::path none = dir / "none.yaml";

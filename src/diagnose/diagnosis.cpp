@@ -253,6 +253,31 @@ Diagnosis diagnose(const DiagnosisInput& input, ThreadPool& pool, const Diagnosi
   d.residuals_before = analysis.residuals;
   d.moment_before = analysis.moments;
   for (const auto& s : analysis.sims) d.simulated_before.push_back(s.mean.theta);
+  // Only a configuration with two or more trials has a noise estimate to test its residual
+  // against; one with a single trial is reported, never judged.
+  std::vector<std::string> unjudged;
+  for (const ConfigurationResidual& r : d.residuals_before)
+    if (!(r.n_trials >= 2 && r.n_eff > 0 && r.noise_dof > 0))
+      unjudged.push_back(config_name(r.experiment, r.load_kg) + (r.held_out ? " (held out)" : ""));
+  const auto unjudged_list = [&] {
+    std::string s;
+    for (std::size_t i = 0; i < unjudged.size(); ++i) s += (i ? ", " : "") + unjudged[i];
+    return s;
+  };
+  if (unjudged.size() == d.residuals_before.size()) {
+    d.verdict = Verdict::cannot_judge;
+    d.summary.push_back(fmt::format(
+        "Cannot judge: no configuration has two or more usable trials ({}), so there is no trial-to-trial "
+        "noise to test the residuals against; record at least two trials per configuration.",
+        unjudged_list()));
+    d.passive_after = current.passive;
+    d.residuals_after = d.residuals_before;
+    d.moment_after = d.moment_before;
+    d.simulated_after = d.simulated_before;
+    d.interrupted = engine.stopped();
+    d.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - clock_start).count();
+    return d;
+  }
   d.mismatches = locate_mismatches(analysis.residuals, opt.alpha);
   std::vector<Mismatch> located = d.mismatches;
   say(fmt::format("diagnosis: {} mismatch(es) located", located.size()));
@@ -486,10 +511,11 @@ Diagnosis diagnose(const DiagnosisInput& input, ThreadPool& pool, const Diagnosi
   if (d.mismatches.empty()) {
     double worst = 1;
     for (const auto& r : d.residuals_before) worst = std::min(worst, r.p_value);
+    const std::size_t judged = d.residuals_before.size() - unjudged.size();
     s.push_back(fmt::format(
-        "No missing physics found: the residuals of all {} configurations are consistent with the "
+        "No missing physics found: the residuals of {} {} configurations are consistent with the "
         "trial-to-trial noise (smallest chi-square p = {:.2g}, before correction for {} tests).",
-        d.residuals_before.size(), worst, d.residuals_before.size()));
+        unjudged.empty() ? "all" : "the", judged, worst, judged));
   } else {
     const std::size_t shown = std::min<std::size_t>(d.mismatches.size(), 4);
     for (std::size_t i = 0; i < shown; ++i) s.push_back(describe_mismatch(d.mismatches[i]) + ".");
@@ -524,6 +550,8 @@ Diagnosis diagnose(const DiagnosisInput& input, ThreadPool& pool, const Diagnosi
                         : fmt::format("; over all configurations dM(t) ~ {} (explains {:.0f} % of its variance)", formula,
                                       100 * u.explained_fraction)));
   }
+  if (!unjudged.empty())
+    s.push_back(fmt::format("Not judged: {} (fewer than two usable trials, so no noise estimate).", unjudged_list()));
   if (d.interrupted) s.push_back("The diagnosis was interrupted; what it reached is reported.");
   d.summary.insert(d.summary.end(), s.begin(), s.end());
   d.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - clock_start).count();

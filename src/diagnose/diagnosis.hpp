@@ -130,7 +130,11 @@ struct UnexplainedMismatch {
   double explained_fraction = 0;        ///< of the weighted dM variance of all configurations
 };
 
-enum class Verdict { none, explained, unexplained };
+/// none: no mismatch, or none that a catalogue term explains significantly; explained: the
+/// accepted terms explain the mismatches; unexplained: a mismatch remains; cannot_judge: no
+/// configuration has two or more trials, so there is no trial-to-trial noise to test any
+/// residual against (the summary says so; nothing is located or refitted).
+enum class Verdict { none, explained, unexplained, cannot_judge };
 const char* to_string(Verdict v);
 
 struct DiagnosisRound {

@@ -8,6 +8,7 @@ const char* to_string(Verdict v) {
     case Verdict::none: return "none";
     case Verdict::explained: return "explained";
     case Verdict::unexplained: return "unexplained";
+    case Verdict::cannot_judge: return "cannot_judge";
   }
   return "unknown";
 }

@@ -6,6 +6,8 @@
 
 #include "io/text_file.hpp"
 
+#include <sys/stat.h>
+
 #include <yaml-cpp/eventhandler.h>
 #include <yaml-cpp/yaml.h>
 
@@ -15,6 +17,7 @@
 #include <cmath>
 #include <cstdio>
 #include <cerrno>
+#include <cstdint>
 #include <initializer_list>
 #include <map>
 #include <optional>
@@ -585,6 +588,7 @@ std::vector<RecordingEntry> read_recordings(const MapReader& top, const fs::path
   }
   const fs::path folder = subject_file.parent_path();
   std::map<fs::path, std::size_t> first_of;  // resolved path -> index into out
+  std::map<std::pair<std::uintmax_t, std::uintmax_t>, std::size_t> same_file;  // (device, inode) -> index
   std::size_t index = 0;
   for (const YAML::Node& item : list) {
     ++index;
@@ -604,7 +608,16 @@ std::vector<RecordingEntry> read_recordings(const MapReader& top, const fs::path
     }
     r.file_as_written = f.IsNull() ? "" : f.Scalar();
     if (is_blank(r.file_as_written)) entry.fail(f, "file", "must be a non-empty file path");
-    r.file = (folder / fs::path(r.file_as_written)).lexically_normal();
+    const fs::path raw = folder / fs::path(r.file_as_written);
+    r.file = raw.lexically_normal();
+    struct stat st {};
+    const bool exists = ::stat(raw.c_str(), &st) == 0;
+    if (exists) {
+      // lexically_normal folds "dir/.." without looking at dir, which is wrong when dir is a
+      // symbolic link: then the path as written is the one that names the file.
+      struct stat norm {};
+      if (::stat(r.file.c_str(), &norm) != 0 || norm.st_dev != st.st_dev || norm.st_ino != st.st_ino) r.file = raw;
+    }
 
     r.experiment = read_experiment(entry, entry.required("experiment"));
 
@@ -627,6 +640,20 @@ std::vector<RecordingEntry> read_recordings(const MapReader& top, const fs::path
       entry.fail(f, "file",
                  fmt::format("{} listed twice (also recordings[{}] on line {}{})",
                              quote_text(r.file_as_written), it->second + 1, first.line, written));
+    }
+    // The same file under another spelling (absolute path, symbolic link, "a/../x.csv", a
+    // hard link): compared by identity, device and inode, when it exists.
+    if (exists) {
+      const auto id = std::make_pair(static_cast<std::uintmax_t>(st.st_dev), static_cast<std::uintmax_t>(st.st_ino));
+      if (const auto it = same_file.find(id); it != same_file.end()) {
+        const RecordingEntry& first = out[it->second];
+        entry.fail(f, "file",
+                   fmt::format("{} is the same file as recordings[{}] on line {}, written {} (same device and "
+                               "inode): a recording may be listed only once",
+                               quote_text(r.file_as_written), it->second + 1, first.line,
+                               quote_text(first.file_as_written)));
+      }
+      same_file.emplace(id, out.size());
     }
     first_of.emplace(r.file, out.size());
     out.push_back(std::move(r));

@@ -37,7 +37,11 @@
 // (optional): true forces the trial out, false forces it in, absent leaves it to the automatic
 // quality control; only true and false (also True/TRUE/False/FALSE, YAML 1.2) are booleans,
 // YAML 1.1's yes/no/on/off are rejected; note (optional): free text. A file may be listed only
-// once (compared after resolving, so "a.csv" and "./a.csv" are the same). Messages name an
+// once: compared after resolving ("a.csv" and "./a.csv" are the same) and, for a file that
+// exists, by identity (device and inode), so that an absolute path, a symbolic link, a hard
+// link or "a/../x.csv" cannot count one recording twice; the message names both entries. A
+// path with ".." through a symbolic link is used as written (its lexical normal form would
+// name another file). Messages name an
 // entry as recordings[N], N counted from 1, with the entry's line.
 //
 // fit: the defaults are FitSettings' (the journal's protocol). Lists are compared by value

@@ -14,6 +14,7 @@
 #include "fit/uncertainty.hpp"
 #include "io/input_error.hpp"
 #include "io/subject_file.hpp"
+#include "recordings/coverage.hpp"
 #include "recordings/session.hpp"
 #include "report/fit_report.hpp"
 #include "report/recordings_report.hpp"
@@ -101,6 +102,7 @@ SubjectRunSummary run_subject_fit(const SubjectRunOptions& o) {
   }
   const double window = std::max(fs.window_s, fs.validation_window_s);
   const RecordingsResult recordings = process_recordings(loaded, window);
+  const FitCoverage coverage = fit_coverage(loaded, recordings);  // throws when nothing is fitted
   std::vector<FitTarget> fit_targets = make_targets(recordings.averages, fs.experiments, fs.loads, fs.window_s,
                                                     fs.weight_by_spread, &recordings.trials);
   if (fit_targets.empty())
@@ -111,6 +113,8 @@ SubjectRunSummary run_subject_fit(const SubjectRunOptions& o) {
 
   write_recordings_report(summary.out_dir, loaded.subject.name, recordings);
   if (log) print_recordings(*log, loaded.subject.name, recordings);
+  if (log)
+    for (const auto& w : coverage.warnings) fmt::print(*log, "warning: {}\n", w);
 
   ThreadPool pool(o.threads);
   Objective objective(loaded.subject, std::move(fit_targets), pool, o.solver);
@@ -157,6 +161,9 @@ SubjectRunSummary run_subject_fit(const SubjectRunOptions& o) {
   r.sign = loaded.subject.sign;
   r.solver = o.solver;
   r.recordings = &recordings;
+  r.coverage = &coverage;
+  r.warnings = loaded.warnings;
+  r.warnings.insert(r.warnings.end(), coverage.warnings.begin(), coverage.warnings.end());
   r.fitted = evaluate_group(&objective, r.outcome.params);
   r.validation = evaluate_group(validation ? &*validation : nullptr, r.outcome.params);
   const bool stopped = o.stop && o.stop->load();

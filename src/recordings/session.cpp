@@ -9,6 +9,7 @@
 
 #include "io/input_error.hpp"
 #include "recordings/angle_csv.hpp"
+#include "recordings/coverage.hpp"
 #include "recordings/vicon_csv.hpp"
 
 namespace armfit {
@@ -113,11 +114,15 @@ RecordingsResult process_recordings(const LoadedSubject& subject, double window_
   for (ProcessedTrial* t : slot) r.trials.push_back(std::move(*t));
 
   r.averages = average_configurations(r.trials);
-  if (r.averages.empty())
+  if (r.averages.empty()) {
+    std::vector<std::size_t> all(r.trials.size());
+    for (std::size_t i = 0; i < all.size(); ++i) all[i] = i;
     throw InputError(subject_file, 0, "recordings",
-                     fmt::format("no usable trial in any experiment ({} listed, all left out; first "
-                                 "reason: {})",
-                                 r.trials.size(), r.trials.front().reason));
+                     fmt::format("no usable trial in any experiment: {}:{}",
+                                 all.size() == 1 ? std::string("the only trial listed was left out")
+                                                 : fmt::format("all {} listed were left out", all.size()),
+                                 list_left_out(subject, r, all)));
+  }
   return r;
 }
 

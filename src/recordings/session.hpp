@@ -21,7 +21,8 @@ struct RecordingsResult {
 /// Reads every listed recording (a Vicon Nexus CSV, or a plain t,theta CSV, told apart by
 /// their first line), processes it (recordings/trial.hpp), applies the quality control and
 /// the subject file's overrides, and averages per configuration. Throws InputError when
-/// nothing sensible can follow: no recordings listed, or no usable trial in any experiment.
+/// nothing sensible can follow: no recordings listed, or no usable trial in any experiment
+/// (the message then lists every trial with its reason, one per line).
 RecordingsResult process_recordings(const LoadedSubject& subject, double window_s,
                                     const QualityOptions& quality = {});
 

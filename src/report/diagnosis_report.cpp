@@ -151,12 +151,25 @@ std::string where_text(const Mismatch& m) {
                      fixed(m.theta_min * kDeg, 1), fixed(m.theta_max * kDeg, 1), m.direction, m.zone);
 }
 
-const char* verdict_sentence(const Diagnosis& d) {
+/// Configurations without a noise estimate (fewer than two trials): not judged.
+std::size_t unjudged_configurations(const Diagnosis& d) {
+  std::size_t n = 0;
+  for (const ConfigurationResidual& r : d.residuals_before) n += !(r.n_trials >= 2 && r.n_eff > 0);
+  return n;
+}
+
+std::string verdict_sentence(const Diagnosis& d) {
   switch (d.verdict) {
     case Verdict::none:
-      return d.mismatches.empty()
-                 ? "the fitted model agrees with the recordings within the trials' scatter"
-                 : "no term of the catalogue improves the fit significantly";
+      if (!d.mismatches.empty()) return "no term of the catalogue improves the fit significantly";
+      if (const std::size_t n = unjudged_configurations(d); n > 0)
+        return fmt::format("the fitted model agrees with the recordings within the trials' scatter where it "
+                           "could be judged; {} configuration{} with fewer than two trials could not be",
+                           n, n == 1 ? "" : "s");
+      return "the fitted model agrees with the recordings within the trials' scatter";
+    case Verdict::cannot_judge:
+      return "no configuration has two or more trials, so there is no noise estimate and the diagnosis "
+             "cannot judge the fit";
     case Verdict::explained:
       return "the mismatches are explained by the accepted terms of the catalogue";
     case Verdict::unexplained:
@@ -254,9 +267,15 @@ std::string format_diagnosis_text(const Diagnosis& d, const std::string& subject
   }
 
   put("## Where the simulation and the recordings disagree\n\n");
-  if (d.mismatches.empty()) {
-    put("No window of systematic disagreement: in every configuration the residuals are "
-        "within the trials' scatter.\n\n");
+  if (d.verdict == Verdict::cannot_judge) {
+    put("Not located: with a single trial per configuration there is no trial-to-trial scatter to "
+        "compare the residuals with.\n\n");
+  } else if (d.mismatches.empty()) {
+    put(unjudged_configurations(d) > 0
+            ? "No window of systematic disagreement in the configurations with two or more trials; the "
+              "others have no noise estimate and were not tested.\n\n"
+            : "No window of systematic disagreement: in every configuration the residuals are "
+              "within the trials' scatter.\n\n");
   } else {
     put("Windows located with the fitted model, before any added term. Size: mean |measured - "
         "simulated| over the window, in mrad and in units of the noise of the trials' mean; peak: "

@@ -5,6 +5,7 @@
 #include <nlopt.h>
 #include <sundials/sundials_config.h>
 
+#include <algorithm>
 #include <cmath>
 #include <nlohmann/json.hpp>
 
@@ -142,6 +143,23 @@ std::string format_result_json(const FitReport& r) {
               {"rtol", r.solver.rtol},
               {"atol", r.solver.atol}};
   for (Experiment e : r.settings.experiments) j["fit"]["experiments"].push_back(number(e));
+  // What was actually fitted: "experiments" is what the fit section asked for.
+  if (r.coverage) {
+    json fitted = json::array(), not_fitted = json::array();
+    for (Experiment e : r.coverage->fitted_experiments) fitted.push_back(number(e));
+    for (const ConfigurationCoverage& c : r.coverage->configurations)
+      if (c.used == 0)
+        not_fitted.push_back({{"experiment", number(c.experiment)}, {"load_kg", c.load_kg}, {"trials_listed", c.listed},
+                              {"reason", "every listed trial was left out"}});
+    for (Experiment e : r.settings.experiments)
+      if (std::none_of(r.coverage->configurations.begin(), r.coverage->configurations.end(),
+                       [&](const ConfigurationCoverage& c) { return c.experiment == e; }))
+        not_fitted.push_back({{"experiment", number(e)}, {"load_kg", nullptr}, {"trials_listed", 0},
+                              {"reason", "no recording listed at the fitted loads"}});
+    j["fit"]["fitted_experiments"] = fitted;
+    j["fit"]["not_fitted"] = not_fitted;
+  }
+  j["warnings"] = r.warnings;
   j["timing"] = {{"fit_wall_s", r.timing.wall_s},
                  {"total_wall_s", r.timing.total_s},
                  {"objective_evaluations", r.timing.evaluations},

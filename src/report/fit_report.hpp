@@ -11,6 +11,7 @@
 #include "fit/mae_surfaces.hpp"
 #include "fit/uncertainty.hpp"
 #include "io/fit_settings.hpp"
+#include "recordings/coverage.hpp"
 #include "recordings/session.hpp"
 
 namespace armfit {
@@ -38,6 +39,11 @@ struct FitReport {
   MuscleTorqueSign sign = MuscleTorqueSign::consistent;
   SolverOptions solver;
   const RecordingsResult* recordings = nullptr;
+  /// What of the fit section the recordings cover (result.json "fit"."fitted_experiments",
+  /// "not_fitted"); nullptr: not known.
+  const FitCoverage* coverage = nullptr;
+  /// Warnings of the run (subject file, coverage), result.json "warnings".
+  std::vector<std::string> warnings;
   FitOutcome outcome;
   ConfigurationResults fitted, validation;
   ParameterUncertainty uncertainty;
