@@ -2,16 +2,17 @@
 # One case of the bad-input catalogue (tests/data/catalogue/cases.txt): runs armfit_cli with
 # the case's arguments and checks its exit status, that its output (stderr, then stdout)
 # holds the case's message fragment exactly (parts separated by " ... " each), that no sanitizer or runtime report appears, and
-# that a run that failed on its input left nothing in its output folder.
+# that a run that failed on its input left nothing in its output folder, and the optional
+# checks of the results folder (fifth field).
 # Usage: run_catalogue_case.sh CLI CASES_FILE NAME SCRATCH_DIR REPO_DIR
 set -u
 cli=$1 cases=$2 name=$3 scratch=$4 repo=$5
 cat_dir=$(cd "$(dirname "$cases")" && pwd)
 line=$(grep -E "^${name} +\|" "$cases")
 [ -n "$line" ] || { echo "no case '$name' in $cases"; exit 2; }
-IFS='|' read -r _ status args message <<< "$line"
+IFS='|' read -r _ status args message results <<< "$line"
 trim() { local s=$1; s=${s#"${s%%[![:space:]]*}"}; s=${s%"${s##*[![:space:]]}"}; printf '%s' "$s"; }
-status=$(trim "$status") args=$(trim "$args") message=$(trim "$message")
+status=$(trim "$status") args=$(trim "$args") message=$(trim "$message") results=$(trim "${results:-}")
 
 work=$scratch/$name
 rm -rf "$work"
@@ -27,6 +28,9 @@ args=${args//@REPO@/$repo}
 args=${args//@OUT@/$out}
 args=${args//@FILE@/$plain_file}
 args=${args//@FAST@/$fast}
+# Inputs that cannot be kept in the repository: a FIFO with no writer, a 17 MiB file (sparse).
+if [[ $args == *@FIFO@* ]]; then mkfifo "$work/fifo.yaml" && args=${args//@FIFO@/$work/fifo.yaml}; fi
+if [[ $args == *@BIG@* ]]; then truncate -s 17M "$work/big.yaml" && args=${args//@BIG@/$work/big.yaml}; fi
 read -r -a argv <<< "$args"
 
 "$cli" "${argv[@]}" > "$work/stdout" 2> "$work/stderr" < /dev/null
@@ -53,4 +57,21 @@ done
 if [ "$rc" -eq 1 ] && [ -d "$out" ] && [ -n "$(ls -A "$out")" ]; then
   fail "failed on its input but left files in $out: $(ls -A "$out" | tr '\n' ' ')"
 fi
-echo "case $name: exit $rc, message found: $message"
+# The results folder (optional fifth field, items separated by " ; "): NAME must exist,
+# !NAME must not, "NAME: TEXT" must hold TEXT (white space ignored on both sides, so a JSON
+# array may be written on one line).
+rest=$results
+while [ -n "$rest" ]; do
+  item=${rest%% ; *}
+  [ "$item" = "$rest" ] && rest="" || rest=${rest#* ; }
+  case $item in
+    !*) [ ! -e "$out/${item#!}" ] || fail "results folder holds ${item#!}" ;;
+    *": "*)
+      f=${item%%: *} text=${item#*: }
+      [ -f "$out/$f" ] || fail "results folder lacks $f"
+      tr -d ' \t\n' < "$out/$f" | grep -qF -- "$(printf '%s' "$text" | tr -d ' \t\n')" ||
+        fail "$f lacks: $text" ;;
+    *) [ -e "$out/$item" ] || fail "results folder lacks $item" ;;
+  esac
+done
+echo "case $name: exit $rc, message found: $message${results:+; results: $results}"

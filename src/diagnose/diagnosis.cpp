@@ -513,9 +513,11 @@ Diagnosis diagnose(const DiagnosisInput& input, ThreadPool& pool, const Diagnosi
     for (const auto& r : d.residuals_before) worst = std::min(worst, r.p_value);
     const std::size_t judged = d.residuals_before.size() - unjudged.size();
     s.push_back(fmt::format(
-        "No missing physics found: the residuals of {} {} configurations are consistent with the "
+        "No missing physics found: the residuals of {} are consistent with the "
         "trial-to-trial noise (smallest chi-square p = {:.2g}, before correction for {} tests).",
-        unjudged.empty() ? "all" : "the", judged, worst, judged));
+        unjudged.empty() ? fmt::format("all {} configurations", judged)
+                         : fmt::format("the {} judged configuration{}", judged, judged == 1 ? "" : "s"),
+        worst, judged));
   } else {
     const std::size_t shown = std::min<std::size_t>(d.mismatches.size(), 4);
     for (std::size_t i = 0; i < shown; ++i) s.push_back(describe_mismatch(d.mismatches[i]) + ".");

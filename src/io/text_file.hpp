@@ -25,7 +25,7 @@ inline constexpr std::uintmax_t max_recording_file_bytes = std::uintmax_t{256} <
 /// to, more than `max_bytes` bytes (`what` names the kind of file for that message). An
 /// empty file is returned as ""; the callers say what empty means for them.
 std::string read_text_file(const std::filesystem::path& file, std::uintmax_t max_bytes = max_yaml_file_bytes,
-                           const char* what = "an input file");
+                           const char* what = "a YAML input file");
 
 /// `text` without a leading UTF-8 byte order mark, after checking that it is UTF-8 text.
 /// Throws InputError(file, line, "", reason): a UTF-16 or UTF-32 byte order mark gives

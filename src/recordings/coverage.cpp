@@ -69,11 +69,11 @@ FitCoverage fit_coverage(const LoadedSubject& subject, const RecordingsResult& r
       c.fitted_experiments.push_back(e);
       for (const ConfigurationCoverage& cc : c.configurations)
         if (cc.experiment == e && cc.used == 0)
-          c.warnings.push_back(fmt::format("fit: experiment {} at {:g} kg is not fitted: {} (see recordings.md)",
+          c.warnings.push_back(fmt::format("fit: experiment {} at {:g} kg is not fitted: {} (see recordings.json)",
                                            number(e), cc.load_kg, all_left_out(cc.listed)));
     } else if (listed_e > 0) {
       c.warnings.push_back(fmt::format(
-          "fit: experiment {} is not fitted: at the fitted loads ({} kg) {} (see recordings.md)", number(e),
+          "fit: experiment {} is not fitted: at the fitted loads ({} kg) {} (see recordings.json)", number(e),
           loads_text(fs.loads), all_left_out(listed_e)));
     } else {
       c.warnings.push_back(fmt::format(

@@ -30,8 +30,8 @@ struct FitCoverage {
   std::vector<Experiment> fitted_experiments;
   /// One sentence per fitted experiment or configuration that drops out of the fit, e.g.
   /// "fit: experiment 3 is not fitted: at the fitted loads (0, 1, 2 kg) all 5 of its trials
-  /// were left out (see recordings.md)", "fit: experiment 2 at 1 kg is not fitted: its only
-  /// trial was left out (see recordings.md)", "... no recording of it ... is listed".
+  /// were left out (see recordings.json)", "fit: experiment 2 at 1 kg is not fitted: its only
+  /// trial was left out (see recordings.json)", "... no recording of it ... is listed".
   std::vector<std::string> warnings;
 };
 

@@ -106,8 +106,17 @@ void apply_quality_control(std::vector<ProcessedTrial>& trials, const QualityOpt
       p.quality.check = QualityCheck::missing_frames;
       long count = 0;
       for (const auto& [a, b] : p.missing_frames) count += b - a + 1;
-      why = fmt::format("no rows for {} ({:.3f} s of the recording missing), inside the analysis window",
-                        describe_frame_runs(p.missing_frames), static_cast<double>(count) / p.rate_hz);
+      // When, from the release: angle recordings number their samples from the first, so the
+      // time is what their user knows.
+      const auto after_release = [&](long f) {
+        return p.angle.t.front() + static_cast<double>(f - p.angle.frame.front()) / p.rate_hz - p.t_release;
+      };
+      const auto [first, last] = p.missing_frames.front();
+      why = fmt::format(
+          "no rows for {} ({:.3f} s of the recording missing{}, {:.3f}-{:.3f} s after the release), inside the "
+          "analysis window",
+          describe_frame_runs(p.missing_frames), static_cast<double>(count) / p.rate_hz,
+          p.missing_frames.size() > 1 ? "; the first" : "", after_release(first), after_release(last));
     } else if (p.gap_in_window) {
       p.quality.check = QualityCheck::gap_in_window;
       why = "missing samples of " + describe_gaps(p.gaps) + ", inside the analysis window";

@@ -238,10 +238,11 @@ json diagnosis_json(const Diagnosis& d) {
                               {"tau_int", num(b.tau_int)},
                               {"n_eff", num(b.n_eff)},
                               {"chi2_before", num(b.chi2)},
-                              {"p_value_before", num(b.p_value)},
+                              // Not tested without a noise estimate: unknown, not 1.
+                              {"p_value_before", b.n_eff > 0 ? num(b.p_value) : json()},
                               {"mae_before", num(b.mae)},
                               {"chi2_after", a ? num(a->chi2) : json()},
-                              {"p_value_after", a ? num(a->p_value) : json()},
+                              {"p_value_after", a && a->n_eff > 0 ? num(a->p_value) : json()},
                               {"mae_after", a ? num(a->mae) : json()}});
   }
   j["configurations"] = configurations;
@@ -310,7 +311,7 @@ std::string format_diagnosis_text(const Diagnosis& d, const std::string& subject
       };
       put(fmt::format("| {}{} | {} | {} | {} | {} | {} |", configuration_label(b.experiment, b.load_kg),
                       b.held_out ? " (held out)" : "", b.n_trials, fixed(b.n_eff, 0), ratio(b),
-                      p_text(b.p_value), mrad(b.mae)));
+                      b.n_eff > 0 ? p_text(b.p_value) : std::string("n/a"), mrad(b.mae)));
       put(after ? fmt::format(" {} | {} |\n", a ? ratio(*a) : "-", a ? mrad(a->mae) : "-") : "\n");
     }
     put("\n");
