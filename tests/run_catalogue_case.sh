@@ -3,16 +3,19 @@
 # the case's arguments and checks its exit status, that its output (stderr, then stdout)
 # holds the case's message fragment exactly (parts separated by " ... " each), that no sanitizer or runtime report appears, and
 # that a run that failed on its input left nothing in its output folder, and the optional
-# checks of the results folder (fifth field).
+# checks of the results folder (after " | folder: ").
 # Usage: run_catalogue_case.sh CLI CASES_FILE NAME SCRATCH_DIR REPO_DIR
 set -u
 cli=$1 cases=$2 name=$3 scratch=$4 repo=$5
 cat_dir=$(cd "$(dirname "$cases")" && pwd)
 line=$(grep -E "^${name} +\|" "$cases")
 [ -n "$line" ] || { echo "no case '$name' in $cases"; exit 2; }
-IFS='|' read -r _ status args message results <<< "$line"
+IFS='|' read -r _ status args message <<< "$line"
+# The results-folder checks follow the message after " | folder: " (a message may hold '|').
+results=""
+if [[ $message == *" | folder: "* ]]; then results=${message#* | folder: } message=${message%% | folder: *}; fi
 trim() { local s=$1; s=${s#"${s%%[![:space:]]*}"}; s=${s%"${s##*[![:space:]]}"}; printf '%s' "$s"; }
-status=$(trim "$status") args=$(trim "$args") message=$(trim "$message") results=$(trim "${results:-}")
+status=$(trim "$status") args=$(trim "$args") message=$(trim "$message") results=$(trim "$results")
 
 work=$scratch/$name
 rm -rf "$work"
@@ -57,7 +60,7 @@ done
 if [ "$rc" -eq 1 ] && [ -d "$out" ] && [ -n "$(ls -A "$out")" ]; then
   fail "failed on its input but left files in $out: $(ls -A "$out" | tr '\n' ' ')"
 fi
-# The results folder (optional fifth field, items separated by " ; "): NAME must exist,
+# The results folder (optional, after " | folder: "; items separated by " ; "): NAME must exist,
 # !NAME must not, "NAME: TEXT" must hold TEXT (white space ignored on both sides, so a JSON
 # array may be written on one line).
 rest=$results
