@@ -7,7 +7,8 @@
 # that begin with @SYNTH@ run armfit_synth (next to CLI) instead of armfit_cli. A line
 # "@after NAME | absent:PATH present:PATH ..." adds checks on the files after the run (PATH
 # relative to the scratch folder, or absolute; @OUT@ allowed): absent ones must not exist
-# before or after it, present ones must exist after it.
+# before or after it, present ones must exist after it,
+# and the optional checks of the results folder (after " | folder: ").
 # Usage: run_catalogue_case.sh CLI CASES_FILE NAME SCRATCH_DIR REPO_DIR
 set -u
 cli=$1 cases=$2 name=$3 scratch=$4 repo=$5
@@ -15,8 +16,11 @@ cat_dir=$(cd "$(dirname "$cases")" && pwd)
 line=$(grep -E "^${name} +\|" "$cases")
 [ -n "$line" ] || { echo "no case '$name' in $cases"; exit 2; }
 IFS='|' read -r _ status args message <<< "$line"
+# The results-folder checks follow the message after " | folder: " (a message may hold '|').
+results=""
+if [[ $message == *" | folder: "* ]]; then results=${message#* | folder: } message=${message%% | folder: *}; fi
 trim() { local s=$1; s=${s#"${s%%[![:space:]]*}"}; s=${s%"${s##*[![:space:]]}"}; printf '%s' "$s"; }
-status=$(trim "$status") args=$(trim "$args") message=$(trim "$message")
+status=$(trim "$status") args=$(trim "$args") message=$(trim "$message") results=$(trim "$results")
 
 work=$scratch/$name
 rm -rf "$work"
@@ -32,6 +36,9 @@ args=${args//@REPO@/$repo}
 args=${args//@OUT@/$out}
 args=${args//@FILE@/$plain_file}
 args=${args//@FAST@/$fast}
+# Inputs that cannot be kept in the repository: a FIFO with no writer, a 17 MiB file (sparse).
+if [[ $args == *@FIFO@* ]]; then mkfifo "$work/fifo.yaml" && args=${args//@FIFO@/$work/fifo.yaml}; fi
+if [[ $args == *@BIG@* ]]; then truncate -s 17M "$work/big.yaml" && args=${args//@BIG@/$work/big.yaml}; fi
 read -r -a argv <<< "$args"
 program=$cli
 if [ "${argv[0]:-}" = "@SYNTH@" ]; then
@@ -82,4 +89,21 @@ for c in "${checks[@]}"; do
     present:*) [ -e "$p" ] || fail "the run did not create $p" ;;
   esac
 done
-echo "case $name: exit $rc, message found: $message${after:+; after the run: $after}"
+# The results folder (optional, after " | folder: "; items separated by " ; "): NAME must exist,
+# !NAME must not, "NAME: TEXT" must hold TEXT (white space ignored on both sides, so a JSON
+# array may be written on one line).
+rest=$results
+while [ -n "$rest" ]; do
+  item=${rest%% ; *}
+  [ "$item" = "$rest" ] && rest="" || rest=${rest#* ; }
+  case $item in
+    !*) [ ! -e "$out/${item#!}" ] || fail "results folder holds ${item#!}" ;;
+    *": "*)
+      f=${item%%: *} text=${item#*: }
+      [ -f "$out/$f" ] || fail "results folder lacks $f"
+      tr -d ' \t\n' < "$out/$f" | grep -qF -- "$(printf '%s' "$text" | tr -d ' \t\n')" ||
+        fail "$f lacks: $text" ;;
+    *) [ -e "$out/$item" ] || fail "results folder lacks $item" ;;
+  esac
+done
+echo "case $name: exit $rc, message found: $message${after:+; after the run: $after}${results:+; results: $results}"
