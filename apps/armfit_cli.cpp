@@ -1,6 +1,7 @@
 // armfit_cli: the command-line front end. It parses options and calls into the engine.
 #include <CLI/CLI.hpp>
 #include <signal.h>
+#include <unistd.h>
 #include <fmt/format.h>
 
 #include <cmath>
@@ -15,6 +16,7 @@
 #include "io/atomic_file.hpp"
 #include "io/input_error.hpp"
 #include "io/subject_file.hpp"
+#include "pipeline/results_folder.hpp"
 #include "pipeline/subject_fit.hpp"
 #include "report/trajectory_csv.hpp"
 #include "simulate/simulator.hpp"
@@ -26,7 +28,9 @@ constexpr int exit_ok = 0;
 constexpr int exit_input = 1;       // a file or an option value is wrong
 constexpr int exit_usage = 2;       // the command line itself is wrong
 constexpr int exit_simulation = 3;  // the solver could not simulate
-constexpr int exit_interrupted = 130;  // Ctrl-C: partial results written, marked interrupted
+constexpr int exit_folder_refused = 4;  // the results folder is locked by another run, or not armfit's
+constexpr int exit_not_written = 5;     // the results could not be written (disk full); earlier ones kept
+// Interrupted (SIGINT, SIGTERM, SIGHUP): 128 + the signal, the shell's convention (130 for Ctrl-C).
 
 struct SimulateOptions {
   std::string subject, params, out;
@@ -93,17 +97,27 @@ struct MainOptions {
 };
 
 std::atomic<bool> interrupt_requested{false};
+std::atomic<int> interrupt_signal{0};
+static_assert(std::atomic<int>::is_always_lock_free, "used in a signal handler");
 
-extern "C" void on_sigint(int) { interrupt_requested.store(true); }
+// The first signal asks the run to stop; a second one ends it at once (the results folder
+// is untouched then: the run only ever wrote into its staging folder, which the next run
+// removes).
+extern "C" void on_interrupt(int sig) {
+  int none = 0;
+  if (!interrupt_signal.compare_exchange_strong(none, sig)) ::_exit(128 + sig);
+  interrupt_requested.store(true);
+}
 
-// The main job: recordings, fit, held-out prediction, results folder. Ctrl-C stops the fit
-// at the next evaluation; what was reached is written, marked as interrupted.
+// The main job: recordings, fit, held-out prediction, results folder. Ctrl-C (or SIGTERM,
+// SIGHUP) stops the fit at the next evaluation; what was reached is written, marked as
+// interrupted, and exit status is 128 + the signal.
 int run_subject(const MainOptions& o) {
   struct sigaction sa {};
-  sa.sa_handler = on_sigint;
+  sa.sa_handler = on_interrupt;
+  sa.sa_flags = SA_RESTART;
   sigemptyset(&sa.sa_mask);
-  sigaction(SIGINT, &sa, nullptr);
-  sigaction(SIGTERM, &sa, nullptr);
+  for (int sig : {SIGINT, SIGTERM, SIGHUP}) sigaction(sig, &sa, nullptr);
   armfit::SubjectRunOptions ro;
   ro.subject_file = o.subject;
   ro.out_dir = o.out;
@@ -114,9 +128,13 @@ int run_subject(const MainOptions& o) {
   ro.progress = &std::cout;
   const armfit::SubjectRunSummary s = armfit::run_subject_fit(ro);
   if (s.interrupted) {
-    fmt::print(stderr, "armfit_cli: interrupted; the best parameters reached are in {}/ (marked interrupted)\n",
-               s.out_dir.string());
-    return exit_interrupted;
+    const int sig = interrupt_signal.load();
+    fmt::print(stderr, "armfit_cli: interrupted{}; the best parameters reached are in {}/ (marked interrupted){}\n",
+               sig ? fmt::format(" (SIG{})", sigabbrev_np(sig)) : std::string(), s.out_dir.string(),
+               s.beside_earlier
+                   ? fmt::format("; the earlier complete result in {}/ is kept", s.earlier.string())
+                   : std::string());
+    return 128 + (sig ? sig : SIGINT);
   }
   return exit_ok;
 }
@@ -127,7 +145,9 @@ int main(int argc, char** argv) {
   CLI::App app{"armfit: fits a passive musculoskeletal elbow model (Yu & Wilson) to free-fall "
                "recordings of the forearm.\n"
                "Exit status: 0 success, 1 bad input file or value, 2 bad command line, "
-               "3 simulation failed, 130 interrupted (Ctrl-C; partial results written)."};
+               "3 simulation failed, 4 results folder in use by another run or not armfit's, 5 results "
+               "not written (disk full; earlier results kept), 128 + signal when interrupted (130 Ctrl-C, "
+               "143 SIGTERM, 129 SIGHUP; partial results written, an earlier complete result kept)."};
   app.require_subcommand(0, 1);
   MainOptions mo;
   app.add_option("--subject", mo.subject,
@@ -184,6 +204,12 @@ int main(int argc, char** argv) {
   } catch (const armfit::InputError& e) {
     fmt::print(stderr, "armfit_cli: error: {}\n", e.what());
     return exit_input;
+  } catch (const armfit::ResultsFolderRefused& e) {
+    fmt::print(stderr, "armfit_cli: error: {}\n", e.what());
+    return exit_folder_refused;
+  } catch (const armfit::ResultsNotWritten& e) {
+    fmt::print(stderr, "armfit_cli: error: {}\n", e.what());
+    return exit_not_written;
   } catch (const std::exception& e) {
     fmt::print(stderr, "armfit_cli: error: {}\n", e.what());
     return exit_input;

@@ -2,8 +2,9 @@
 // crash see the old contents or the new, never a mixture.
 #include "io/atomic_file.hpp"
 
+#include "io/stale_files.hpp"
+
 #include <fcntl.h>
-#include <signal.h>
 #include <sys/stat.h>
 #include <unistd.h>
 
@@ -113,7 +114,7 @@ void remove_stale_temporaries(const std::filesystem::path& file) {
     if (dot > 9) continue;  // not a pid_t
     const long pid = std::stol(rest.substr(0, dot));
     if (pid <= 0 || pid == ::getpid()) continue;
-    if (::kill(static_cast<pid_t>(pid), 0) == 0 || errno != ESRCH) continue;  // alive (or not ours to judge)
+    if (!process_is_gone(pid)) continue;  // alive (or not ours to judge)
     std::error_code rm;
     std::filesystem::remove(it->path(), rm);
   }
@@ -134,6 +135,13 @@ void write_file_atomically(const std::filesystem::path& file, std::string_view c
   }
   write_all(file, tmp.fd(), contents);
   if (::fsync(tmp.fd()) != 0) fail(file, "fsync of the temporary file failed", errno);
+  // The size on disk, checked before the rename: the file is complete or is not renamed.
+  struct stat written {};
+  if (::fstat(tmp.fd(), &written) != 0) fail(file, "cannot check the temporary file's size", errno);
+  if (static_cast<std::uintmax_t>(written.st_size) != contents.size()) {
+    throw std::runtime_error(fmt::format("cannot write {}: the temporary file has {} of {} bytes",
+                                         file.string(), written.st_size, contents.size()));
+  }
   if (const int err = tmp.close(); err != 0) fail(file, "closing the temporary file failed", err);
   if (::rename(tmp.path().c_str(), file.c_str()) != 0) {
     const int err = errno;

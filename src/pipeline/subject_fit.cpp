@@ -14,6 +14,7 @@
 #include "fit/uncertainty.hpp"
 #include "io/input_error.hpp"
 #include "io/subject_file.hpp"
+#include "pipeline/results_folder.hpp"
 #include "recordings/session.hpp"
 #include "report/fit_report.hpp"
 #include "report/recordings_report.hpp"
@@ -52,6 +53,33 @@ void print_recordings(std::ostream& out, const std::string& subject, const Recor
   }
 }
 
+/// The uncertainty of a run interrupted before it was estimated: unknown (NaN, written as
+/// null), never the zeros of a default that would read as certainty.
+ParameterUncertainty unknown_uncertainty() {
+  const double nan = std::nan("");
+  ParameterUncertainty u;
+  u.se.fill(nan);
+  u.se_residuals.fill(nan);
+  u.se_trials.fill(nan);
+  for (auto& row : u.correlation) row.fill(nan);
+  u.residual_sd = u.lag1_correlation = u.effective_fraction = nan;
+  u.samples = 0;
+  return u;
+}
+
+/// Runs a writer into the staging folder; a failure (a full disk, gnuplot) becomes
+/// ResultsNotWritten, saying that the earlier result is kept.
+template <class Write>
+void staged(const ResultsFolder& folder, Write&& write) {
+  try {
+    write();
+  } catch (const InputError&) {
+    throw;
+  } catch (const std::runtime_error& e) {
+    throw ResultsNotWritten(folder.not_written_message(e.what()));
+  }
+}
+
 void print_table(std::ostream& out, const FitReport& r) {
   const auto p = r.outcome.params.as_array();
   static const char* labels[] = {"b_arm (Nms/rad)", "k_m1 (N/m)",      "b_m1 (Ns/m)",      "k_m2 (N/m)",
@@ -62,8 +90,8 @@ void print_table(std::ostream& out, const FitReport& r) {
   for (std::size_t i = 0; i < p.size(); ++i) {
     const double se = r.uncertainty.se[i];
     fmt::print(out, "  {:<17} {:>11.4g} {:>11} {}\n", labels[i], p[i],
-               std::isfinite(se) ? fmt::format("{:.2g}", se) : std::string("inf"),
-               r.uncertainty.determined[i] ? "  yes" : "  NO");
+               std::isfinite(se) ? fmt::format("{:.2g}", se) : std::string(std::isnan(se) ? "n/a" : "inf"),
+               std::isnan(se) ? "  not estimated" : r.uncertainty.determined[i] ? "  yes" : "  NO");
   }
   fmt::print(out, "  {:<17} {:>11.4g}   ({} configurations)\n", "MAE (rad)", r.fitted.mae, r.fitted.targets.size());
   if (std::isfinite(r.validation.mae)) {
@@ -92,13 +120,9 @@ SubjectRunSummary run_subject_fit(const SubjectRunOptions& o) {
 
   SubjectRunSummary summary;
   summary.out_dir = o.out_dir.empty() ? std::filesystem::path("results") / loaded.subject.name : o.out_dir;
-  {  // The results folder, before any work: a folder that cannot be made is bad input.
-    std::error_code ec;
-    std::filesystem::create_directories(summary.out_dir, ec);
-    if (ec || !std::filesystem::is_directory(summary.out_dir))
-      throw InputError(summary.out_dir.string(), 0, "",
-                       "cannot create the results folder: " + (ec ? ec.message() : std::string("not a folder")));
-  }
+  // The results folder, before any work (pipeline/results_folder.hpp): everything is
+  // written into its staging folder, which replaces it only at the end.
+  ResultsFolder folder(summary.out_dir);
   const double window = std::max(fs.window_s, fs.validation_window_s);
   const RecordingsResult recordings = process_recordings(loaded, window);
   std::vector<FitTarget> fit_targets = make_targets(recordings.averages, fs.experiments, fs.loads, fs.window_s,
@@ -109,7 +133,7 @@ SubjectRunSummary run_subject_fit(const SubjectRunOptions& o) {
   std::vector<FitTarget> val_targets =
       make_targets(recordings.averages, fs.validation_experiments, {0.0, 1.0, 2.0}, fs.validation_window_s, false);
 
-  write_recordings_report(summary.out_dir, loaded.subject.name, recordings);
+  staged(folder, [&] { write_recordings_report(folder.staging(), loaded.subject.name, recordings); });
   if (log) print_recordings(*log, loaded.subject.name, recordings);
 
   ThreadPool pool(o.threads);
@@ -160,7 +184,7 @@ SubjectRunSummary run_subject_fit(const SubjectRunOptions& o) {
   r.fitted = evaluate_group(&objective, r.outcome.params);
   r.validation = evaluate_group(validation ? &*validation : nullptr, r.outcome.params);
   const bool stopped = o.stop && o.stop->load();
-  if (!stopped) r.uncertainty = estimate_uncertainty(objective, r.outcome.params);
+  r.uncertainty = stopped ? unknown_uncertainty() : estimate_uncertainty(objective, r.outcome.params);
   if (!stopped && o.surfaces) {
     if (log) fmt::print(*log, "  MAE surfaces: 21 pairs of {}x{} points\n", o.surface_points, o.surface_points);
     r.surfaces = mae_surfaces(objective, r.outcome.params, o.surface_points);
@@ -191,7 +215,11 @@ SubjectRunSummary run_subject_fit(const SubjectRunOptions& o) {
   r.timing.failures = c.failures + (validation ? validation->counters().failures : 0);
   r.timing.threads = pool.size();
   r.timing.total_s = seconds_since(t_start);
-  write_fit_report(summary.out_dir, r);
+  staged(folder, [&] { write_fit_report(folder.staging(), r, o.stop); });
+  const PublishedResults published = folder.publish(r.outcome.interrupted);
+  summary.out_dir = published.folder;
+  summary.beside_earlier = published.beside_earlier;
+  summary.earlier = published.earlier;
   if (log) {
     print_table(*log, r);
     if (r.diagnosis) {

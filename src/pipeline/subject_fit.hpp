@@ -28,11 +28,17 @@ struct SubjectRunOptions {
 struct SubjectRunSummary {
   bool interrupted = false;
   double mae = 0;
-  std::filesystem::path out_dir;
+  std::filesystem::path out_dir;  ///< where the results went
+  bool beside_earlier = false;    ///< interrupted: put beside the earlier complete result...
+  std::filesystem::path earlier;  ///< ... which is kept in this folder
 };
 
-/// Runs everything and writes the results (see README "armfit_cli --subject"). Throws
-/// InputError for bad input (before any work is done where it can be detected up front).
+/// Runs everything and writes the results (see README "armfit_cli --subject") through a
+/// staging folder that replaces the results folder only at the end (pipeline/
+/// results_folder.hpp). Throws InputError for bad input (before any work is done where it
+/// can be detected up front), ResultsFolderRefused when the folder is locked by another run
+/// or holds foreign files, ResultsNotWritten when the results could not be written whole
+/// (the earlier result is then intact).
 SubjectRunSummary run_subject_fit(const SubjectRunOptions& options);
 
 }  // namespace armfit

@@ -100,12 +100,13 @@ std::string format_result_json(const FitReport& r) {
     unc[std::string(PassiveParams<>::names[i])] = {
         {"se", finite_or_null(se)},
         {"ci95", std::isfinite(se) ? json::array({p[i] - 1.96 * se, p[i] + 1.96 * se}) : json()},
-        {"determined", r.uncertainty.determined[i]}};
+        // NaN: not estimated (an interrupted run), so unknown, not "not determined"
+        {"determined", std::isnan(se) ? json() : json(r.uncertainty.determined[i])}};
   }
   j["uncertainty"] = {{"parameters", unc},
-                      {"residual_sd", r.uncertainty.residual_sd},
-                      {"lag1_correlation", r.uncertainty.lag1_correlation},
-                      {"effective_sample_fraction", r.uncertainty.effective_fraction},
+                      {"residual_sd", finite_or_null(r.uncertainty.residual_sd)},
+                      {"lag1_correlation", finite_or_null(r.uncertainty.lag1_correlation)},
+                      {"effective_sample_fraction", finite_or_null(r.uncertainty.effective_fraction)},
                       {"samples", r.uncertainty.samples},
                       {"method", "Gauss-Newton covariance with AR(1) correction for correlated samples"}};
   j["mae"] = {{"overall", r.fitted.mae}, {"configs", configs_json(r.fitted)}};
@@ -160,13 +161,8 @@ std::string format_result_json(const FitReport& r) {
   return j.dump(2) + "\n";
 }
 
-void write_fit_report(const std::filesystem::path& dir, const FitReport& r) {
+void write_fit_report(const std::filesystem::path& dir, FitReport& r, const std::atomic<bool>* stop) {
   std::filesystem::create_directories(dir);
-  write_file_atomically(dir / "params.yaml",
-                        format_params_yaml(r.outcome.params, r.subject,
-                                           fmt::format("fitted by armfit{} to {}, overall MAE {:.6g} rad",
-                                                       r.outcome.interrupted ? " (INTERRUPTED)" : "",
-                                                       r.subject_file, r.fitted.mae)));
   FitFigure fig;
   fig.title = fmt::format("{}: measured (mean +- SD) and simulated with the fitted parameters{}", r.subject,
                           r.outcome.interrupted ? " (interrupted)" : "");
@@ -212,6 +208,12 @@ void write_fit_report(const std::filesystem::path& dir, const FitReport& r) {
     write_file_atomically(dir / "diagnosis.md", format_diagnosis_text(*r.diagnosis, r.subject));
     write_diagnosis_figures(dir, *r.diagnosis, r.subject);
   }
+  if (stop && stop->load()) r.outcome.interrupted = true;
+  write_file_atomically(dir / "params.yaml",
+                        format_params_yaml(r.outcome.params, r.subject,
+                                           fmt::format("fitted by armfit{} to {}, overall MAE {:.6g} rad",
+                                                       r.outcome.interrupted ? " (INTERRUPTED)" : "",
+                                                       r.subject_file, r.fitted.mae)));
   write_file_atomically(dir / "result.json", format_result_json(r));
 }
 

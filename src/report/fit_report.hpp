@@ -3,6 +3,7 @@
 // simulated, MAE surfaces).
 #pragma once
 
+#include <atomic>
 #include <filesystem>
 #include <string>
 #include <vector>
@@ -55,10 +56,12 @@ std::string armfit_version();
 /// that everything outside "timing" is reproducible), otherwise "diagnosis": null.
 std::string format_result_json(const FitReport& r);
 
-/// Writes params.yaml, result.json, fit_<config>.csv, fit.png, (when surfaces were computed)
-/// mae_surfaces.png and (with a diagnosis) diagnosis.md, diagnosis_residuals.png,
-/// diagnosis_moment.png and diagnosis_fit.png into `dir`, each atomically. result.json is
-/// written last, so its presence means the rest is complete.
-void write_fit_report(const std::filesystem::path& dir, const FitReport& r);
+/// Writes fit_<config>.csv, fit.png, (when surfaces were computed) mae_surfaces.png, (with a
+/// diagnosis) diagnosis.md, diagnosis_residuals.png, diagnosis_moment.png and
+/// diagnosis_fit.png, then params.yaml and result.json into `dir`, each atomically.
+/// result.json is written last, so its presence means the rest is complete. When `stop` is
+/// set by then (an interrupt while the figures were drawn), r.outcome.interrupted is set
+/// first, so that params.yaml and result.json say so.
+void write_fit_report(const std::filesystem::path& dir, FitReport& r, const std::atomic<bool>* stop = nullptr);
 
 }  // namespace armfit

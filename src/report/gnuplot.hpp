@@ -17,8 +17,12 @@ std::string gnuplot_quote(const std::string& text);
 
 /// Runs gnuplot on `script` (which must not set the terminal or output: this function sets
 /// a pngcairo terminal of width x height pixels) and writes the PNG atomically to `png`
-/// (drawn to a temporary, renamed into place). Throws std::runtime_error with gnuplot's
-/// own message when gnuplot is missing or fails.
+/// (drawn to a temporary `.NAME.PID.png.tmp`, checked complete from its signature to its
+/// IEND chunk, fsynced, renamed into place). gnuplot runs in a process group of its own, so
+/// that a Ctrl-C or a signal to armfit's group leaves the figure to finish. Throws
+/// std::runtime_error with gnuplot's own message when gnuplot is missing or fails, and naming
+/// the file when the image is incomplete (a full disk). Afterwards removes such temporaries
+/// in the same folder whose PID no longer runs.
 void render_png(const std::string& script, const std::filesystem::path& png, int width = 1000,
                 int height = 650);
 
