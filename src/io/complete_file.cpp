@@ -26,7 +26,9 @@ bool bytes_at(std::ifstream& in, std::streamoff offset, const unsigned char* exp
 
 }  // namespace
 
-std::string incomplete_reason(const std::filesystem::path& file) {
+namespace {
+
+std::string check(const std::filesystem::path& file, bool png) {
   namespace fs = std::filesystem;
   std::error_code ec;
   const fs::file_status st = fs::symlink_status(file, ec);
@@ -37,7 +39,7 @@ std::string incomplete_reason(const std::filesystem::path& file) {
   std::ifstream in(file, std::ios::binary);
   if (!in) return "cannot be opened for reading";
   const std::string ext = file.extension().string();
-  if (ext == ".png") {
+  if (png || ext == ".png") {
     if (size < sizeof png_signature + sizeof png_iend || !bytes_at(in, 0, png_signature, sizeof png_signature))
       return fmt::format("not a PNG image ({} bytes)", size);
     if (!bytes_at(in, static_cast<std::streamoff>(size - sizeof png_iend), png_iend, sizeof png_iend))
@@ -56,5 +58,11 @@ std::string incomplete_reason(const std::filesystem::path& file) {
   }
   return "";
 }
+
+}  // namespace
+
+std::string incomplete_reason(const std::filesystem::path& file) { return check(file, false); }
+
+std::string png_incomplete_reason(const std::filesystem::path& file) { return check(file, true); }
 
 }  // namespace armfit

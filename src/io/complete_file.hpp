@@ -14,4 +14,7 @@ namespace armfit {
 /// regular file, or unreadable: a reason too.
 std::string incomplete_reason(const std::filesystem::path& file);
 
+/// The same check for a PNG image whatever its name (a temporary such as .fit.png.PID.png.tmp).
+std::string png_incomplete_reason(const std::filesystem::path& file);
+
 }  // namespace armfit

@@ -173,7 +173,7 @@ void render_png(const std::string& script, const std::filesystem::path& png, int
   }
   // gnuplot exits 0 even when the disk filled up under its PNG: the image must be whole
   // (signature to IEND) and on the disk before it is renamed into place.
-  if (const std::string why = incomplete_reason(tmp_png); !why.empty()) {
+  if (const std::string why = png_incomplete_reason(tmp_png); !why.empty()) {
     cleanup();
     throw std::runtime_error(fmt::format("cannot write {}: gnuplot's image is incomplete: {}{}", png.string(), why,
                                          log.empty() ? std::string() : "; gnuplot said: " + log));
