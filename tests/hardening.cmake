@@ -15,19 +15,29 @@ foreach(l IN LISTS catalogue_lines)
   set_tests_properties("catalogue: ${case}" PROPERTIES LABELS catalogue)
 endforeach()
 
-# Killing a fit at any moment leaves no damaged file (SIGKILL at 20 moments; 8 in a
-# sanitizer build, whose runs are three times slower).
+# Killing or interrupting a run at any moment never loses or damages a complete result and
+# never mixes two runs' files (tests/kill_test.sh): SIGKILL, and SIGINT (a Ctrl-C), SIGTERM
+# and SIGHUP to the whole process group, gnuplot included, each at 20 moments (8 in a
+# sanitizer build, whose runs are three times slower), 30 % of them while gnuplot draws. On
+# the small subject without surfaces and diagnosis: about 3 s a run, 40-60 s a signal.
 if(ARMFIT_SANITIZE)
   set(ARMFIT_KILLS 8)
 else()
   set(ARMFIT_KILLS 20)
 endif()
-add_test(NAME "hardening: SIGKILL at any moment leaves previous or complete files"
-  COMMAND ${CMAKE_COMMAND} -E env CMAKE_COMMAND=${CMAKE_COMMAND}
-          bash ${CMAKE_CURRENT_SOURCE_DIR}/kill_test.sh $<TARGET_FILE:armfit_cli>
-          ${PROJECT_SOURCE_DIR}/data/P1.yaml ${ARMFIT_HARDENING_DIR}/kill ${ARMFIT_KILLS})
-set_tests_properties("hardening: SIGKILL at any moment leaves previous or complete files" PROPERTIES
-  LABELS hardening TIMEOUT 900)
+foreach(sig KILL INT TERM HUP)
+  if(sig STREQUAL "KILL")
+    set(name "hardening: SIGKILL at any moment leaves the earlier result or a complete new one")
+  else()
+    set(name "hardening: SIG${sig} to the process group at any moment keeps the earlier result, the interrupted one beside it")
+  endif()
+  add_test(NAME "${name}"
+    COMMAND ${CMAKE_COMMAND} -E env CMAKE_COMMAND=${CMAKE_COMMAND}
+            bash ${CMAKE_CURRENT_SOURCE_DIR}/kill_test.sh $<TARGET_FILE:armfit_cli>
+            ${CMAKE_CURRENT_SOURCE_DIR}/data/small/P1_small.yaml ${ARMFIT_HARDENING_DIR}/kill_${sig}
+            ${ARMFIT_KILLS} ${sig})
+  set_tests_properties("${name}" PROPERTIES LABELS hardening TIMEOUT 900)
+endforeach()
 
 # The same inputs give byte-identical results across runs and thread counts.
 add_test(NAME "hardening: identical results across runs and thread counts"

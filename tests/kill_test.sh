@@ -1,32 +1,43 @@
 #!/usr/bin/env bash
-# Killing armfit_cli --subject at any moment leaves, for every file of its results folder,
-# the previous complete result, a complete file of the new run, or nothing (README
-# "Hardening"). A reference run fills the folder; then KILLS runs into the same folder are
-# each SIGKILLed at a moment spread over the run's duration (with jitter), and after each
-# kill every file is checked: byte-identical to the reference, or complete by its kind
-# (JSON parses, PNG ends in its IEND chunk, CSV has its header and ends in a newline,
-# params.yaml reads back with armfit_cli simulate). Leftover temporaries must be clearly
-# named (atomic writes: .NAME.tmp.PID.N; gnuplot figures: .NAME.PID.{png,gp,log}.tmp);
-# a final complete run must remove the atomic writes' ones.
-# Usage: kill_test.sh CLI SUBJECT WORK_DIR [KILLS]
+# Killing or interrupting armfit_cli --subject at any moment never loses or damages a
+# complete result, and never mixes two runs' files (docs/hardening-results-folder.md). A
+# reference run with every output (MAE surfaces, diagnosis) fills the results folder; then
+# KILLS fast runs (--no-surfaces --no-diagnose, so they write fewer files) into the same
+# folder each get SIGNAL, sent to their whole process group (gnuplot included, as a Ctrl-C
+# in a terminal does), at moments spread over a run (with jitter), the last ones while
+# gnuplot draws a figure (30 % of them). After each, the folder state must be one of:
+#  - the run ended before the signal (exit 0): the folder holds exactly the fast run's files,
+#    each complete, result.json not interrupted: nothing of the reference mixed in;
+#  - it was interrupted (exit 128 + signal): the folder is byte-identical to the reference,
+#    and for SIGINT, SIGTERM and SIGHUP the interrupted result is beside it in OUT.interrupted,
+#    exactly the fast run's files, each complete (JSON parses, PNG ends in IEND, CSV has
+#    its header and final newline, params.yaml reads back), marked interrupted, with
+#    nothing of an earlier OUT.interrupted in it, and no staging folder or lock file left.
+# SIGKILL may leave a staging folder; a final complete run must remove it.
+# Usage: kill_test.sh CLI SUBJECT WORK_DIR [KILLS] [SIGNAL: KILL|INT|TERM|HUP]
 set -u
-cli=$1 subject=$2 work=$3 kills=${4:-20}
+cli=$1 subject=$2 work=$3 kills=${4:-20} sig=${5:-KILL}
 cmake=${CMAKE_COMMAND:-cmake}
 here=$(cd "$(dirname "$0")" && pwd)
 repo=$(cd "$here/.." && pwd)
+signum=$(kill -l "$sig") || { echo "unknown signal $sig"; exit 2; }
 rm -rf "$work"
 mkdir -p "$work"
-out=$work/out ref=$work/reference
+out=$work/out ref=$work/reference fast_ref=$work/fast
 fast="--no-surfaces"
 "$cli" --help 2>/dev/null | grep -q -- '--no-diagnose' && fast="$fast --no-diagnose"
+set -m  # each run in a process group of its own, so that the signal can go to the whole group
 
 now() { date +%s.%N; }
-t0=$(now)
-"$cli" --subject "$subject" --out "$out" $fast > "$work/reference.log" 2>&1 ||
+"$cli" --subject "$subject" --out "$ref" > "$work/reference.log" 2>&1 ||
   { echo "reference run failed"; cat "$work/reference.log"; exit 1; }
+t0=$(now)
+"$cli" --subject "$subject" --out "$fast_ref" $fast > "$work/fast.log" 2>&1 ||
+  { echo "fast run failed"; cat "$work/fast.log"; exit 1; }
 duration=$(awk -v a="$(now)" -v b="$t0" 'BEGIN { print a - b }')
-cp -a "$out" "$ref"
-echo "reference run: $(printf '%.2f' "$duration") s, $(ls "$ref" | wc -l) files"
+fast_names=$(ls -A "$fast_ref" | sort | tr '\n' ' ')
+echo "reference run: $(ls -A "$ref" | wc -l) files; fast run: $(printf '%.2f' "$duration") s, $(ls -A "$fast_ref" | wc -l) files"
+cp -a "$ref" "$out"
 
 complete() {  # FILE: complete by its kind?
   local f=$1 name
@@ -41,51 +52,92 @@ complete() {  # FILE: complete by its kind?
   esac
 }
 
-failures=0 killed_early=0 temporaries=""
+failures=0
+problem() { echo "  $sig $i at $moment: $1"; failures=$((failures + 1)); }
+
+# DIR STATE: DIR holds exactly the fast run's files, each complete, top-level "interrupted"
+# of result.json = STATE (true/false).
+check_fast_result() {
+  local dir=$1 state=$2 names f
+  names=$(ls -A "$dir" | sort | tr '\n' ' ')
+  [ "$names" = "$fast_names" ] || problem "$(basename "$dir") holds [$names], expected the fast run's [$fast_names]"
+  for f in "$dir"/*; do
+    [ -e "$f" ] || continue
+    complete "$f" || problem "$(basename "$dir")/$(basename "$f") is not complete"
+  done
+  grep -qE "^  \"interrupted\": $state,?\$" "$dir/result.json" 2> /dev/null ||
+    problem "$(basename "$dir")/result.json is not marked \"interrupted\": $state"
+}
+
+nfig=$((kills * 3 / 10))  # the last 30 % of the moments: while gnuplot draws
+interrupted=0 finished=0 during_figures=0
 for i in $(seq 1 "$kills"); do
-  # moment i of KILLS over 1.1 x the reference duration, jittered by +-40 % of a slot
-  delay=$(awk -v d="$duration" -v i="$i" -v n="$kills" -v r="$RANDOM" \
-            'BEGIN { printf "%.3f", d * 1.1 * (i - 0.5 + 0.8 * (r / 32767 - 0.5)) / n }')
+  figure_moment=$((i > kills - nfig))
+  # an earlier interrupted result beside the folder must be replaced as a whole
+  [ -d "$out.interrupted" ] && printf 't,x\n0,1\n' > "$out.interrupted/fit_exp9_9kg.csv"
   "$cli" --subject "$subject" --out "$out" $fast > "$work/run$i.log" 2>&1 &
   pid=$!
-  sleep "$delay"
-  kill -KILL "$pid" 2> /dev/null && killed_early=$((killed_early + 1))
+  if [ "$figure_moment" = 1 ]; then
+    # while gnuplot draws figure k (k = 1, 2, 3: recordings figures, then fit.png)
+    want=$(( (i % 3) + 1 )) seen="" moment="figure $want"
+    deadline=$(awk -v t="$(now)" -v d="$duration" 'BEGIN { print t + 3 * d + 5 }')
+    while kill -0 "$pid" 2> /dev/null; do
+      g=$(pgrep -P "$pid" -x gnuplot | head -1)
+      if [ -n "$g" ] && [[ " $seen " != *" $g "* ]]; then
+        seen="$seen $g"
+        [ "$(echo $seen | wc -w)" -ge "$want" ] && break
+      fi
+      awk -v t="$(now)" -v d="$deadline" 'BEGIN { exit !(t > d) }' && break
+      sleep 0.01
+    done
+  else
+    # moment i of the first KILLS - NFIG over 1.1 x the run's duration, jittered by +-40 % of a slot
+    moment=$(awk -v d="$duration" -v i="$i" -v n="$((kills - nfig))" -v r="$RANDOM" \
+               'BEGIN { printf "%.3f", d * 1.1 * (i - 0.5 + 0.8 * (r / 32767 - 0.5)) / n }')
+    sleep "$moment"
+    moment="$moment s"
+  fi
+  gnuplot_running=$(pgrep -P "$pid" -x gnuplot | wc -l)
+  kill -s "$sig" -- "-$pid" 2> /dev/null
   wait "$pid" 2> /dev/null
+  rc=$?
   sleep 0.1  # a gnuplot child may still finish its temporary
-  new=0 same=0
-  for f in "$out"/* "$out"/.[!.]*; do
-    [ -e "$f" ] || continue
-    name=$(basename "$f")
-    if [[ "$name" =~ ^\..+\.tmp\.[0-9]+\.[0-9]+$ || "$name" =~ ^\..+\.[0-9]+\.(png|gp|log)\.tmp$ ]]; then
-      temporaries="$temporaries $name"
-      continue
+  if [ "$rc" = 0 ]; then
+    finished=$((finished + 1))
+    check_fast_result "$out" false
+    [ -e "$out.interrupted" ] && problem "the superseded $out.interrupted was not removed"
+    rm -rf "$out" && cp -a "$ref" "$out"
+    state="ended before the signal: a complete new result"
+  elif [ "$rc" = $((128 + signum)) ]; then
+    interrupted=$((interrupted + 1))
+    [ "$figure_moment" = 1 ] && [ "$gnuplot_running" -gt 0 ] && during_figures=$((during_figures + 1))
+    diff -r "$ref" "$out" > /dev/null || problem "the earlier complete result changed: $(diff -rq "$ref" "$out" | head -3)"
+    if [ "$sig" != KILL ]; then
+      if [ -d "$out.interrupted" ]; then check_fast_result "$out.interrupted" true
+      else problem "no $out.interrupted"; fi
+      left=$(ls -A "$work" | grep -E '^\.out\.' | tr '\n' ' ')
+      [ -z "$left" ] || problem "left beside the folder: $left"
+      grep -q "the earlier complete result in $out/ is kept" "$work/run$i.log" ||
+        problem "no message that the earlier result is kept"
     fi
-    if [ -f "$ref/$name" ] && cmp -s "$f" "$ref/$name"; then
-      same=$((same + 1))
-    elif complete "$f"; then
-      new=$((new + 1))
-    else
-      echo "kill $i at $(printf '%.2f' "$delay") s: $name is neither the previous file nor complete"
-      failures=$((failures + 1))
-    fi
-  done
-  echo "kill $i at $(printf '%.2f' "$delay") s: $same files as before, $new complete new ones"
+    state="interrupted: earlier result intact$([ "$sig" != KILL ] && echo ", interrupted one beside it")"
+  else
+    problem "exit status $rc, expected $((128 + signum)) (or 0 when the run had ended): $(grep -v warning "$work/run$i.log" | tail -2)"
+    state="?"
+  fi
+  echo "$sig $i at $moment$([ "$gnuplot_running" -gt 0 ] && echo ' (gnuplot running)'): exit $rc, $state"
 done
-echo "$killed_early of $kills runs were killed before they ended"
-[ -n "$temporaries" ] && echo "temporaries left by the kills (clearly named):$(echo "$temporaries" | tr ' ' '\n' | sort -u | tr '\n' ' ')"
+echo "$interrupted of $kills runs were interrupted ($during_figures while gnuplot drew), $finished had ended"
 
-# A complete run after the kills: the results are whole again, and the atomic writes'
-# temporaries of killed runs are gone.
+# A complete run after the kills: the folder holds the new result only, and nothing of the
+# killed runs is left beside it.
 "$cli" --subject "$subject" --out "$out" $fast > "$work/final.log" 2>&1 ||
   { echo "final run failed"; cat "$work/final.log"; exit 1; }
-for f in "$ref"/*; do
-  name=$(basename "$f")
-  [ -f "$out/$name" ] || { echo "final run lacks $name"; failures=$((failures + 1)); }
-done
-left=$(ls -A "$out" | grep -E '^\..+\.tmp\.[0-9]+\.[0-9]+$' || true)
-[ -z "$left" ] || { echo "atomic-write temporaries not cleaned by the next run: $left"; failures=$((failures + 1)); }
-others=$(ls -A "$out" | grep -E '\.tmp' | grep -vE '^\..+\.tmp\.[0-9]+\.[0-9]+$' || true)
-[ -z "$others" ] || echo "note: other temporaries still present after the final run: $(echo $others)"
-[ "$killed_early" -ge $((kills / 2)) ] || { echo "too few runs were killed while running ($killed_early)"; failures=$((failures + 1)); }
+i=final moment=end
+check_fast_result "$out" false
+left=$(ls -A "$work" | grep -E '^\.out\.|^out\.interrupted$' | tr '\n' ' ')
+[ -z "$left" ] || problem "left beside the folder after a complete run: $left"
+[ "$interrupted" -ge $((kills / 2)) ] || problem "too few runs were interrupted ($interrupted)"
+[ "$during_figures" -ge $(( (nfig + 1) / 2 )) ] || problem "too few signals while gnuplot drew ($during_figures)"
 [ "$failures" -eq 0 ] || { echo "FAILED: $failures problems"; exit 1; }
-echo "killed $kills times: every file was the previous one, a complete new one, or absent"
+echo "$sig to the process group $kills times: every time the earlier result intact or a complete new one, nothing mixed"
