@@ -39,6 +39,14 @@ foreach(sig KILL INT TERM HUP)
   set_tests_properties("${name}" PROPERTIES LABELS hardening TIMEOUT 900)
 endforeach()
 
+# A full disk (a small tmpfs) at 7 sizes: exit 5, the earlier result intact, nothing left
+# beside it. Needs to mount (root, as in CI); skipped with the reason elsewhere.
+add_test(NAME "hardening: a full disk leaves the earlier result intact"
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/disk_full_test.sh $<TARGET_FILE:armfit_cli>
+          ${CMAKE_CURRENT_SOURCE_DIR}/data/small/P1_small.yaml ${ARMFIT_HARDENING_DIR}/disk_full)
+set_tests_properties("hardening: a full disk leaves the earlier result intact" PROPERTIES
+  LABELS hardening TIMEOUT 600 SKIP_RETURN_CODE 77)
+
 # The same inputs give byte-identical results across runs and thread counts.
 add_test(NAME "hardening: identical results across runs and thread counts"
   COMMAND ${CMAKE_COMMAND} -DCLI=$<TARGET_FILE:armfit_cli> -DSUBJECT=${PROJECT_SOURCE_DIR}/data/P1.yaml

@@ -121,8 +121,10 @@ void render_png(const std::string& script, const std::filesystem::path& png, int
         << script << "\nunset output\n";
     out.close();  // a full disk shows at the flush
     if (out.fail()) {
+      const int err = errno;  // of the failed write, typically ENOSPC
       cleanup();
-      throw std::runtime_error("cannot write a gnuplot script in " + dir.string());
+      throw std::runtime_error(fmt::format("cannot write a gnuplot script in {}: {}", dir.string(),
+                                           err ? std::strerror(err) : "write failed"));
     }
   }
   // Run gnuplot without a shell (posix_spawn: safe in a multi-threaded process), its
