@@ -3,6 +3,14 @@
 # the case's arguments and checks its exit status, that its output (stderr, then stdout)
 # holds the case's message fragment exactly (parts separated by " ... " each), that no sanitizer or runtime report appears, and
 # that a run that failed on its input left nothing in its output folder.
+# Results-folder cases (cases.txt, "Hardening II: results folder"): @OUT=NAME@ is @OUT@
+# filled beforehand with results/NAME/ (an earlier result) and stale leftovers of a killed
+# run beside it (a staging folder with a gnuplot temporary); @BESIDE=NAME@ puts results/NAME/
+# beside it as OUT.interrupted; @HOLD_LOCK@ has another process hold the folder's lock while
+# the case runs (its pid is @HOLDER@ in the message); @LOCK_IS_FOLDER@ puts a folder where
+# the lock file goes. With @OUT=...@, a run that fails must leave the folder as it was and
+# nothing new beside it (exit 4, refused: everything beside it as it was), and one that succeeds must leave nothing of the earlier result
+# (no file of results/NAME/ byte for byte) and nothing beside it.
 # Usage: run_catalogue_case.sh CLI CASES_FILE NAME SCRATCH_DIR REPO_DIR
 set -u
 cli=$1 cases=$2 name=$3 scratch=$4 repo=$5
@@ -27,7 +35,44 @@ args=${args//@REPO@/$repo}
 args=${args//@OUT@/$out}
 args=${args//@FILE@/$plain_file}
 args=${args//@FAST@/$fast}
+fixture=""
+if [[ "$args" =~ @OUT=([A-Za-z0-9_]+)@ ]]; then
+  fixture=$cat_dir/results/${BASH_REMATCH[1]}
+  cp -a "$fixture" "$out"
+  mkdir -p "$work/.out.staging.999999999"  # a killed run's: pid 999999999 runs nowhere
+  printf 'cut' > "$work/.out.staging.999999999/.fit.png.999999999.png.tmp"
+  args=${args//"@OUT=${BASH_REMATCH[1]}@"/$out}
+fi
+if [[ "$args" =~ @BESIDE=([A-Za-z0-9_]+)@ ]]; then
+  cp -a "$cat_dir/results/${BASH_REMATCH[1]}" "$out.interrupted"
+  args=${args//"@BESIDE=${BASH_REMATCH[1]}@"/}
+fi
+if [[ "$args" == *@LOCK_IS_FOLDER@* ]]; then
+  mkdir -p "$work/.out.lock"
+  args=${args//@LOCK_IS_FOLDER@/}
+fi
+holder=""
+if [[ "$args" == *@HOLD_LOCK@* ]]; then
+  # flock(1) holds the lock; its child writes its pid into the lock file, as armfit does.
+  flock -x "$work/.out.lock" bash -c 'echo $$ > "$0"; exec sleep 60' "$work/.out.lock" &
+  for _ in $(seq 1 100); do
+    holder=$(cat "$work/.out.lock" 2> /dev/null)
+    [ -n "$holder" ] && break
+    sleep 0.05
+  done
+  [ -n "$holder" ] || { echo "case $name: the lock holder did not start"; exit 2; }
+  trap 'kill "$holder" 2> /dev/null' EXIT
+  args=${args//@HOLD_LOCK@/}
+fi
+message=${message//@HOLDER@/$holder}
 read -r -a argv <<< "$args"
+# What lies beside the results folder before the run (its staging, lock, .interrupted).
+beside() { ls -A "$work" | grep -E '^\.?out\.' | tr '\n' ' '; }
+if [ -n "$fixture" ]; then
+  cp -a "$out" "$work/before"
+  [ -d "$out.interrupted" ] && cp -a "$out.interrupted" "$work/before.interrupted"
+  beside_before=$(beside)
+fi
 
 "$cli" "${argv[@]}" > "$work/stdout" 2> "$work/stderr" < /dev/null
 rc=$?
@@ -50,7 +95,30 @@ while [ -n "$rest" ]; do
   grep -qF -- "$part" "$work/stderr" || grep -qF -- "$part" "$work/stdout" ||
     fail "output lacks the message: $part"
 done
-if [ "$rc" -eq 1 ] && [ -d "$out" ] && [ -n "$(ls -A "$out")" ]; then
+if [ -z "$fixture" ] && [ "$rc" -eq 1 ] && [ -d "$out" ] && [ -n "$(ls -A "$out")" ]; then
   fail "failed on its input but left files in $out: $(ls -A "$out" | tr '\n' ' ')"
+fi
+if [ -n "$fixture" ] && [ "$rc" -ne 0 ]; then
+  diff -r "$work/before" "$out" > /dev/null || fail "the earlier result changed: $(diff -rq "$work/before" "$out" | head -3)"
+  if [ -d "$work/before.interrupted" ]; then
+    diff -r "$work/before.interrupted" "$out.interrupted" > /dev/null || fail "$out.interrupted changed"
+  fi
+  # Refused (exit 4): nothing touched at all. Failed later: a killed run's staging may have
+  # been removed, but nothing new is left.
+  if [ "$rc" -eq 4 ]; then
+    [ "$(beside)" = "$beside_before" ] || fail "beside the results folder: [$(beside)], before the run: [$beside_before]"
+  else
+    for n in $(beside); do
+      [[ " $beside_before " == *" $n "* ]] || fail "left beside the results folder: $n"
+    done
+  fi
+elif [ -n "$fixture" ]; then
+  for f in "$fixture"/*; do
+    n=$(basename "$f")
+    if [ -e "$out/$n" ] && cmp -s "$f" "$out/$n"; then fail "the earlier run's $n is mixed into the new result"; fi
+  done
+  hidden=$(ls -A "$out" | grep '^\.' | tr '\n' ' ')
+  [ -z "$hidden" ] || fail "hidden files in the new result: $hidden"
+  [ -z "$(beside)" ] || fail "left beside the new result: $(beside)"
 fi
 echo "case $name: exit $rc, message found: $message"
