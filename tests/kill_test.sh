@@ -1,9 +1,9 @@
 #!/usr/bin/env bash
 # Killing or interrupting armfit_cli --subject at any moment never loses or damages a
 # complete result, and never mixes two runs' files (docs/hardening-results-folder.md). A
-# reference run with every output (MAE surfaces, diagnosis) fills the results folder; then
-# KILLS fast runs (--no-surfaces --no-diagnose, so they write fewer files) into the same
-# folder each get SIGNAL, sent to their whole process group (gnuplot included, as a Ctrl-C
+# reference result with files a fast run does not write (MAE surfaces, diagnosis) fills the
+# results folder; then KILLS fast runs (--no-surfaces --no-diagnose) into the same folder
+# each get SIGNAL, sent to their whole process group (gnuplot included, as a Ctrl-C
 # in a terminal does), at moments spread over a run (with jitter), the last ones while
 # gnuplot draws a figure (30 % of them). After each, the folder state must be one of:
 #  - the run ended before the signal (exit 0): the folder holds exactly the fast run's files,
@@ -29,14 +29,17 @@ fast="--no-surfaces"
 set -m  # each run in a process group of its own, so that the signal can go to the whole group
 
 now() { date +%s.%N; }
-"$cli" --subject "$subject" --out "$ref" > "$work/reference.log" 2>&1 ||
-  { echo "reference run failed"; cat "$work/reference.log"; exit 1; }
 t0=$(now)
 "$cli" --subject "$subject" --out "$fast_ref" $fast > "$work/fast.log" 2>&1 ||
   { echo "fast run failed"; cat "$work/fast.log"; exit 1; }
 duration=$(awk -v a="$(now)" -v b="$t0" 'BEGIN { print a - b }')
 fast_names=$(ls -A "$fast_ref" | sort | tr '\n' ' ')
-echo "reference run: $(ls -A "$ref" | wc -l) files; fast run: $(printf '%.2f' "$duration") s, $(ls -A "$fast_ref" | wc -l) files"
+# The reference: that result plus files of a full run that a fast one does not write
+# (their contents do not matter, only that they must not survive into a new result).
+cp -a "$fast_ref" "$ref"
+cp "$fast_ref/fit.png" "$ref/mae_surfaces.png"
+printf '# Diagnosis (a full run of the reference)\n' > "$ref/diagnosis.md"
+echo "fast run: $(printf '%.2f' "$duration") s, $(ls -A "$fast_ref" | wc -l) files; reference: $(ls -A "$ref" | wc -l) files"
 cp -a "$ref" "$out"
 
 complete() {  # FILE: complete by its kind?

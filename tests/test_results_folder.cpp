@@ -167,6 +167,24 @@ TEST_CASE("ResultsFolder: an interrupted run keeps a complete earlier result and
   }
   CHECK(read(out2 / "params.yaml") == "b_arm: 2 # new\n");
   CHECK_FALSE(fs::exists(dir2.path / "P1.interrupted"));
+
+  // P1.interrupted holding a complete result (a subject of that name) is never replaced,
+  // nor removed as superseded.
+  TempDir dir3("armfit_results_interrupted3");
+  const fs::path out3 = dir3.path / "P1";
+  earlier_result(out3, false);
+  earlier_result(dir3.path / "P1.interrupted", false);
+  {
+    ResultsFolder f(out3);
+    stage_result(f.staging(), true);
+    CHECK_THROWS_WITH(f.publish(true), Catch::Contains("holds a complete result"));
+  }
+  {
+    ResultsFolder f(out3);
+    stage_result(f.staging(), false);
+    f.publish(false);
+  }
+  CHECK(read(dir3.path / "P1.interrupted" / "params.yaml") == "b_arm: 1 # earlier\n");
 }
 
 TEST_CASE("ResultsFolder: an incomplete file or a failing run leaves the earlier result intact",

@@ -199,6 +199,11 @@ PublishedResults ResultsFolder::publish(bool interrupted) {
   PublishedResults out;
   const bool beside = interrupted && holds_complete_result(folder_);
   const fs::path target = beside ? interrupted_ : folder_;
+  // NAME.interrupted may be the complete result of a subject of that name: never replace it.
+  if (beside && holds_complete_result(interrupted_))
+    throw ResultsNotWritten(say(fmt::format("{} holds a complete result, not an interrupted one, so the interrupted "
+                                            "result cannot go there",
+                                            interrupted_.string())));
   if (!fs::exists(fs::symlink_status(target, ec))) {
     if (::rename(staging_.c_str(), target.c_str()) != 0) {
       const int err = errno;
@@ -227,8 +232,9 @@ PublishedResults ResultsFolder::publish(bool interrupted) {
     fs::remove_all(replaced, ec);
   }
   published_ = true;
-  // A complete result supersedes the interrupted one of an earlier run.
-  if (!interrupted) fs::remove_all(interrupted_, ec);
+  // A complete result supersedes the interrupted one of an earlier run (but not a complete
+  // result that merely has that name).
+  if (!interrupted && !holds_complete_result(interrupted_)) fs::remove_all(interrupted_, ec);
   sync_directory(folder_.parent_path());
 
   const std::string given_name = given_.filename().string();

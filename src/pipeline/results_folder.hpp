@@ -60,8 +60,9 @@ class ResultsFolder {
   /// folder into place: over the results folder for a complete run (an earlier
   /// NAME.interrupted is removed as superseded), and for an interrupted one too unless the
   /// results folder holds a complete result (result.json with "interrupted": false), which
-  /// it keeps: then it goes to NAME.interrupted. Throws ResultsNotWritten when a file is
-  /// incomplete or the move fails; the earlier result is then intact.
+  /// it keeps: then it goes to NAME.interrupted (replacing an earlier interrupted result
+  /// there, never a complete one). Throws ResultsNotWritten when a file is incomplete or the
+  /// move fails; the earlier result is then intact.
   PublishedResults publish(bool interrupted);
 
   /// `message` with what happened to the results folder: for a failure while writing
