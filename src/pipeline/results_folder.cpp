@@ -142,7 +142,11 @@ ResultsFolder::ResultsFolder(const fs::path& folder) : given_(without_trailing_s
   std::vector<fs::path> stale;
   for (fs::directory_iterator it(parent, ec), end; !ec && it != end; it.increment(ec)) {
     const std::string n = it->path().filename().string();
-    if (starts_with(n, staging_prefix) || starts_with(n, replaced_prefix)) stale.push_back(it->path());
+    const std::size_t k = starts_with(n, staging_prefix)    ? staging_prefix.size()
+                          : starts_with(n, replaced_prefix) ? replaced_prefix.size()
+                                                            : 0;
+    // .NAME.staging.PID exactly (not the staging of a folder named NAME.staging.x)
+    if (k && k < n.size() && n.find_first_not_of("0123456789", k) == std::string::npos) stale.push_back(it->path());
   }
   for (const fs::path& p : stale) fs::remove_all(p, ec);
 
