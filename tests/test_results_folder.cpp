@@ -93,6 +93,16 @@ TEST_CASE("incomplete_reason tells complete files of each kind from cut ones", "
   CHECK(incomplete_reason(dir.path / "absent.csv") == "not a regular file");
 }
 
+TEST_CASE("render_png removes gnuplot temporaries of processes that no longer run", "[results_folder]") {
+  TempDir dir("armfit_gnuplot_stale");
+  // pid 999999999 runs nowhere (above any pid_max); pid 1 always runs.
+  for (const char* n : {".fit.png.999999999.png.tmp", ".fit.png.999999999.gp.tmp", ".fit.png.999999999.log.tmp",
+                        ".fit.png.1.png.tmp", ".notes.999999999.txt.tmp"})
+    put(dir.path / n, "x");
+  render_png("plot x", dir.path / "other.png", 200, 150);
+  CHECK(names_in(dir.path) == std::set<std::string>{".fit.png.1.png.tmp", ".notes.999999999.txt.tmp", "other.png"});
+}
+
 TEST_CASE("FolderLock: a second holder is refused with the first one's pid", "[results_folder]") {
   TempDir dir("armfit_folder_lock");
   const fs::path file = dir.path / ".out.lock";
