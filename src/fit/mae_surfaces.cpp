@@ -8,7 +8,8 @@
 
 namespace armfit {
 
-std::vector<MaeGrid> mae_surfaces(Objective& objective, const PassiveParams<double>& optimum, int m) {
+std::vector<MaeGrid> mae_surfaces(Objective& objective, const PassiveParams<double>& optimum, int m,
+                                  const std::atomic<bool>* stop) {
   if (m < 3) throw std::invalid_argument("mae_surfaces: at least 3 points per axis");
   if (m % 2 == 0) ++m;
   constexpr std::size_t n = PassiveParams<>::size;
@@ -41,6 +42,7 @@ std::vector<MaeGrid> mae_surfaces(Objective& objective, const PassiveParams<doub
       g.values.assign(g.ys.size(), std::vector<double>(g.xs.size()));
       for (std::size_t iy = 0; iy < g.ys.size(); ++iy)
         for (std::size_t ix = 0; ix < g.xs.size(); ++ix) {
+          if (stop && stop->load()) return {};
           auto x = x0;
           x[i] = g.xs[ix];
           x[j] = g.ys[iy];

@@ -3,6 +3,7 @@
 // do not.
 #pragma once
 
+#include <atomic>
 #include <cstddef>
 #include <vector>
 
@@ -18,7 +19,9 @@ struct MaeGrid {
 
 /// For every pair of parameters, an m x m grid over [p - d, p + d] clipped to the bounds,
 /// d = max(|p| / 2, typical scale / 4) for each of the pair. m >= 3 (odd, so that the optimum
-/// lies on the grid). Costs 21 m^2 objective evaluations.
-std::vector<MaeGrid> mae_surfaces(Objective& objective, const PassiveParams<double>& optimum, int m);
+/// lies on the grid). Costs 21 m^2 objective evaluations. When `stop` is set (an interrupt)
+/// it returns at the next evaluation, with no surfaces: a partial grid is not drawn.
+std::vector<MaeGrid> mae_surfaces(Objective& objective, const PassiveParams<double>& optimum, int m,
+                                  const std::atomic<bool>* stop = nullptr);
 
 }  // namespace armfit

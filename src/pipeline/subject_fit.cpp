@@ -187,7 +187,7 @@ SubjectRunSummary run_subject_fit(const SubjectRunOptions& o) {
   r.uncertainty = stopped ? unknown_uncertainty() : estimate_uncertainty(objective, r.outcome.params);
   if (!stopped && o.surfaces) {
     if (log) fmt::print(*log, "  MAE surfaces: 21 pairs of {}x{} points\n", o.surface_points, o.surface_points);
-    r.surfaces = mae_surfaces(objective, r.outcome.params, o.surface_points);
+    r.surfaces = mae_surfaces(objective, r.outcome.params, o.surface_points, o.stop);
   }
   Diagnosis diagnosis;
   if (!(o.stop && o.stop->load()) && o.diagnose) {
