@@ -172,9 +172,10 @@ AcceptedEffect friction_effect() {
   e.evidence.alpha = 0.0167;
   e.evidence.exp1_mae_before = 0.005;
   e.evidence.exp1_mae_after = 0.0042;
-  e.evidence.left_out_load_kg = 1;
-  e.evidence.left_out_mae_before = -1;
-  e.evidence.left_out_mae_after = -1;
+  e.evidence.cv_folds = 9;
+  e.evidence.cv_folds_improved = 7;
+  e.evidence.cv_mae_before = 0.0061;
+  e.evidence.cv_mae_after = 0.0052;
   e.passive_after = {0.07, 376, 11.9, 35.6, 1.01, 51.3, 2.79};
   return e;
 }
@@ -209,6 +210,10 @@ Diagnosis make_diagnosis(const std::vector<std::pair<Experiment, double>>& confi
   best.f_statistic = 12.5;
   best.p_value = 1.2e-6;
   best.validation_mae = 0.0042;
+  best.cv_folds = 9;
+  best.cv_folds_improved = 7;
+  best.cv_mae_base = 0.0061;
+  best.cv_mae = 0.0052;
   best.accepted = with_effect;
   best.reason = with_effect ? "F-test significant, validation improved" : "validation worse | rejected";
   CandidateResult second;
@@ -243,6 +248,35 @@ Diagnosis make_diagnosis(const std::vector<std::pair<Experiment, double>>& confi
     d.verdict = Verdict::none;
     d.summary = {"No term of the catalogue improves the fit significantly."};
   }
+  // Parameters fitted per load disagree (an absorbed effect).
+  PartitionTest load;
+  load.partition = "load";
+  load.groups = {{"0 kg", {376, 3.6}, {4, 1}, 8}, {"2 kg", {420, 3.1}, {5, 1}, 4}};
+  d.consistency_before.partitions = {load};
+  d.consistency_before.done = true;
+  d.consistency_before.comparisons = 2;
+  d.consistency_before.min_p = 2.5e-5;
+  ParameterDisagreement g;
+  g.parameter = "k_m1";
+  g.group_a = "0 kg";
+  g.group_b = "2 kg";
+  g.value_a = 376;
+  g.se_a = 4;
+  g.value_b = 420;
+  g.se_b = 5;
+  g.z = -6.9;
+  g.dof = 10.5;
+  g.p_value = 2.5e-5;
+  d.consistency_before.disagreements = {g};
+  ImplausibleParameter imp;
+  imp.parameter = "k_m2";
+  imp.unit = "N/m";
+  imp.value = 850;
+  imp.ci_low = 800;
+  imp.ci_high = 900;
+  imp.range_low = 0;
+  imp.range_high = 500;
+  d.consistency_before.implausible = {imp};
   d.seconds = 12.5;
   return d;
 }
@@ -313,9 +347,10 @@ TEST_CASE("diagnosis report: the diagnosis object of result.json", "[report][dia
   CHECK(v["alpha"] == 0.0167);
   CHECK(v["exp1_mae_before"] == 0.005);
   CHECK(v["exp1_mae_after"] == 0.0042);
-  CHECK(v["left_out_load_kg"] == 1.0);
-  CHECK(v["left_out_mae_before"].is_null());  // -1: not computed
-  CHECK(v["left_out_mae_after"].is_null());
+  CHECK(v["cv_folds"] == 9);
+  CHECK(v["cv_folds_improved"] == 7);
+  CHECK(v["cv_mae_before"] == 0.0061);
+  CHECK(v["cv_mae_after"] == 0.0052);
 
   REQUIRE(j["unexplained"].size() == 1);
   const json& u = j["unexplained"][0];
@@ -335,6 +370,24 @@ TEST_CASE("diagnosis report: the diagnosis object of result.json", "[report][dia
   CHECK(c[0]["chi2"] == 456.0);
   CHECK(c[0]["f_statistic"] == 12.5);
   CHECK(c[0]["validation_mae"] == 0.0042);
+  CHECK(c[0]["cv_folds"] == 9);
+  CHECK(c[0]["cv_folds_improved"] == 7);
+  CHECK(c[0]["cv_mae_base"] == 0.0061);
+  CHECK(c[0]["cv_mae"] == 0.0052);
+  CHECK(c[2]["cv_mae"].is_null());  // not cross-validated
+  const json& k = j["consistency_before"];
+  CHECK(k["done"] == true);
+  CHECK(k["consistent"] == false);
+  CHECK(k["comparisons"] == 2);
+  REQUIRE(k["disagreements"].size() == 1);
+  CHECK(k["disagreements"][0]["parameter"] == "k_m1");
+  CHECK(k["disagreements"][0]["z"] == -6.9);
+  CHECK(k["disagreements"][0]["dof"] == 10.5);
+  REQUIRE(k["implausible"].size() == 1);
+  CHECK(k["implausible"][0]["physiological_range"][1] == 500.0);
+  CHECK(k["partitions"][0]["groups"][1]["label"] == "2 kg");
+  CHECK(k["partitions"][0]["groups"][1]["values"][0] == 420.0);
+  CHECK(j["consistency_after"]["done"] == false);
   CHECK(c[0]["reason"] == "F-test significant, validation improved");
   CHECK(c[1]["p_value"].is_null());  // infinite
   CHECK(c[2]["refitted"] == false);
@@ -403,17 +456,22 @@ TEST_CASE("diagnosis report: diagnosis.md", "[report][diagnosis]") {
   CHECK(contains(md, "| tau_c [N m] | 0.031 | 0.004 | [0.023, 0.039] |"));
   CHECK(contains(md, "| extra [N m] | 0.5 | n/a | [n/a, n/a] |"));
   CHECK(contains(md, "MAE on the fitted configurations: 8.10 -> 6.50 mrad"));
-  CHECK(contains(md, "(validation): 5.00 -> 4.20 mrad"));
+  CHECK(contains(md, "cross-validation, each of 9 configurations predicted from a fit without it: mean MAE "
+                     "6.10 -> 5.20 mrad (better in 7 of 9)"));
   CHECK(contains(md, "experiment 1, held out: MAE 5.00 -> 4.20 mrad"));
-  CHECK_FALSE(contains(md, "predicted from a fit without it"));  // -1: not computed
   CHECK(contains(md, "chi2 1234 -> 456 over 300 effective samples"));
   CHECK(contains(md, "F = 12.5 for 1 added parameter, p = 1.2e-06 (alpha 0.0167"));
   CHECK(contains(md, "k_m1 = 376"));
   // The candidates of the round.
   CHECK(contains(md, "Round 1 (1 mismatch):"));
-  CHECK(contains(md, "| joint_coulomb_friction | 0.62 | 6.50 | 12.5 | 1.2e-06 | 4.20 | yes | F-test significant, validation improved |"));
-  CHECK(contains(md, "| quadratic_damping | 0.11 | 7.90 | 1.1 | n/a | 5.10 | no | not significant |"));
-  CHECK(contains(md, "| inertia_error | 0.02 | - | - | - | - | no | screening score too small |"));
+  // Do the parameters agree: the disagreement and the implausible value.
+  CHECK(contains(md, "With the fitted model: 2 pairwise comparisons of parameters that both groups determine; 1 differs:"));
+  CHECK(contains(md, "| k_m1 | 0 kg | 376 +- 4 | 2 kg | 420 +- 5 | -6.9 | 2.5e-05 |"));
+  CHECK(contains(md, "- k_m2 = 850 N/m (95 % interval 800 to 900) lies outside its physiological range 0-500."));
+  CHECK(contains(md, "With the accepted terms: not tested (too few configurations to split)."));
+  CHECK(contains(md, "| joint_coulomb_friction | 0.62 | 6.50 | 12.5 | 1.2e-06 | 4.20 | 6.10 -> 5.20 mrad | yes | F-test significant, validation improved |"));
+  CHECK(contains(md, "| quadratic_damping | 0.11 | 7.90 | 1.1 | n/a | 5.10 | - | no | not significant |"));
+  CHECK(contains(md, "| inertia_error | 0.02 | - | - | - | - | - | no | screening score too small |"));
   // The unexplained mismatch as a formula.
   CHECK(contains(md, "dM(t) ~ -0.031 sign(theta') + 0.004 theta'^3 (explains 62 %)"));
   CHECK(contains(md, "Share of each term: sign(theta') 50 %, theta'^3 12 %."));

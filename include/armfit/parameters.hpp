@@ -61,6 +61,9 @@ struct PassiveParams {
   /// Field names in the paper's symbols, in the order of as_array().
   static constexpr std::array<std::string_view, size> names = {
       "b_arm", "k_m1", "b_m1", "k_m2", "b_m2", "k_lim", "b_lim"};
+  /// Their SI units, in the same order.
+  static constexpr std::array<std::string_view, size> units = {
+      "N m s/rad", "N/m", "N s/m", "N/m", "N s/m", "N m/rad", "N m s/rad"};
 
   std::array<T, size> as_array() const { return {b_arm, k_m1, b_m1, k_m2, b_m2, k_lim, b_lim}; }
   static PassiveParams from_array(const std::array<T, size>& v) {

@@ -9,6 +9,7 @@
 #include <fmt/format.h>
 
 #include "diagnose/inverse_dynamics.hpp"
+#include "diagnose/linearised.hpp"
 #include "diagnose/residuals.hpp"
 #include "diagnose/screening.hpp"
 #include "diagnose/sparse.hpp"
@@ -30,9 +31,9 @@ struct Layout {
     lo.assign(l.begin(), l.end());
     hi.assign(h.begin(), h.end());
     scale.assign(s.begin(), s.end());
-    for (auto n : PassiveParams<>::names) {
-      names.emplace_back(n);
-      units.emplace_back("");
+    for (std::size_t k = 0; k < PassiveParams<>::size; ++k) {
+      names.emplace_back(PassiveParams<>::names[k]);
+      units.emplace_back(PassiveParams<>::units[k]);
     }
     for (std::size_t e : effects) {
       const EffectInfo& info = effect_catalogue()[e];
@@ -155,8 +156,10 @@ class Engine {
     return objective(point.passive, point.effects);
   }
 
-  std::vector<EffectParameterEstimate> confidence(const ModelPoint& point, const std::vector<std::size_t>& free_effects,
-                                                  const std::vector<std::size_t>& targets, std::size_t effect) {
+  /// Every free parameter of `point` (Layout order) with its standard error and 95 %
+  /// interval (within its bounds), from the sensitivity of the simulated `targets`.
+  std::vector<EffectParameterEstimate> estimates(const ModelPoint& point, const std::vector<std::size_t>& free_effects,
+                                                 const std::vector<std::size_t>& targets) {
     Objective objective(subject_, subset(targets), pool_, solver_);
     const Layout layout(free_effects);
     std::vector<ConfigurationFit> scratch;
@@ -168,21 +171,103 @@ class Engine {
     const VectorUncertainty u =
         estimate_uncertainty_vector(objective.targets(), simulate, x, layout.lo, layout.hi, layout.scale);
     std::vector<EffectParameterEstimate> out;
-    const EffectInfo& info = effect_catalogue()[effect];
-    for (std::size_t q = 0; q < info.n_params; ++q) {
-      const auto it = std::find(layout.effect_params.begin(), layout.effect_params.end(), info.params[q].index);
-      const std::size_t k = PassiveParams<>::size + static_cast<std::size_t>(it - layout.effect_params.begin());
+    for (std::size_t k = 0; k < x.size(); ++k) {
       EffectParameterEstimate e;
-      e.name = std::string(info.params[q].name);
-      e.unit = std::string(info.params[q].unit);
+      e.name = layout.names[k];
+      e.unit = layout.units[k];
       e.value = x[k];
       e.se = u.se[k];
-      // 95 % interval, within the parameter's bounds.
       e.ci_low = std::max(e.value - 1.96 * e.se, layout.lo[k]);
       e.ci_high = std::min(e.value + 1.96 * e.se, layout.hi[k]);
       out.push_back(e);
     }
     return out;
+  }
+
+  /// The estimates of one term's parameters.
+  std::vector<EffectParameterEstimate> confidence(const ModelPoint& point, const std::vector<std::size_t>& free_effects,
+                                                  const std::vector<std::size_t>& targets, std::size_t effect) {
+    const std::vector<EffectParameterEstimate> all = estimates(point, free_effects, targets);
+    std::vector<EffectParameterEstimate> out;
+    const EffectInfo& info = effect_catalogue()[effect];
+    for (std::size_t q = 0; q < info.n_params; ++q)
+      for (const EffectParameterEstimate& e : all)
+        if (e.name == info.params[q].name) out.push_back(e);
+    return out;
+  }
+
+  /// The model at `point` (`free_effects` free) linearised over the configurations `configs`.
+  LinearisedFit linearise(const ModelPoint& point, const std::vector<std::size_t>& free_effects,
+                          const std::vector<std::size_t>& configs) {
+    Objective objective(subject_, subset(configs), pool_, solver_);
+    const Layout layout(free_effects);
+    std::vector<ConfigurationFit> scratch;
+    const SampleFunction simulate = [&](const std::vector<double>& x, std::vector<double>& out) {
+      const ModelPoint m = layout.unpack(x, point);
+      return simulated_samples(objective, m.passive, m.effects, out, scratch);
+    };
+    const std::vector<double> x = layout.pack(point);
+    return LinearisedFit(objective.targets(), sample_jacobian(simulate, x, layout.lo, layout.hi, layout.scale), x,
+                         layout.lo, layout.hi);
+  }
+
+  /// Absorbed effects (consistency.hpp): the model refitted to each load and to each
+  /// experiment of `fit_set` alone (a Gauss-Newton step from `point`, linearised.hpp) and
+  /// the parameters compared; those of `point` against their physiological ranges.
+  ConsistencyCheck consistency(const ModelPoint& point, const std::vector<std::size_t>& free_effects,
+                               const std::vector<std::size_t>& fit_set) {
+    ConsistencyCheck check;
+    const Layout layout(free_effects);
+    const LinearisedFit lin = linearise(point, free_effects, fit_set);
+    if (!lin.ok()) return check;
+    std::vector<PartitionTest> partitions;
+    const auto split = [&](const std::string& partition, auto key, auto label) {
+      std::vector<double> keys;
+      for (std::size_t i : fit_set)
+        if (std::find(keys.begin(), keys.end(), key(all_[i])) == keys.end()) keys.push_back(key(all_[i]));
+      if (keys.size() < 2) return;
+      PartitionTest part;
+      part.partition = partition;
+      for (double k : keys) {
+        std::vector<std::size_t> group;  // positions in fit_set
+        for (std::size_t pos = 0; pos < fit_set.size(); ++pos)
+          if (key(all_[fit_set[pos]]) == k) group.push_back(pos);
+        GroupEstimate g;
+        g.label = label(k);
+        g.value = lin.refit(group);
+        g.se = lin.subset_uncertainty(group, g.value).se;
+        for (std::size_t pos : group)
+          g.dof += static_cast<double>(std::max<std::size_t>(all_[fit_set[pos]].n_trials, 1) - 1);
+        part.groups.push_back(g);
+      }
+      partitions.push_back(part);
+    };
+    split("load", [](const FitTarget& t) { return t.load_kg; },
+          [](double k) { return fmt::format("{:g} kg", k); });
+    split("experiment", [](const FitTarget& t) { return static_cast<double>(number(t.experiment)); },
+          [](double k) { return fmt::format("experiment {:g}", k); });
+    if (partitions.empty()) return check;
+    test_agreement(check, partitions, layout.names, layout.scale, opt_.alpha / 2);
+    std::vector<std::size_t> whole;
+    for (std::size_t pos = 0; pos < fit_set.size(); ++pos) whole.push_back(pos);
+    const VectorUncertainty u = lin.subset_uncertainty(whole, lin.x());
+    std::vector<double> lo, hi;
+    for (std::size_t k = 0; k < u.se.size(); ++k) {
+      lo.push_back(std::max(lin.x()[k] - 1.96 * u.se[k], layout.lo[k]));
+      hi.push_back(std::min(lin.x()[k] + 1.96 * u.se[k], layout.hi[k]));
+    }
+    check.implausible = implausible_parameters(layout.names, layout.units, lin.x(), lo, hi);
+    return check;
+  }
+
+  /// Leave-one-configuration-out cross-validation (linearised.hpp): each of `configs`
+  /// predicted by the model (`free_effects` free) refitted from `start` to the others.
+  /// Returns each fold's MAE on its left-out configuration, in `configs` order.
+  std::vector<double> cross_validate(const ModelPoint& start, const std::vector<std::size_t>& free_effects,
+                                     const std::vector<std::size_t>& configs) {
+    const LinearisedFit lin = linearise(start, free_effects, configs);
+    if (!lin.ok()) return {};
+    return lin.leave_one_out();
   }
 
  private:
@@ -224,6 +309,28 @@ std::string describe_mismatch(const Mismatch& m) {
       m.p_value);
 }
 
+/// "k_m1 differs between 0 kg (850 +- 40) and 2 kg (420 +- 30) N/m, ..." and "k_m2 = 900 N/m
+/// (95 % CI 850 to 950) lies outside its physiological range 0-500".
+std::string consistency_text(const ConsistencyCheck& c) {
+  std::vector<std::string> parts;
+  const std::size_t shown = std::min<std::size_t>(c.disagreements.size(), 3);
+  for (std::size_t i = 0; i < shown; ++i) {
+    const ParameterDisagreement& g = c.disagreements[i];
+    parts.push_back(fmt::format("{} differs between {} ({:.3g} +- {:.2g}) and {} ({:.3g} +- {:.2g}; z = {:.1f}, "
+                                "p = {:.1e} over {} comparisons)",
+                                g.parameter, g.group_a, g.value_a, g.se_a, g.group_b, g.value_b, g.se_b, g.z,
+                                g.p_value, c.comparisons));
+  }
+  if (c.disagreements.size() > shown) parts.push_back(fmt::format("{} more differences", c.disagreements.size() - shown));
+  for (const ImplausibleParameter& p : c.implausible)
+    parts.push_back(fmt::format("{} = {:.3g} {} (95 % CI {:.3g} to {:.3g}) lies outside its physiological range "
+                                "{:g}-{:g}",
+                                p.parameter, p.value, p.unit, p.ci_low, p.ci_high, p.range_low, p.range_high));
+  std::string out = c.disagreements.empty() ? "" : "the parameters fitted to each load and experiment alone disagree: ";
+  for (std::size_t i = 0; i < parts.size(); ++i) out += (i ? "; " : "") + parts[i];
+  return out;
+}
+
 bool overlaps(const Mismatch& a, const Mismatch& b) {
   return a.experiment == b.experiment && std::abs(a.load_kg - b.load_kg) < 1e-9 && a.t_start <= b.t_end &&
          b.t_start <= a.t_end;
@@ -256,9 +363,20 @@ Diagnosis diagnose(const DiagnosisInput& input, ThreadPool& pool, const Diagnosi
   d.mismatches = locate_mismatches(analysis.residuals, opt.alpha);
   std::vector<Mismatch> located = d.mismatches;
   say(fmt::format("diagnosis: {} mismatch(es) located", located.size()));
+  std::vector<std::size_t> every;  // all configurations: the cross-validation's folds
+  for (std::size_t i = 0; i < all.size(); ++i) every.push_back(i);
+  if (opt.check_consistency && !engine.stopped()) {
+    say("diagnosis: fitting each load and each experiment alone");
+    d.consistency_before = engine.consistency(current, active_effects(current.effects), fit_set);
+    if (!d.consistency_before.consistent())
+      say(fmt::format("diagnosis: parameters inconsistent ({} disagreement(s), {} implausible)",
+                      d.consistency_before.disagreements.size(), d.consistency_before.implausible.size()));
+  }
+  ConsistencyCheck consistency = d.consistency_before;
   bool exp1_in_fit = false;
 
-  while (static_cast<int>(d.effects.size()) < opt.max_effects && !located.empty() && !engine.stopped()) {
+  while (static_cast<int>(d.effects.size()) < opt.max_effects && (!located.empty() || !consistency.consistent()) &&
+         !engine.stopped()) {
     DiagnosisRound round;
     round.mismatches = located;
     const bool held_mismatch =
@@ -275,7 +393,7 @@ Diagnosis diagnose(const DiagnosisInput& input, ThreadPool& pool, const Diagnosi
       current = base.point;
       analysis = engine.analyse(current);
       located = locate_mismatches(analysis.residuals, opt.alpha);
-      if (located.empty()) {
+      if (located.empty() && consistency.consistent()) {
         d.summary.push_back(
             "Fitted together with the held-out configurations, the journal's model follows all of them: "
             "the held-out mismatch came from poorly determined parameters, not from missing physics.");
@@ -309,6 +427,10 @@ Diagnosis diagnose(const DiagnosisInput& input, ThreadPool& pool, const Diagnosi
            scores[n_refit].score > 1e-3 && scores[n_refit].score >= opt.refit_score_ratio * scores[0].score)
       ++n_refit;
     const double alpha_each = opt.alpha / static_cast<double>(std::max<std::size_t>(n_refit, 1));
+    // Cross-validation over all configurations, each predicted from a fit without it: the
+    // base model's once per round, each candidate's after its refit.
+    const std::vector<double> base_cv = n_refit > 0 ? engine.cross_validate(current, base_active, every)
+                                                    : std::vector<double>{};
 
     struct Tried {
       CandidateScore score;
@@ -353,6 +475,21 @@ Diagnosis diagnose(const DiagnosisInput& input, ThreadPool& pool, const Diagnosi
       }
       c.f_statistic = t.F;
       c.p_value = t.p;
+      auto free_cv = base_active;
+      free_cv.push_back(scores[k].effect);
+      std::sort(free_cv.begin(), free_cv.end());
+      const std::vector<double> term_cv = engine.cross_validate(t.fit.point, free_cv, every);
+      if (!base_cv.empty() && term_cv.size() == base_cv.size()) {
+        double before = 0, after = 0;
+        for (std::size_t f = 0; f < base_cv.size(); ++f) {
+          before += base_cv[f];
+          after += term_cv[f];
+          if (term_cv[f] < base_cv[f]) ++c.cv_folds_improved;
+        }
+        c.cv_folds = static_cast<int>(base_cv.size());
+        c.cv_mae_base = before / static_cast<double>(base_cv.size());
+        c.cv_mae = after / static_cast<double>(base_cv.size());
+      }
       if (nu < 1) c.reason = "too few effective samples to test";
       else if (!(t.p < alpha_each))
         c.reason = fmt::format("improvement not significant (F = {:.2f}, p = {:.2g} >= {:.2g})", t.F, t.p, alpha_each);
@@ -382,53 +519,37 @@ Diagnosis diagnose(const DiagnosisInput& input, ThreadPool& pool, const Diagnosi
         ev.exp1_mae_before = base_val;
         ev.exp1_mae_after = t.val;
       }
-      // Prediction of a load the fit does not see.
-      std::vector<std::size_t> minus, left;
-      for (std::size_t i : fit_set)
-        (std::abs(all[i].load_kg - opt.left_out_load_kg) < 1e-9 ? left : minus).push_back(i);
-      if (!left.empty() && !minus.empty()) {
-        say(fmt::format("diagnosis: checking {} on a left-out load of {:g} kg", c.name, opt.left_out_load_kg));
-        auto free = base_active;
-        free.push_back(t.score.effect);
-        std::sort(free.begin(), free.end());
-        const RefitResult b = engine.refit(current, base_active, minus, 0);
-        const RefitResult a = engine.refit(t.fit.point, free, minus, 0);
-        ev.left_out_load_kg = opt.left_out_load_kg;
-        ev.left_out_mae_before = engine.mae_on(b.point, left);
-        ev.left_out_mae_after = engine.mae_on(a.point, left);
+      auto free = base_active;
+      free.push_back(t.score.effect);
+      std::sort(free.begin(), free.end());
+      ev.cv_folds = c.cv_folds;
+      ev.cv_folds_improved = c.cv_folds_improved;
+      ev.cv_mae_before = c.cv_mae_base;
+      ev.cv_mae_after = c.cv_mae;
+      if (c.cv_folds == 0) {
+        c.reason = fmt::format("significant (p = {:.2g}) but not cross-validated: a simulation failed", t.p);
+        continue;
       }
-      double before = 0, after = 0;
-      int parts = 0;
-      if (ev.exp1_mae_before >= 0) {
-        before += ev.exp1_mae_before;
-        after += ev.exp1_mae_after;
-        ++parts;
-      }
-      if (ev.left_out_mae_before >= 0) {
-        before += ev.left_out_mae_before;
-        after += ev.left_out_mae_after;
-        ++parts;
-      }
-      if (parts > 0 && !(after < before)) {
-        c.reason = fmt::format("significant (p = {:.2g}) but does not improve the prediction of unseen data "
-                               "({:.4f} -> {:.4f} rad)", t.p, before / parts, after / parts);
+      if (!(ev.cv_mae_after < ev.cv_mae_before)) {
+        c.reason = fmt::format("significant (p = {:.2g}) but does not improve the cross-validated prediction "
+                               "({:.4f} -> {:.4f} rad, better in {} of {} configurations left out)",
+                               t.p, ev.cv_mae_before, ev.cv_mae_after, ev.cv_folds_improved, ev.cv_folds);
         continue;
       }
       c.accepted = true;
-      c.reason = fmt::format("significant (F = {:.1f}, p = {:.2g} < {:.2g}) and improves the prediction of unseen data",
-                             t.F, t.p, alpha_each);
+      c.reason = fmt::format("significant (F = {:.1f}, p = {:.2g} < {:.2g}) and improves the cross-validated "
+                             "prediction ({:.4f} -> {:.4f} rad, better in {} of {} configurations left out)",
+                             t.F, t.p, alpha_each, ev.cv_mae_before, ev.cv_mae_after, ev.cv_folds_improved,
+                             ev.cv_folds);
       AcceptedEffect a;
       const EffectInfo& info = effect_catalogue()[t.score.effect];
       a.name = std::string(info.name);
       a.physics = std::string(info.physics);
-      auto free = base_active;
-      free.push_back(t.score.effect);
-      std::sort(free.begin(), free.end());
       a.params = engine.confidence(t.fit.point, free, fit_set, t.score.effect);
       a.mae_before = base_mae;
       a.mae_after = mean_mae_on(t.analysis.residuals, fit_set);
-      a.validation_mae_before = parts > 0 ? before / parts : -1;
-      a.validation_mae_after = parts > 0 ? after / parts : -1;
+      a.validation_mae_before = ev.cv_mae_before;
+      a.validation_mae_after = ev.cv_mae_after;
       a.evidence = ev;
       a.passive_after = t.fit.point.passive;
       a.fitted_with_exp1 = exp1_in_fit;
@@ -443,12 +564,15 @@ Diagnosis diagnose(const DiagnosisInput& input, ThreadPool& pool, const Diagnosi
     d.rounds.push_back(round);
     if (!accepted) break;
     located = locate_mismatches(analysis.residuals, opt.alpha);
+    if (opt.check_consistency && !engine.stopped())
+      consistency = engine.consistency(current, active_effects(current.effects), fit_set);
     for (Mismatch& m : d.mismatches)
       if (m.explained_by.empty() &&
           std::none_of(located.begin(), located.end(), [&](const Mismatch& n) { return overlaps(m, n); }))
         m.explained_by = d.effects.back().name;
   }
   d.interrupted = engine.stopped();
+  d.consistency_after = consistency;
   d.passive_after = current.passive;
   d.effects_after = current.effects;
   d.residuals_after = analysis.residuals;
@@ -456,7 +580,7 @@ Diagnosis diagnose(const DiagnosisInput& input, ThreadPool& pool, const Diagnosi
   for (const auto& s : analysis.sims) d.simulated_after.push_back(s.mean.theta);
 
   // What remains: described, never named.
-  if (!located.empty()) {
+  if (!located.empty() || !consistency.consistent()) {
     std::vector<ScreeningRows> rows;
     for (std::size_t i = 0; i < all.size(); ++i) rows.push_back({&engine.all()[i], &d.moment_after[i]});
     const ScreeningProblem problem = build_screening_problem(*input.subject, rows, current);
@@ -478,18 +602,27 @@ Diagnosis diagnose(const DiagnosisInput& input, ThreadPool& pool, const Diagnosi
       u.explained_fraction = explained;
       d.unexplained.push_back(u);
     }
+    d.description = description;
+    d.description_explained_fraction = explained;
   }
-  d.verdict = !d.unexplained.empty() ? Verdict::unexplained : d.effects.empty() ? Verdict::none : Verdict::explained;
+  d.verdict = !d.unexplained.empty() || !consistency.consistent() ? Verdict::unexplained
+              : d.effects.empty()                                 ? Verdict::none
+                                                                  : Verdict::explained;
 
   // Plain sentences.
   std::vector<std::string> s;
-  if (d.mismatches.empty()) {
+  if (d.mismatches.empty() && d.consistency_before.consistent()) {
     double worst = 1;
     for (const auto& r : d.residuals_before) worst = std::min(worst, r.p_value);
     s.push_back(fmt::format(
         "No missing physics found: the residuals of all {} configurations are consistent with the "
         "trial-to-trial noise (smallest chi-square p = {:.2g}, before correction for {} tests).",
         d.residuals_before.size(), worst, d.residuals_before.size()));
+  } else if (d.mismatches.empty()) {
+    s.push_back(fmt::format(
+        "Every configuration is followed within the trials' scatter, but {}: the model absorbs physics it "
+        "leaves out.",
+        consistency_text(d.consistency_before)));
   } else {
     const std::size_t shown = std::min<std::size_t>(d.mismatches.size(), 4);
     for (std::size_t i = 0; i < shown; ++i) s.push_back(describe_mismatch(d.mismatches[i]) + ".");
@@ -523,6 +656,16 @@ Diagnosis diagnose(const DiagnosisInput& input, ThreadPool& pool, const Diagnosi
         formula.empty() ? ""
                         : fmt::format("; over all configurations dM(t) ~ {} (explains {:.0f} % of its variance)", formula,
                                       100 * u.explained_fraction)));
+  }
+  if (!consistency.consistent() && d.unexplained.empty()) {
+    std::string formula;
+    for (const SparseTerm& t : d.description)
+      formula += fmt::format("{}{:+.3g} {}", formula.empty() ? "" : " ", t.coefficient, t.term);
+    s.push_back(fmt::format("Unexplained: {}{}; no catalogue term removes it{}.",
+                            d.effects.empty() ? "" : "with the accepted terms, ", consistency_text(consistency),
+                            formula.empty() ? ""
+                                            : fmt::format(" (over all configurations dM(t) ~ {}, {:.0f} % of its variance)",
+                                                          formula, 100 * d.description_explained_fraction)));
   }
   if (d.interrupted) s.push_back("The diagnosis was interrupted; what it reached is reported.");
   d.summary.insert(d.summary.end(), s.begin(), s.end());

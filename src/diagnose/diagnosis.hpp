@@ -6,6 +6,8 @@
 //   screening.hpp         name: how well each catalogue term's signature explains dM(t)
 //   statistics.hpp        the distributions of the tests
 //   sparse.hpp            describe what the catalogue cannot: a sparse fit of dM(t)
+//   consistency.hpp       absorbed effects: parameters fitted per load and per experiment
+//                         that disagree, or lie outside their physiological range
 //   diagnosis.cpp         the loop: locate, screen, refit, decide, repeat
 #pragma once
 
@@ -16,6 +18,7 @@
 
 #include "armfit/effects.hpp"
 #include "armfit/parameters.hpp"
+#include "diagnose/consistency.hpp"
 #include "fit/objective.hpp"
 #include "fit/optimizer.hpp"
 #include "fit/thread_pool.hpp"
@@ -90,6 +93,11 @@ struct CandidateResult {
   double chi2 = 0;              ///< sum over fitted configurations, after the refit
   double f_statistic = 0, p_value = 1;
   double validation_mae = 0;    ///< on the held-out configurations [rad]
+  /// Cross-validation (leave one configuration out, every configuration in turn, held-out
+  /// ones included): mean MAE of the left-out configuration predicted from a fit without it,
+  /// with the term and without (-1: not computed).
+  double cv_mae = -1, cv_mae_base = -1;
+  int cv_folds = 0, cv_folds_improved = 0;
   bool accepted = false;
   std::string reason;           ///< why it was accepted or not, plainly
 };
@@ -102,8 +110,10 @@ struct EffectEvidence {
   int added_parameters = 0;
   double f_statistic = 0, p_value = 1, alpha = 0.05;  ///< F-test; alpha after the correction for the candidates tried
   double exp1_mae_before = -1, exp1_mae_after = -1;  ///< held-out experiment 1 (-1: it was fitted)
-  double left_out_load_kg = -1;
-  double left_out_mae_before = -1, left_out_mae_after = -1;  ///< predicted from a fit without that load
+  /// Leave-one-configuration-out cross-validation over all configurations: mean MAE of each
+  /// configuration predicted from a fit without it, without and with the term [rad].
+  int cv_folds = 0, cv_folds_improved = 0;
+  double cv_mae_before = -1, cv_mae_after = -1;
 };
 
 struct AcceptedEffect {
@@ -111,7 +121,9 @@ struct AcceptedEffect {
   std::string physics;
   std::vector<EffectParameterEstimate> params;
   double mae_before = 0, mae_after = 0;                       ///< fitted configurations [rad]
-  double validation_mae_before = 0, validation_mae_after = 0; ///< held-out configurations [rad]
+  /// Unseen data: the cross-validation's mean MAE (each configuration predicted from a fit
+  /// without it), without and with the term [rad].
+  double validation_mae_before = 0, validation_mae_after = 0;
   EffectEvidence evidence;
   PassiveParams<double> passive_after{};  ///< the refitted passive parameters
   bool fitted_with_exp1 = false;          ///< experiment 1 joined the fit to determine it
@@ -141,8 +153,15 @@ struct DiagnosisRound {
 struct Diagnosis {
   Verdict verdict = Verdict::none;
   std::vector<Mismatch> mismatches;          ///< located with the fitted model (before any term)
+  /// Whether the parameters agree when each load and each experiment is fitted alone, and
+  /// lie in their physiological ranges: with the fitted model, and with the final one.
+  ConsistencyCheck consistency_before, consistency_after;
   std::vector<AcceptedEffect> effects;       ///< accepted, in order
   std::vector<UnexplainedMismatch> unexplained;
+  /// The sparse description of the final dM(t) whenever something is left unexplained (a
+  /// mismatch or inconsistent parameters), over all configurations.
+  std::vector<SparseTerm> description;
+  double description_explained_fraction = 0;
   std::vector<DiagnosisRound> rounds;
   std::vector<ConfigurationResidual> residuals_before, residuals_after;  ///< all configurations
   std::vector<MomentDeviation> moment_before, moment_after;
@@ -174,7 +193,7 @@ struct DiagnosisOptions {
   double window_s = 2.0;        ///< analysis window after release [s]
   LocalRunOptions local = refit_run_options();  ///< optimiser runs of the refits
   int refit_restarts = 1;       ///< restarts after the first run of a refit
-  double left_out_load_kg = 1;  ///< the load left out to check the prediction
+  bool check_consistency = true;  ///< fit each load and experiment alone (absorbed effects)
   /// Catalogue terms not to consider (names): to rule out physics known to be absent, or to
   /// see what the diagnosis says of an effect outside the catalogue.
   std::vector<std::string> excluded_terms;

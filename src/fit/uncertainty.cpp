@@ -22,13 +22,39 @@ bool simulated_samples(Objective& objective, const PassiveParams<double>& p, con
   return ok;
 }
 
+SampleJacobian sample_jacobian(const SampleFunction& simulate, const std::vector<double>& x,
+                               const std::vector<double>& lo, const std::vector<double>& hi,
+                               const std::vector<double>& scale) {
+  SampleJacobian s;
+  s.ok = simulate(x, s.base);
+  s.rows = s.base.size();
+  s.cols = x.size();
+  s.J.assign(s.rows * s.cols, 0.0);
+  std::vector<double> plus, minus;
+  for (std::size_t i = 0; i < s.cols; ++i) {
+    const double h = std::max(1e-4 * std::abs(x[i]), 1e-4 * scale[i]);
+    auto xp = x, xm = x;
+    xp[i] = std::min(x[i] + h, hi[i]);
+    xm[i] = std::max(x[i] - h, lo[i]);
+    const bool okp = simulate(xp, plus) && plus.size() == s.rows;
+    const bool okm = simulate(xm, minus) && minus.size() == s.rows;
+    if (!(okp && okm)) continue;
+    for (std::size_t k = 0; k < s.rows; ++k) s.J[i * s.rows + k] = (plus[k] - minus[k]) / (xp[i] - xm[i]);
+  }
+  return s;
+}
+
 VectorUncertainty estimate_uncertainty_vector(const std::vector<FitTarget>& targets,
                                               const SampleFunction& simulate,
                                               const std::vector<double>& x,
                                               const std::vector<double>& lo,
                                               const std::vector<double>& hi,
                                               const std::vector<double>& scale) {
-  const std::size_t n = x.size();
+  return uncertainty_from_jacobian(targets, sample_jacobian(simulate, x, lo, hi, scale));
+}
+
+VectorUncertainty uncertainty_from_jacobian(const std::vector<FitTarget>& targets, const SampleJacobian& s) {
+  const std::size_t n = s.cols;
   const double inf = std::numeric_limits<double>::infinity();
   const double nan = std::numeric_limits<double>::quiet_NaN();
   VectorUncertainty u;
@@ -36,8 +62,7 @@ VectorUncertainty estimate_uncertainty_vector(const std::vector<FitTarget>& targ
   u.se_residuals.assign(n, inf);
   u.se_trials.assign(n, nan);
   u.correlation.assign(n, std::vector<double>(n, nan));
-  std::vector<double> base, plus, minus;
-  simulate(x, base);
+  const std::vector<double>& base = s.base;
 
   std::vector<double> measured;
   std::vector<std::size_t> starts;  // first sample of each target
@@ -55,8 +80,8 @@ VectorUncertainty estimate_uncertainty_vector(const std::vector<FitTarget>& targ
   const double ss = r.squaredNorm();
   u.residual_sd = std::sqrt(ss / static_cast<double>(N > n ? N - n : 1));
   double num = 0, den = 0;
-  for (std::size_t s = 0; s < starts.size(); ++s) {
-    const std::size_t a = starts[s], b = s + 1 < starts.size() ? starts[s + 1] : N;
+  for (std::size_t c = 0; c < starts.size(); ++c) {
+    const std::size_t a = starts[c], b = c + 1 < starts.size() ? starts[c + 1] : N;
     for (std::size_t k = a; k < b; ++k) {
       den += r[static_cast<Eigen::Index>(k)] * r[static_cast<Eigen::Index>(k)];
       if (k + 1 < b) num += r[static_cast<Eigen::Index>(k)] * r[static_cast<Eigen::Index>(k + 1)];
@@ -66,19 +91,7 @@ VectorUncertainty estimate_uncertainty_vector(const std::vector<FitTarget>& targ
   u.lag1_correlation = rho;
   u.effective_fraction = (1 - rho) / (1 + rho);
 
-  // Central-difference Jacobian of the simulated samples.
-  Eigen::MatrixXd J(static_cast<Eigen::Index>(N), static_cast<Eigen::Index>(n));
-  for (std::size_t i = 0; i < n; ++i) {
-    const double h = std::max(1e-4 * std::abs(x[i]), 1e-4 * scale[i]);
-    auto xp = x, xm = x;
-    xp[i] = std::min(x[i] + h, hi[i]);
-    xm[i] = std::max(x[i] - h, lo[i]);
-    const bool okp = simulate(xp, plus) && plus.size() == N;
-    const bool okm = simulate(xm, minus) && minus.size() == N;
-    for (std::size_t k = 0; k < N; ++k)
-      J(static_cast<Eigen::Index>(k), static_cast<Eigen::Index>(i)) =
-          okp && okm ? (plus[k] - minus[k]) / (xp[i] - xm[i]) : 0.0;
-  }
+  const Eigen::Map<const Eigen::MatrixXd> J(s.J.data(), static_cast<Eigen::Index>(N), static_cast<Eigen::Index>(n));
   // Pseudo-inverse of J^T J through its eigen-decomposition.
   const Eigen::MatrixXd JtJ = J.transpose() * J;
   Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> eig(JtJ);

@@ -49,6 +49,23 @@ using SampleFunction = std::function<bool(const std::vector<double>& x, std::vec
 /// order into `out`; false if a simulation failed. `scratch` is reused between calls.
 bool simulated_samples(Objective& objective, const PassiveParams<double>& p, const EffectParams<double>& e,
                        std::vector<double>& out, std::vector<ConfigurationFit>& scratch);
+/// Simulated samples at x and their central-difference Jacobian with respect to x (one-sided
+/// at a bound; a column is zero where a perturbed simulation failed). 2 x.size() + 1 calls.
+struct SampleJacobian {
+  std::vector<double> base;  ///< simulate(x)
+  std::vector<double> J;     ///< column-major, base.size() rows, x.size() columns
+  std::size_t rows = 0, cols = 0;
+  bool ok = false;           ///< the simulation at x succeeded
+  double at(std::size_t k, std::size_t i) const { return J[i * rows + k]; }
+};
+SampleJacobian sample_jacobian(const SampleFunction& simulate, const std::vector<double>& x,
+                               const std::vector<double>& lo, const std::vector<double>& hi,
+                               const std::vector<double>& scale);
+
+struct VectorUncertainty;
+/// estimate_uncertainty_vector from a computed Jacobian of the targets' samples.
+VectorUncertainty uncertainty_from_jacobian(const std::vector<FitTarget>& targets, const SampleJacobian& s);
+
 struct VectorUncertainty {
   std::vector<double> se, se_residuals, se_trials;  ///< as in ParameterUncertainty
   std::vector<std::vector<double>> correlation;

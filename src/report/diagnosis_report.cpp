@@ -77,9 +77,10 @@ json effect_json(const AcceptedEffect& e) {
             {"alpha", num(v.alpha)},
             {"exp1_mae_before", sentinel(v.exp1_mae_before)},
             {"exp1_mae_after", sentinel(v.exp1_mae_after)},
-            {"left_out_load_kg", v.left_out_load_kg < 0 ? json() : num(v.left_out_load_kg)},
-            {"left_out_mae_before", sentinel(v.left_out_mae_before)},
-            {"left_out_mae_after", sentinel(v.left_out_mae_after)}}}};
+            {"cv_folds", v.cv_folds},
+            {"cv_folds_improved", v.cv_folds_improved},
+            {"cv_mae_before", sentinel(v.cv_mae_before)},
+            {"cv_mae_after", sentinel(v.cv_mae_after)}}}};
 }
 
 json candidate_json(const CandidateResult& c) {
@@ -91,8 +92,52 @@ json candidate_json(const CandidateResult& c) {
           {"f_statistic", c.refitted ? num(c.f_statistic) : json()},
           {"p_value", c.refitted ? num(c.p_value) : json()},
           {"validation_mae", c.refitted ? num(c.validation_mae) : json()},
+          {"cv_mae", sentinel(c.cv_mae)},
+          {"cv_mae_base", sentinel(c.cv_mae_base)},
+          {"cv_folds", c.cv_folds},
+          {"cv_folds_improved", c.cv_folds_improved},
           {"accepted", c.accepted},
           {"reason", c.reason}};
+}
+
+json consistency_json(const ConsistencyCheck& c) {
+  json partitions = json::array();
+  for (const PartitionTest& p : c.partitions) {
+    json groups = json::array();
+    for (const GroupEstimate& g : p.groups) {
+      json values = json::array(), se = json::array();
+      for (double v : g.value) values.push_back(num(v));
+      for (double v : g.se) se.push_back(num(v));
+      groups.push_back({{"label", g.label}, {"values", values}, {"se", se}, {"dof", num(g.dof)}});
+    }
+    partitions.push_back({{"partition", p.partition}, {"groups", groups}});
+  }
+  json disagreements = json::array();
+  for (const ParameterDisagreement& g : c.disagreements)
+    disagreements.push_back({{"parameter", g.parameter},
+                             {"group_a", g.group_a},
+                             {"value_a", num(g.value_a)},
+                             {"se_a", num(g.se_a)},
+                             {"group_b", g.group_b},
+                             {"value_b", num(g.value_b)},
+                             {"se_b", num(g.se_b)},
+                             {"z", num(g.z)},
+                             {"dof", num(g.dof)},
+                             {"p_value", num(g.p_value)}});
+  json implausible = json::array();
+  for (const ImplausibleParameter& p : c.implausible)
+    implausible.push_back({{"parameter", p.parameter},
+                           {"unit", p.unit},
+                           {"value", num(p.value)},
+                           {"ci95", json::array({num(p.ci_low), num(p.ci_high)})},
+                           {"physiological_range", json::array({num(p.range_low), num(p.range_high)})}});
+  return {{"done", c.done},
+          {"consistent", c.consistent()},
+          {"comparisons", c.comparisons},
+          {"min_p", num(c.min_p)},
+          {"disagreements", disagreements},
+          {"implausible", implausible},
+          {"partitions", partitions}};
 }
 
 const ConfigurationResidual* find_configuration(const std::vector<ConfigurationResidual>& v,
@@ -151,6 +196,38 @@ std::string where_text(const Mismatch& m) {
                      fixed(m.theta_min * kDeg, 1), fixed(m.theta_max * kDeg, 1), m.direction, m.zone);
 }
 
+std::string consistency_table(const ConsistencyCheck& c, const std::string& when) {
+  if (!c.done) return fmt::format("{}: not tested (too few configurations to split).\n\n", when);
+  std::string out = fmt::format("{}: {} pairwise comparisons of parameters that both groups determine; ", when,
+                                c.comparisons);
+  if (c.disagreements.empty())
+    out += fmt::format("none differs significantly (smallest corrected p = {}).\n", p_text(c.min_p));
+  else
+    out += fmt::format("{} differ{}:\n\n| parameter | group | value +- SE | group | value +- SE | z | p |\n"
+                       "|---|---|---|---|---|---|---|\n",
+                       c.disagreements.size(), c.disagreements.size() == 1 ? "s" : "");
+  for (const ParameterDisagreement& g : c.disagreements)
+    out += fmt::format("| {} | {} | {} +- {} | {} | {} +- {} | {} | {} |\n", cell(g.parameter), cell(g.group_a),
+                       g3(g.value_a), g3(g.se_a), cell(g.group_b), g3(g.value_b), g3(g.se_b), fixed(g.z, 1),
+                       p_text(g.p_value));
+  out += "\n";
+  for (const ImplausibleParameter& p : c.implausible)
+    out += fmt::format("- {} = {} {} (95 % interval {} to {}) lies outside its physiological range {}-{}.\n",
+                       cell(p.parameter), g3(p.value), cell(p.unit), g3(p.ci_low), g3(p.ci_high), g3(p.range_low),
+                       g3(p.range_high));
+  if (!c.implausible.empty()) out += "\n";
+  return out;
+}
+
+std::string consistency_section(const Diagnosis& d) {
+  std::string out =
+      "A model that leaves physics out can follow each configuration by bending its parameters: fitted to "
+      "each load and each experiment alone, a right model's parameters agree within their errors.\n\n";
+  out += consistency_table(d.consistency_before, "With the fitted model");
+  if (!d.effects.empty()) out += consistency_table(d.consistency_after, "With the accepted terms");
+  return out;
+}
+
 const char* verdict_sentence(const Diagnosis& d) {
   switch (d.verdict) {
     case Verdict::none:
@@ -160,7 +237,10 @@ const char* verdict_sentence(const Diagnosis& d) {
     case Verdict::explained:
       return "the mismatches are explained by the accepted terms of the catalogue";
     case Verdict::unexplained:
-      return "a mismatch remains that no term of the catalogue explains";
+      return d.unexplained.empty()
+                 ? "the parameters disagree between loads or experiments (or are implausible), and no term "
+                   "of the catalogue removes that"
+                 : "a mismatch remains that no term of the catalogue explains";
   }
   return "";
 }
@@ -206,6 +286,12 @@ json diagnosis_json(const Diagnosis& d) {
                            {"explained_fraction", num(u.explained_fraction)}});
   }
   j["unexplained"] = unexplained;
+  json description = json::array();
+  for (const SparseTerm& t : d.description)
+    description.push_back({{"term", t.term}, {"coefficient", num(t.coefficient)}, {"share", num(t.share)}});
+  j["description"] = description;
+  j["consistency_before"] = consistency_json(d.consistency_before);
+  j["consistency_after"] = consistency_json(d.consistency_after);
 
   json rounds = json::array();
   for (const DiagnosisRound& r : d.rounds) {
@@ -297,6 +383,9 @@ std::string format_diagnosis_text(const Diagnosis& d, const std::string& subject
     put("\n");
   }
 
+  put("## Do the parameters agree?\n\n");
+  put(consistency_section(d));
+
   put("## Accepted terms\n\n");
   if (d.effects.empty()) put("None.\n\n");
   for (std::size_t i = 0; i < d.effects.size(); ++i) {
@@ -311,13 +400,11 @@ std::string format_diagnosis_text(const Diagnosis& d, const std::string& subject
       put("\n");
     }
     put(fmt::format("- MAE on the fitted configurations: {}\n", mae_change(e.mae_before, e.mae_after)));
-    put(fmt::format("- MAE on the held-out configurations (validation): {}\n",
-                    mae_change(e.validation_mae_before, e.validation_mae_after)));
+    put(fmt::format("- cross-validation, each of {} configurations predicted from a fit without it: mean MAE {} "
+                    "(better in {} of {})\n",
+                    v.cv_folds, mae_change(v.cv_mae_before, v.cv_mae_after), v.cv_folds_improved, v.cv_folds));
     if (v.exp1_mae_before != -1.0 || v.exp1_mae_after != -1.0)
       put(fmt::format("- experiment 1, held out: MAE {}\n", mae_change(v.exp1_mae_before, v.exp1_mae_after)));
-    if (v.left_out_load_kg >= 0 && (v.left_out_mae_before != -1.0 || v.left_out_mae_after != -1.0))
-      put(fmt::format("- the {:g} kg load predicted from a fit without it: MAE {}\n", v.left_out_load_kg,
-                      mae_change(v.left_out_mae_before, v.left_out_mae_after)));
     put(fmt::format("- evidence: screening score {}; chi2 {} -> {} over {} effective samples; "
                     "F = {} for {} added parameter{}, p = {} (alpha {} after the correction for the "
                     "candidates tried)\n",
@@ -335,7 +422,9 @@ std::string format_diagnosis_text(const Diagnosis& d, const std::string& subject
   if (!d.rounds.empty()) {
     put("## Candidates tried\n\n");
     put("Screening: the fraction of the moment deviation dM(t) that the term's signature explains. "
-        "MAE and validation MAE in mrad, after refitting with the term.\n\n");
+        "MAE (fitted configurations) and validation MAE (held-out experiment) in mrad, after refitting "
+        "with the term; cross-validation: mean MAE of each configuration predicted from a fit without it, "
+        "without -> with the term (significant candidates only).\n\n");
     for (std::size_t i = 0; i < d.rounds.size(); ++i) {
       const DiagnosisRound& r = d.rounds[i];
       put(fmt::format("Round {} ({} mismatch{}):\n\n", i + 1, r.mismatches.size(),
@@ -344,18 +433,28 @@ std::string format_diagnosis_text(const Diagnosis& d, const std::string& subject
         put("No candidate.\n\n");
         continue;
       }
-      put("| candidate | screening | MAE | F | p | validation MAE | accepted | reason |\n");
-      put("|---|---|---|---|---|---|---|---|\n");
+      put("| candidate | screening | MAE | F | p | validation MAE | cross-validation | accepted | reason |\n");
+      put("|---|---|---|---|---|---|---|---|---|\n");
       for (const CandidateResult& c : r.candidates)
-        put(fmt::format("| {} | {} | {} | {} | {} | {} | {} | {} |\n", cell(c.name),
+        put(fmt::format("| {} | {} | {} | {} | {} | {} | {} | {} | {} |\n", cell(c.name),
                         g3(c.screening_score), c.refitted ? mrad(c.mae) : "-",
                         c.refitted ? g3(c.f_statistic) : "-", c.refitted ? p_text(c.p_value) : "-",
-                        c.refitted ? mrad(c.validation_mae) : "-", c.accepted ? "yes" : "no",
+                        c.refitted ? mrad(c.validation_mae) : "-",
+                        c.cv_folds > 0 ? mae_change(c.cv_mae_base, c.cv_mae) : "-", c.accepted ? "yes" : "no",
                         cell(c.reason)));
       put("\n");
     }
   }
 
+  if (d.unexplained.empty() && !d.description.empty()) {
+    UnexplainedMismatch u;
+    u.description = d.description;
+    u.explained_fraction = d.description_explained_fraction;
+    put("## What the catalogue does not explain\n\n");
+    put("The parameters disagree (above) and no catalogue term removes it. A sparse fit of the moment "
+        "deviation dM(t) [N m] over a generic library of terms, over all configurations:\n\n");
+    put(fmt::format("      {}\n\n", sparse_formula(u)));
+  }
   if (!d.unexplained.empty()) {
     put("## What the catalogue does not explain\n\n");
     put("A sparse fit of the moment deviation dM(t) [N m] over a generic library of terms, over "

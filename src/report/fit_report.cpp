@@ -70,10 +70,7 @@ std::string fit_csv(const FitTarget& t, const ConfigurationFit& f) {
   return fmt::to_string(out);
 }
 
-std::string unit_of(std::size_t i) {
-  static const char* units[] = {"N m s/rad", "N/m", "N s/m", "N/m", "N s/m", "N m/rad", "N m s/rad"};
-  return units[i];
-}
+std::string unit_of(std::size_t i) { return std::string(PassiveParams<>::units[i]); }
 
 }  // namespace
 
