@@ -29,22 +29,10 @@ namespace {
 
 using clock_type = std::chrono::steady_clock;
 
-// Magnitude range of each term's first parameter, from hardly detectable to obvious; drawn
-// log-uniformly. signed: either sign. The second parameter of two-parameter terms stays 0
-// (one muscle, one limit), except residual_muscle_tone, whose muscle is drawn.
-struct MagnitudeRange {
-  const char* effect;
-  double lo, hi;
-  bool two_sided;
-};
-const MagnitudeRange ranges[] = {
-    {"joint_coulomb_friction", 0.005, 0.1, false}, {"joint_limit_stiffening", 5, 300, false},
-    {"muscle_passive_nonlinear", 10, 300, false},  {"residual_muscle_tone", 0.3, 8, false},
-    {"inertia_error", 0.02, 0.3, true},            {"gravity_moment_error", 0.002, 0.03, true},
-    {"orientation_offset", 0.005, 0.12, true},     {"stretch_reflex", 10, 300, false},
-    {"quadratic_damping", 0.002, 0.05, false},     {"angle_offset", 0.003, 0.08, true},
-    {"thixotropy", 0.2, 6, false},
-};
+// Each term's first fitted parameter is drawn log-uniformly over its physiological range
+// (ParamSpec::phys_low..phys_high, from hardly detectable to obvious), with either sign if
+// two-sided. The second parameter of two-parameter terms stays 0 (one muscle, one limit),
+// except for terms declaring draw_side, whose side (muscle) is drawn.
 
 struct Draw {
   std::string truth_effect;  // "none" or catalogue name
@@ -63,12 +51,13 @@ void run_diagnose_benchmark(const DiagnoseBenchOptions& o) {
   armfit::Rng rng(o.seed);
   const char* subjects[] = {"P1", "P2", "P3", "P4"};
   std::vector<Draw> plan;
-  for (const MagnitudeRange& r : ranges) {
+  for (const armfit::EffectInfo& info : armfit::effect_catalogue()) {
+    const armfit::EffectParameterInfo& r = info.params.at(0);
     for (int i = 0; i < o.draws_per_effect; ++i) {
       Draw d;
-      d.truth_effect = r.effect;
+      d.truth_effect = std::string(info.name);
       d.magnitude = rng.uniform();
-      d.value = r.lo * std::pow(r.hi / r.lo, d.magnitude);
+      d.value = r.phys_low * std::pow(r.phys_high / r.phys_low, d.magnitude);
       if (r.two_sided && rng.uniform() < 0.5) d.value = -d.value;
       d.subject = subjects[static_cast<std::size_t>(rng.uniform() * 4) % 4];
       d.seed = 1000 + static_cast<std::uint64_t>(rng.uniform() * 1e6);
@@ -101,7 +90,7 @@ void run_diagnose_benchmark(const DiagnoseBenchOptions& o) {
       const std::size_t e = armfit::find_effect(d.truth_effect);
       const armfit::EffectInfo& info = armfit::effect_catalogue()[e];
       std::size_t q = 0;
-      if (d.truth_effect == std::string("residual_muscle_tone") && (d.seed % 2) == 1) q = 1;
+      if (info.draw_side && info.n_params > 1 && (d.seed % 2) == 1) q = 1;
       auto a = truth.effects.as_array();
       a[info.params[q].index] = d.value;
       truth.effects = armfit::EffectParams<double>::from_array(a);
@@ -188,8 +177,10 @@ void run_diagnose_benchmark(const DiagnoseBenchOptions& o) {
   t += fmt::format("\n{} draws; time per draw (generate, process, fit, diagnose) median {:.1f} s, max {:.1f} s.\n",
                    plan.size(), secs[secs.size() / 2], secs.back());
   t += "\nMagnitude ranges (log-uniform; low / mid / high = thirds of the log range):";
-  for (const MagnitudeRange& r : ranges)
-    t += fmt::format(" {} {:g}-{:g}{};", r.effect, r.lo, r.hi, r.two_sided ? " (either sign)" : "");
+  for (const armfit::EffectInfo& info : armfit::effect_catalogue()) {
+    const armfit::EffectParameterInfo& r = info.params.at(0);
+    t += fmt::format(" {} {:g}-{:g}{};", info.name, r.phys_low, r.phys_high, r.two_sided ? " (either sign)" : "");
+  }
   t += "\n";
   fmt::print("\n{}", t);
   if (!o.table_file.empty()) armfit::write_file_atomically(o.table_file, t);

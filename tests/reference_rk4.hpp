@@ -10,7 +10,7 @@
 // mode is recomputed with armfit::mode_from_state given the crossing directions. Output lands
 // exactly on the grid times. Nothing here shares code with the CVODE simulator.
 //
-// Candidate terms (armfit/effects.hpp) get their inputs as the simulator defines them: the
+// Candidate terms (armfit/terms/) get their inputs as the simulator defines them: the
 // time since grid[0], the rest angle theta0, and for the stretch reflex the muscles'
 // lengthening velocities reflex_delay earlier, by cubic Hermite interpolation of this
 // integrator's own step ends (zero before grid[0]; the delayed time of every RK4 stage
@@ -74,8 +74,9 @@ struct Rk4 {
     armfit::EffectInputs<double> in;
     in.t = t - t0;
     in.theta_rest = theta_rest;
-    const double td = t - armfit::reflex_delay;
-    if (m.effects.g_r != 0.0 && td > t0 && history && !history->empty()) {
+    const double lag = armfit::delayed_state_lag(m.effects);
+    const double td = t - lag;
+    if (lag > 0 && td > t0 && history && !history->empty()) {
       const std::vector<StepEnd>& H = *history;
       double th = H.back().theta, om = H.back().omega;
       if (td < H.back().t) {
@@ -135,7 +136,7 @@ inline RefTrajectory rk4_reference(const armfit::ArmModel<double>& m, double the
   double t = grid[0];
   State y{theta0, 0.0};
   armfit::Mode mode = rk.mode_at(t, y, nullptr);
-  const bool reflex = m.effects.g_r != 0.0;
+  const bool reflex = armfit::delayed_state_lag(m.effects) > 0;
   auto record = [&] {
     if (reflex) history.push_back({t, y[0], y[1], rk.acc(mode, t, y[0], y[1])});
   };

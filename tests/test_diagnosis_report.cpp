@@ -231,7 +231,7 @@ Diagnosis make_diagnosis(const std::vector<std::pair<Experiment, double>>& confi
     d.verdict = Verdict::unexplained;
     d.effects.push_back(friction_effect());
     d.passive_after = d.effects.back().passive_after;
-    d.effects_after.tau_c = 0.031;
+    d.effects_after["tau_c"] = 0.031;
     UnexplainedMismatch u;
     u.where = d.mismatches.front();
     u.description = {{"sign(theta')", -0.031, 0.5}, {"theta'^3", 0.004, 0.12}};

@@ -1,4 +1,4 @@
-// Physics tests of the candidate terms (armfit/effects.hpp) in simulation: the Simulator with
+// Physics tests of the candidate terms (armfit/terms/) in simulation: the Simulator with
 // each term on against the independent RK4 reference (which fills the effect inputs its own
 // way), the analytic Jacobian against central differences, and one analytic or independent
 // statement per term: the inertia error scales the period by sqrt(1 + c_J), friction
@@ -28,6 +28,12 @@ using armfit::Mode;
 
 namespace {
 
+// The terms' fixed shape parameters (their defaults in armfit/terms/).
+const double reflex_delay = EffectParams<double>{}["reflex_delay"];
+const double reflex_threshold = EffectParams<double>{}["reflex_threshold"];
+const double coulomb_smoothing = EffectParams<double>{}["omega_c"];
+const double thixotropy_fade = EffectParams<double>{}["tau_thix"];
+
 /// The P1 synthetic truth (data/synthetic/P1.truth.yaml): limits that stop the arm.
 armfit::PassiveParams<double> p1_truth() { return {0.08, 380, 3.6, 40, 4.0, 50, 2.8}; }
 
@@ -50,17 +56,17 @@ std::vector<double> grid(double duration, double rate_hz, double t0 = 0.0) {
 /// One catalogue term switched on at a moderate magnitude (every parameter of the term).
 EffectParams<double> one_effect(const std::string& name) {
   EffectParams<double> e;
-  if (name == "joint_coulomb_friction") e.tau_c = 0.05;
-  if (name == "joint_limit_stiffening") e.k_lim_exp1 = e.k_lim_exp2 = 100;
-  if (name == "muscle_passive_nonlinear") e.k_e1 = e.k_e2 = 500;
-  if (name == "residual_muscle_tone") e.F_tone1 = e.F_tone2 = 5;
-  if (name == "inertia_error") e.c_J = 0.2;
-  if (name == "gravity_moment_error") e.dmd = 0.02;
-  if (name == "orientation_offset") e.phi = 0.1;
-  if (name == "stretch_reflex") e.g_r = 200;
-  if (name == "quadratic_damping") e.b_q = 0.05;
-  if (name == "angle_offset") e.delta = 0.05;
-  if (name == "thixotropy") e.k_thix = 5;
+  if (name == "joint_coulomb_friction") e["tau_c"] = 0.05;
+  if (name == "joint_limit_stiffening") e["k_lim_exp1"] = e["k_lim_exp2"] = 100;
+  if (name == "muscle_passive_nonlinear") e["k_e1"] = e["k_e2"] = 500;
+  if (name == "residual_muscle_tone") e["F_tone1"] = e["F_tone2"] = 5;
+  if (name == "inertia_error") e["c_J"] = 0.2;
+  if (name == "gravity_moment_error") e["dmd"] = 0.02;
+  if (name == "orientation_offset") e["phi"] = 0.1;
+  if (name == "stretch_reflex") e["g_r"] = 200;
+  if (name == "quadratic_damping") e["b_q"] = 0.05;
+  if (name == "angle_offset") e["delta"] = 0.05;
+  if (name == "thixotropy") e["k_thix"] = 5;
   return e;
 }
 
@@ -175,9 +181,9 @@ TEST_CASE("effects: a Simulator reused after effect runs gives bit-identical jou
   for (int ex = 1; ex <= 3; ++ex) {
     const auto m = armfit_test::model(1, p1_truth(), ex, 1.0);
     auto m_fx = m;
-    m_fx.effects.g_r = 300;
-    m_fx.effects.k_thix = 4;
-    m_fx.effects.tau_c = 0.1;
+    m_fx.effects["g_r"] = 300;
+    m_fx.effects["k_thix"] = 4;
+    m_fx.effects["tau_c"] = 0.1;
     const double th0 = armfit::nominal_theta0(m.experiment, m.limits.theta_lim1);
     armfit::Simulator fresh, reused;
     armfit::Trajectory a, b, c;
@@ -251,7 +257,7 @@ TEST_CASE("effects: inertia_error scales the small-oscillation period by sqrt(1 
   armfit::Simulator sim(tight());
   for (double c_J : {-0.3, 0.0, 0.25, 0.8}) {
     EffectParams<double> e;
-    e.c_J = c_J;
+    e["c_J"] = c_J;
     const auto m = oscillator(e);
     CHECK(equilibrium(m, 1.1, 2.1) == Approx(th_star).margin(1e-12));  // inertia moves no equilibrium
     const double T_pred = T0 * std::sqrt(1 + c_J);
@@ -282,8 +288,8 @@ TEST_CASE("effects: friction dissipates the integral of its power (energy balanc
   for (const Case c : {Case{"Coulomb", 0.03, 0.0}, Case{"quadratic", 0.0, 0.02}, Case{"both", 0.02, 0.01}}) {
     for (int ex = 1; ex <= 3; ++ex) {
       auto m = armfit_test::model(1, p, ex, 0.0);
-      m.effects.tau_c = c.tau_c;
-      m.effects.b_q = c.b_q;
+      m.effects["tau_c"] = c.tau_c;
+      m.effects["b_q"] = c.b_q;
       const double th0 = armfit::nominal_theta0(m.experiment, m.limits.theta_lim1);
       armfit::Trajectory tr;
       const auto r = sim.simulate(m, th0, t, tr);
@@ -291,7 +297,7 @@ TEST_CASE("effects: friction dissipates the integral of its power (energy balanc
       REQUIRE(r.ok());
       auto power = [&](std::size_t k) {
         const double w = tr.omega[k];
-        const double tau = -c.tau_c * std::tanh(w / armfit::coulomb_smoothing) - c.b_q * w * std::fabs(w);
+        const double tau = -c.tau_c * std::tanh(w / coulomb_smoothing) - c.b_q * w * std::fabs(w);
         return tau * w;
       };
       const double E0 = armfit::energy_terms(m, tr.theta[0], tr.omega[0]).total();
@@ -324,14 +330,14 @@ TEST_CASE("effects: Coulomb friction decays a small oscillation linearly, viscou
 
   // Coulomb: 4 tau_c / K per cycle.
   EffectParams<double> e;
-  e.tau_c = drop * K / 4;
+  e["tau_c"] = drop * K / 4;
   armfit::Trajectory tr;
   REQUIRE(sim.simulate(oscillator(e), th_star + A0, t, tr).ok());
   const auto a = peak_amplitudes(tr, th_star);
   REQUIRE(a.size() >= 6);
   std::vector<double> decrements, ratios;
   for (std::size_t i = 1; i < a.size(); ++i) {
-    if (a[i] < 3 * e.tau_c / K) break;  // near sticking the smoothed friction creeps
+    if (a[i] < 3 * e["tau_c"] / K) break;  // near sticking the smoothed friction creeps
     decrements.push_back(a[i - 1] - a[i]);
     ratios.push_back(a[i] / a[i - 1]);
   }
@@ -360,23 +366,23 @@ TEST_CASE("effects: Coulomb friction decays a small oscillation linearly, viscou
 
 TEST_CASE("effects: thixotropy is a spring about the rest angle that fades with tau_thix") {
   auto m = armfit_test::model(1, p1_truth(), 2, 0.0);
-  m.effects.k_thix = 8.0;
+  m.effects["k_thix"] = 8.0;
   const Mode mode = armfit::mode_from_state(m, 2.0, 0.0);
   armfit::EffectInputs<double> in;
   in.theta_rest = 2.3;
-  for (double t : {0.0, 0.1, armfit::thixotropy_fade, 1.0}) {
+  for (double t : {0.0, 0.1, thixotropy_fade, 1.0}) {
     in.t = t;
     const auto tt = armfit::torque_terms(m, mode, 2.0, 0.5, {}, in);
-    CHECK(tt.thixotropy == Approx(-8.0 * (2.0 - 2.3) * std::exp(-t / armfit::thixotropy_fade)).epsilon(1e-14));
+    CHECK(tt.joint_terms == Approx(-8.0 * (2.0 - 2.3) * std::exp(-t / thixotropy_fade)).epsilon(1e-14));
   }
-  in.t = armfit::thixotropy_fade;
-  CHECK(armfit::torque_terms(m, mode, 2.0, 0.5, {}, in).thixotropy == Approx(8.0 * 0.3 / M_E).epsilon(1e-14));
+  in.t = thixotropy_fade;
+  CHECK(armfit::torque_terms(m, mode, 2.0, 0.5, {}, in).joint_terms == Approx(8.0 * 0.3 / M_E).epsilon(1e-14));
 
   // The simulator's rest angle is theta0: started at an equilibrium, the arm stays there
   // (were the spring about another angle, it would pull the arm away).
   auto mo = oscillator();
   const double th_star = equilibrium(mo, 1.1, 2.1);
-  mo.effects.k_thix = 20.0;
+  mo.effects["k_thix"] = 20.0;
   armfit::Simulator sim(tight());
   armfit::Trajectory tr;
   REQUIRE(sim.simulate(mo, th_star, grid(1.0, 200.0), tr).ok());
@@ -404,11 +410,11 @@ TEST_CASE("effects: the stretch-reflex force at t is g_r max(0, v(t - delay) - t
   // arm; it must equal the reflex law applied to the output's own lengthening velocity one
   // delay earlier (a grid sample: the delay is 250 steps of the 5 kHz grid).
   auto m = armfit_test::model(1, p1_truth(), 1, 0.0);
-  m.effects.g_r = 150.0;
+  m.effects["g_r"] = 150.0;
   const double rate = 5000.0;
   const auto t = grid(1.5, rate);
-  const long lag = std::lround(armfit::reflex_delay * rate);
-  REQUIRE(std::fabs(static_cast<double>(lag) / rate - armfit::reflex_delay) < 1e-15);
+  const long lag = std::lround(reflex_delay * rate);
+  REQUIRE(std::fabs(static_cast<double>(lag) / rate - reflex_delay) < 1e-15);
   armfit::Simulator sim(tight());
   armfit::Trajectory tr;
   const double th0 = M_PI / 2;
@@ -431,10 +437,10 @@ TEST_CASE("effects: the stretch-reflex force at t is g_r max(0, v(t - delay) - t
     for (int i = 0; i < 2; ++i) in.v_delayed[i] = k >= static_cast<std::size_t>(lag) ? v(i, k - lag) : 0.0;
     const Mode mode = armfit::mode_from_state(m, theta, omega, {}, nullptr, in);
     for (int i = 0; i < 2; ++i) {
-      const double expected = m.effects.g_r * std::max(0.0, in.v_delayed[i] - armfit::reflex_threshold);
+      const double expected = m.effects["g_r"] * std::max(0.0, in.v_delayed[i] - reflex_threshold);
       if (expected == 0.0 || !mode.taut[i]) continue;
       // Only one muscle lengthens at a time (dl1 > 0 > dl2): the other's reflex is zero.
-      CHECK(in.v_delayed[1 - i] <= armfit::reflex_threshold);
+      CHECK(in.v_delayed[1 - i] <= reflex_threshold);
       // Fourth-order central difference (the limit damper makes theta''' large).
       const double acc_fd = (-tr.omega[k + 2] + 8 * tr.omega[k + 1] - 8 * tr.omega[k - 1] + tr.omega[k - 2]) * rate / 12;
       armfit::EffectInputs<double> none = in;

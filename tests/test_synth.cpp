@@ -390,14 +390,15 @@ TEST_CASE("synth: hidden effects in the truth file", "[synth]") {
       with("effects:\n  - {name: joint_limit_stiffening, k_lim_exp1: 150}\n"
            "  - {name: joint_coulomb_friction, tau_c: 0.05}"),
       "t.yaml");
-  CHECK(t.effects.k_lim_exp1 == 150);
-  CHECK(t.effects.k_lim_exp2 == 0);
-  CHECK(t.effects.tau_c == 0.05);
+  CHECK(t.effects["k_lim_exp1"] == 150);
+  CHECK(t.effects["k_lim_exp2"] == 0);
+  CHECK(t.effects["tau_c"] == 0.05);
   CHECK(t.effect_names == std::vector<std::string>{"joint_limit_stiffening", "joint_coulomb_friction"});
-  {
-    auto a = t.effects.as_array();
-    a[1] = a[0] = 0;
-    for (double v : a) CHECK(v == 0);
+  {  // every other value at its default (amplitudes zero, shape parameters fixed)
+    armfit::EffectParams<double> expected;
+    expected["k_lim_exp1"] = 150;
+    expected["tau_c"] = 0.05;
+    CHECK(t.effects.as_array() == expected.as_array());
   }
   // Every catalogue term with every parameter at its upper bound is accepted.
   for (const auto& info : armfit::effect_catalogue()) {
@@ -455,8 +456,8 @@ TEST_CASE("synth: the generator simulates the hidden effects; angle_offset biase
   // Thixotropy and the reflex: the true angle is the simulation with the effects, from the
   // trial's own rest angle, with the time measured from its release.
   armfit::SyntheticTruth fx = clean;
-  fx.effects.k_thix = 5;
-  fx.effects.g_r = 100;
+  fx.effects["k_thix"] = 5;
+  fx.effects["g_r"] = 100;
   const armfit::GeneratedTrial g1 = armfit::generate_trial(s, fx, 3, e, 2, opt);
   REQUIRE(g1.record.release_time == g0.record.release_time);
   REQUIRE(g1.record.theta0 == g0.record.theta0);
@@ -480,7 +481,7 @@ TEST_CASE("synth: the generator simulates the hidden effects; angle_offset biase
 
   // angle_offset: the same dynamics, the markers at the true angle + delta.
   armfit::SyntheticTruth off = clean;
-  off.effects.delta = 0.1;
+  off.effects["delta"] = 0.1;
   const armfit::GeneratedTrial g2 = armfit::generate_trial(s, off, 3, e, 2, opt);
   CHECK(g2.theta == g0.theta);
   for (std::size_t f = 0; f < g2.time.size(); f += 37) {

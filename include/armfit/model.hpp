@@ -11,8 +11,9 @@
 // analytically past its switching surface, so an integrator step that overshoots a surface
 // is still accurate up to the located root.
 //
-// ArmModel::effects adds the candidate terms of armfit/effects.hpp (all zero: the journal's
-// model); the terms that depend on time, the rest angle or delayed velocities read them from
+// ArmModel::effects adds the candidate terms of armfit/terms/ (all amplitudes zero: the
+// journal's model), summed here place by place over the registry without naming one; the
+// terms that depend on time, the rest angle or the delayed state read them from
 // EffectInputs, which the simulator fills.
 #pragma once
 
@@ -20,6 +21,7 @@
 #include <cmath>
 
 #include "armfit/effects.hpp"
+#include "armfit/terms/dual.hpp"
 #include "armfit/experiment.hpp"
 #include "armfit/inertia.hpp"
 #include "armfit/joint_limits.hpp"
@@ -91,72 +93,181 @@ struct TorqueTerms {
   T lim2;           ///< tau_lim2 (eq. 9)
   T F1;             ///< biceps tension [N], >= 0 when the muscle is taut
   T F2;             ///< triceps tension [N]
-  // Candidate terms (armfit/effects.hpp); zero in the journal's model. Muscle-force terms
-  // (tone, reflex, exponential passive force) are inside biceps / triceps.
-  T friction = T(0);     ///< Coulomb and quadratic damping torques
-  T stiffening = T(0);   ///< exponential part of a stiffening joint limit
-  T thixotropy = T(0);   ///< short-range stiffness about the rest angle
+  // Candidate terms (armfit/terms/), summed by place; zero in the journal's model. Muscle
+  // terms are inside biceps / triceps, the constant ones inside gravity and the inertia.
+  T damping_terms = T(0);  ///< Acts::joint_damping (e.g. Coulomb and quadratic friction)
+  T limit_terms = T(0);    ///< Acts::limit_torque (e.g. a stiffening limit)
+  T joint_terms = T(0);    ///< Acts::joint_torque (e.g. thixotropy)
 
   T total() const {
-    return gravity + joint_damping + biceps + triceps + lim1 + lim2 + friction + stiffening +
-           thixotropy;
+    return gravity + joint_damping + biceps + triceps + lim1 + lim2 + damping_terms + limit_terms +
+           joint_terms;
   }
 };
 
-/// Gravity lever moment (m_arm d_arm + dmd + m_load d_load) [kg m] (dmd: gravity_moment_error).
+namespace detail {
+
+/// Calls f(Term, block) for every active term acting at `place`, in catalogue order.
+template <Acts place, typename T, typename F>
+void for_each_active_term(const EffectParams<T>& e, F&& f) {
+  for_each_term([&](auto slot) {
+    using Term = typename decltype(slot)::type;
+    if constexpr (Term::info.acts == place) {
+      const T* block = e.v.data() + slot.offset;
+      if (term_on<Term>(block)) f(slot, block);
+    }
+  });
+}
+
+/// The partial derivatives of Term's value at a (the two state variables of its place):
+/// the term's own partials() if it declares them, else by forward-mode automatic
+/// differentiation of value() (Dual), with the place's two variables seeded.
+template <typename Term, typename T>
+TermPartials<T> term_partials(const TermArgs<T>& a) {
+  if constexpr (has_partials<Term>::value) {
+    return Term::partials(a);
+  } else {
+    using D = Dual<T>;
+    constexpr std::size_t W = block_width(Term::params);
+    std::array<D, W> p;
+    for (std::size_t i = 0; i < W; ++i) p[i] = D(a.p[i]);
+    EffectInputs<D> in;
+    if (a.in) {
+      in.t = D(a.in->t);
+      in.theta_rest = D(a.in->theta_rest);
+      in.v_delayed = {D(a.in->v_delayed[0]), D(a.in->v_delayed[1])};
+    }
+    TermArgs<D> d;
+    d.p = p.data();
+    d.experiment = a.experiment;
+    d.in = &in;
+    d.side = a.side;
+    d.theta = D(a.theta);
+    d.omega = D(a.omega);
+    d.stretch = D(a.stretch);
+    d.velocity = D(a.velocity);
+    d.x0 = D(a.x0);
+    d.depth = D(a.depth);
+    constexpr Acts place = Term::info.acts;
+    if constexpr (place == Acts::muscle_activation || place == Acts::muscle_passive) {
+      d.stretch = D(a.stretch, T(1), T(0));
+      d.velocity = D(a.velocity, T(0), T(1));
+    } else if constexpr (place == Acts::limit_torque) {
+      d.depth = D(a.depth, T(1), T(0));
+      d.omega = D(a.omega, T(0), T(1));
+    } else {
+      d.theta = D(a.theta, T(1), T(0));
+      d.omega = D(a.omega, T(0), T(1));
+    }
+    const D v = Term::value(d);
+    return {v.d[0], v.d[1]};
+  }
+}
+
+/// The arguments of the muscle terms of muscle i.
+template <typename T>
+TermArgs<T> muscle_term_args(const ArmModel<T>& m, Muscle mu, const MusclePath<T>& path, const T& omega,
+                             const EffectInputs<T>& in) {
+  TermArgs<T> a;
+  a.experiment = m.experiment;
+  a.in = &in;
+  a.side = static_cast<int>(mu);
+  a.omega = omega;
+  a.x0 = natural_length(mu, m.arm);
+  a.stretch = bulk_length(mu, m.arm, path.l) - a.x0;
+  a.velocity = path.dl * omega;
+  return a;
+}
+
+/// The arguments of the joint-level terms.
+template <typename T>
+TermArgs<T> joint_term_args(const ArmModel<T>& m, const T& theta, const T& omega, const EffectInputs<T>& in) {
+  TermArgs<T> a;
+  a.experiment = m.experiment;
+  a.in = &in;
+  a.theta = theta;
+  a.omega = omega;
+  return a;
+}
+
+}  // namespace detail
+
+/// Gravity lever moment (m_arm d_arm + gravity-moment terms + m_load d_load) [kg m].
 template <typename T>
 T gravity_moment(const ArmModel<T>& m) {
-  return m.arm.m_arm * m.arm.d_arm + m.effects.dmd + m.m_load * m.arm.d_load;
+  T md = m.arm.m_arm * m.arm.d_arm;
+  add_constant_terms<Acts::gravity_moment>(m.effects, m.experiment, md);
+  return md + m.m_load * m.arm.d_load;
 }
 
-/// The moment of inertia the dynamics use, J (1 + c_J) [kg m^2] (c_J: inertia_error).
+/// The moment of inertia the dynamics use, J (1 + inertia terms) [kg m^2].
 template <typename T>
 T effective_inertia(const ArmModel<T>& m) {
-  return m.J * (T(1) + m.effects.c_J);
+  T f = T(1);
+  add_constant_terms<Acts::inertia>(m.effects, m.experiment, f);
+  return m.J * f;
 }
 
-/// Gravity factor at the model's upper-arm orientation, G(theta + phi) (orientation_offset).
+/// The angle at which gravity acts, theta + gravity-angle terms (the upper arm's orientation).
+template <typename T>
+T gravity_angle(const ArmModel<T>& m, const T& theta) {
+  T a = theta;
+  add_constant_terms<Acts::gravity_angle>(m.effects, m.experiment, a);
+  return a;
+}
+
+/// Gravity factor at the model's upper-arm orientation, G(theta + gravity-angle terms).
 template <typename T>
 T model_gravity_factor(const ArmModel<T>& m, const T& theta) {
-  return gravity_factor(m.experiment, T(theta + m.effects.phi));
+  return gravity_factor(m.experiment, gravity_angle(m, theta));
 }
 
-/// Muscle i's unclipped tension with the candidate muscle terms: eq. 3 with F_CE,i + F_tone,i
-/// + F_reflex,i as the contractile force, plus the exponential passive force [N]. Its zero
-/// crossing is the slack surface.
+/// Muscle i's unclipped tension with the candidate muscle terms: eq. 3 with F_CE,i plus the
+/// activation terms as the contractile force, plus the passive terms [N]. Its zero crossing
+/// is the slack surface.
 template <typename T>
-T muscle_tension_unclipped(const ArmModel<T>& m, Muscle mu, const MusclePath<T>& path,
-                           const T& omega, const T& F_CE, const EffectInputs<T>& in) {
-  const int i = static_cast<int>(mu);
-  const T tone = i == 0 ? m.effects.F_tone1 : m.effects.F_tone2;
-  const T F_active = F_CE + tone + reflex_force(m.effects.g_r, in.v_delayed[i]);
+T muscle_tension_unclipped(const ArmModel<T>& m, Muscle mu, const MusclePath<T>& path, const T& omega,
+                           const T& F_CE, const EffectInputs<T>& in) {
+  TermArgs<T> a = detail::muscle_term_args(m, mu, path, omega, in);
+  T F_active = F_CE;
+  detail::for_each_active_term<Acts::muscle_activation>(m.effects, [&](auto slot, const T* block) {
+    a.p = block;
+    F_active += decltype(slot)::type::value(a);
+  });
   T F = muscle_force_unclipped(mu, m.arm, m.params, path, omega, F_active);
-  const T k_e = i == 0 ? m.effects.k_e1 : m.effects.k_e2;
-  if (k_e != T(0)) {
-    const T x0 = natural_length(mu, m.arm);
-    F += exponential_passive_force(k_e, T(bulk_length(mu, m.arm, path.l) - x0), x0);
-  }
+  detail::for_each_active_term<Acts::muscle_passive>(m.effects, [&](auto slot, const T* block) {
+    a.p = block;
+    F += decltype(slot)::type::value(a);
+  });
   return F;
 }
 
-/// Torques of the joint-level candidate terms (friction, stiffening limit, thixotropy).
+/// Torques of the joint-level candidate terms: damping terms, limit terms (in the limit zone
+/// `zone`), joint terms.
 template <typename T>
 void add_joint_effects(const ArmModel<T>& m, LimitZone zone, const T& theta, const T& omega,
                        const EffectInputs<T>& in, TorqueTerms<T>& t) {
-  using std::exp;
-  using std::fabs;
-  const EffectParams<T>& e = m.effects;
-  t.friction = T(0);
-  if (e.tau_c != T(0)) t.friction += coulomb_friction_torque(e.tau_c, omega);
-  if (e.b_q != T(0)) t.friction -= e.b_q * omega * (omega < T(0) ? T(-omega) : omega);
-  t.stiffening = T(0);
-  if (zone == LimitZone::extension && e.k_lim_exp1 != T(0))
-    t.stiffening = limit_stiffening_torque(e.k_lim_exp1, T(theta - m.limits.theta_lim1));
-  if (zone == LimitZone::flexion && e.k_lim_exp2 != T(0))
-    t.stiffening = limit_stiffening_torque(e.k_lim_exp2, T(theta - m.limits.theta_lim2));
-  t.thixotropy = e.k_thix != T(0)
-                     ? T(-e.k_thix * (theta - in.theta_rest) * exp(-in.t / T(thixotropy_fade)))
-                     : T(0);
+  TermArgs<T> a = detail::joint_term_args(m, theta, omega, in);
+  t.damping_terms = T(0);
+  detail::for_each_active_term<Acts::joint_damping>(m.effects, [&](auto slot, const T* block) {
+    a.p = block;
+    t.damping_terms += decltype(slot)::type::value(a);
+  });
+  t.limit_terms = T(0);
+  if (zone != LimitZone::none) {
+    TermArgs<T> l = a;
+    l.side = zone == LimitZone::extension ? 0 : 1;
+    l.depth = theta - (zone == LimitZone::extension ? m.limits.theta_lim1 : m.limits.theta_lim2);
+    detail::for_each_active_term<Acts::limit_torque>(m.effects, [&](auto slot, const T* block) {
+      l.p = block;
+      t.limit_terms += decltype(slot)::type::value(l);
+    });
+  }
+  t.joint_terms = T(0);
+  detail::for_each_active_term<Acts::joint_torque>(m.effects, [&](auto slot, const T* block) {
+    a.p = block;
+    t.joint_terms += decltype(slot)::type::value(a);
+  });
 }
 
 /// All torque terms in a given mode. Tensions of taut muscles are their unclipped Hill forces
@@ -224,27 +335,31 @@ struct AccelerationJacobian {
   T domega;  ///< d theta'' / d theta' [1/s]
 };
 
-/// Analytic derivatives of acceleration(); the tests check them against central differences
-/// and automatic differentiation. For muscle i taut, with a = dl_i/dtheta, F = F_i:
-///   d tau_i/d theta = -s [(b_mi a' theta' + k_mi a) a + F a'],  d tau_i/d theta' = -s b_mi a^2
+/// Derivatives of acceleration(): the journal's model analytically, each candidate term
+/// through its partials with respect to the variables of its place (its own partials() or
+/// automatic differentiation of its value(), detail::term_partials), by the chain rule
+/// here. The tests check the whole against central differences and AutoDiffScalar through
+/// the templated model. For muscle i taut, with a = dl_i/dtheta, F = F_i, k and b the
+/// spring and damper plus the muscle terms' dF/ds and dF/dx':
+///   d tau_i/d theta = -s [(b a' theta' + k a) a + F a'],  d tau_i/d theta' = -s b a^2
 /// (s = +1 consistent, -1 as printed).
 template <typename T>
 AccelerationJacobian<T> acceleration_jacobian(const ArmModel<T>& m, const Mode& mode,
                                               const T& theta, const T& omega,
                                               const ActiveForces<T>& fce = {},
                                               const EffectInputs<T>& in = {}) {
-  using std::cosh;
-  using std::exp;
   const T s = m.sign == MuscleTorqueSign::consistent ? T(1) : T(-1);
-  const EffectParams<T>& e = m.effects;
-  T dth = gravity_moment(m) * m.g * gravity_factor_derivative(m.experiment, T(theta + e.phi));
+  T dth = gravity_moment(m) * m.g * gravity_factor_derivative(m.experiment, gravity_angle(m, theta));
   T dom = -m.params.b_arm;
-  if (e.tau_c != T(0)) {
-    const T c = cosh(omega / T(coulomb_smoothing));
-    dom -= e.tau_c / (T(coulomb_smoothing) * c * c);
-  }
-  if (e.b_q != T(0)) dom -= T(2) * e.b_q * (omega < T(0) ? T(-omega) : omega);
-  if (e.k_thix != T(0)) dth -= e.k_thix * exp(-in.t / T(thixotropy_fade));
+  TermArgs<T> a = detail::joint_term_args(m, theta, omega, in);
+  auto add_joint = [&](auto slot, const T* block) {
+    a.p = block;
+    const TermPartials<T> d = detail::term_partials<typename decltype(slot)::type>(a);
+    dth += d.d1;
+    dom += d.d2;
+  };
+  detail::for_each_active_term<Acts::joint_damping>(m.effects, add_joint);
+  detail::for_each_active_term<Acts::joint_torque>(m.effects, add_joint);
   const std::array<Muscle, 2> muscles{Muscle::biceps, Muscle::triceps};
   const std::array<T, 2> F_CE{fce.F_CE1, fce.F_CE2};
   for (int i = 0; i < 2; ++i) {
@@ -252,13 +367,17 @@ AccelerationJacobian<T> acceleration_jacobian(const ArmModel<T>& m, const Mode& 
     const Muscle mu = muscles[i];
     const MusclePath<T> p = muscle_path(mu, m.arm, theta);
     T k = muscle_spring(mu, m.params);
-    const T b = muscle_damper(mu, m.params);
+    T b = muscle_damper(mu, m.params);
     const T F = muscle_tension_unclipped(m, mu, p, omega, F_CE[i], in);
-    const T k_e = i == 0 ? e.k_e1 : e.k_e2;
-    const T x0 = natural_length(mu, m.arm);
-    const T stretch = bulk_length(mu, m.arm, p.l) - x0;
-    if (k_e != T(0) && stretch > T(0))  // d F_exp / d s = k_e (exp(s/s0) - 1)
-      k += k_e * (exp(stretch / (T(muscle_strain_scale) * x0)) - T(1));
+    TermArgs<T> ma = detail::muscle_term_args(m, mu, p, omega, in);
+    auto add_muscle = [&](auto slot, const T* block) {
+      ma.p = block;
+      const TermPartials<T> d = detail::term_partials<typename decltype(slot)::type>(ma);
+      k += d.d1;  // dF/ds: ds/dtheta = a, like the spring's
+      b += d.d2;  // dF/dx': dx'/dtheta' = a, like the damper's
+    };
+    detail::for_each_active_term<Acts::muscle_activation>(m.effects, add_muscle);
+    detail::for_each_active_term<Acts::muscle_passive>(m.effects, add_muscle);
     const T dF_dtheta = b * p.d2l * omega + k * p.dl;
     dth -= s * (dF_dtheta * p.dl + F * p.d2l);
     dom -= s * b * p.dl * p.dl;
@@ -267,24 +386,39 @@ AccelerationJacobian<T> acceleration_jacobian(const ArmModel<T>& m, const Mode& 
     dth -= m.params.k_lim;
     if (mode.limit_damping) dom -= m.params.b_lim;
     const bool ext = mode.zone == LimitZone::extension;
-    const T k_exp = ext ? e.k_lim_exp1 : e.k_lim_exp2;
-    if (k_exp != T(0)) {
-      const T d = theta - (ext ? m.limits.theta_lim1 : m.limits.theta_lim2);
-      dth -= k_exp * (exp((d < T(0) ? T(-d) : d) / T(limit_stiffening_scale)) - T(1));
-    }
+    TermArgs<T> l = a;
+    l.side = ext ? 0 : 1;
+    l.depth = theta - (ext ? m.limits.theta_lim1 : m.limits.theta_lim2);
+    detail::for_each_active_term<Acts::limit_torque>(m.effects, [&](auto slot, const T* block) {
+      l.p = block;
+      const TermPartials<T> d = detail::term_partials<typename decltype(slot)::type>(l);
+      dth += d.d1;  // d depth / d theta = 1
+      dom += d.d2;
+    });
   }
   const T J = effective_inertia(m);
   return {dth / J, dom / J};
 }
 
-/// True if no candidate term acts on muscle mu's tension.
+/// True if no candidate term acts on muscle mu's tension (no active muscle term has a
+/// non-zero amplitude for this muscle or for both).
 template <typename T>
 bool muscle_effects_inert(const ArmModel<T>& m, Muscle mu) {
-  const EffectParams<T>& e = m.effects;
-  return mu == Muscle::biceps ? e.F_tone1 == T(0) && e.k_e1 == T(0) && e.g_r == T(0)
-                              : e.F_tone2 == T(0) && e.k_e2 == T(0) && e.g_r == T(0);
+  const int i = static_cast<int>(mu);
+  bool inert = true;
+  auto check = [&](auto slot, const T* block) {
+    using Term = typename decltype(slot)::type;
+    for (std::size_t k = 0; k < Term::params.size(); ++k) {
+      const ParamSpec& p = Term::params[k];
+      if (p.kind != ParamKind::amplitude || (p.side != -1 && p.side != i)) continue;
+      for (std::size_t j = 0; j < slot_width(p); ++j)
+        if (block[slot_of(Term::params, k) + j] != T(0)) inert = false;
+    }
+  };
+  detail::for_each_active_term<Acts::muscle_activation>(m.effects, check);
+  detail::for_each_active_term<Acts::muscle_passive>(m.effects, check);
+  return inert;
 }
-
 /// The switching functions of a mode, g[switch_count]; the mode changes where one crosses
 /// zero. switch_limit_rate is theta' inside a limit zone and the constant 1 outside (no event
 /// there). A muscle with k = b = 0 and no active force never switches (constant 1).

@@ -60,14 +60,15 @@ std::vector<double> missing_torque(const ArmModel<double>& m, double theta_rest,
                                    const std::vector<double>& t, const SmoothedTrajectory& s) {
   const std::size_t N = t.size();
   std::vector<double> g(N);
-  const double delta = m.effects.delta;
+  const double delta = measurement_offset(m.effects, m.experiment);
+  const double lag = delayed_state_lag(m.effects);
   const double J = effective_inertia(m);
   for (std::size_t k = 0; k < N; ++k) {
     EffectInputs<double> in;
     in.t = t[k] - t.front();
     in.theta_rest = theta_rest - delta;
-    if (m.effects.g_r != 0) {
-      const double td = t[k] - reflex_delay;
+    if (lag > 0) {
+      const double td = t[k] - lag;
       if (td >= t.front()) {
         const double th_d = interpolate(t, s.theta, td) - delta, om_d = interpolate(t, s.omega, td);
         in.v_delayed = {biceps_path(m.arm, th_d).dl * om_d, triceps_path(m.arm, th_d).dl * om_d};

@@ -27,14 +27,6 @@ double WeightedDesign::rss(const Eigen::MatrixXd& X, Eigen::VectorXd* beta) cons
   return r;
 }
 
-bool effect_active(const EffectParams<double>& e, std::size_t effect) {
-  const EffectInfo& info = effect_catalogue()[effect];
-  const auto v = e.as_array();
-  for (std::size_t q = 0; q < info.n_params; ++q)
-    if (v[info.params[q].index] != 0) return true;
-  return false;
-}
-
 namespace {
 
 // -dg/dx by central differences, x one of the 7 passive (index < 7) or 14 effect parameters.

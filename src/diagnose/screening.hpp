@@ -56,11 +56,8 @@ struct ScreeningProblem {
 ScreeningProblem build_screening_problem(const Subject& subject, const std::vector<ScreeningRows>& rows,
                                          const ModelPoint& point, std::size_t stride = 2);
 
-/// Scores the catalogue terms not yet in `point` (those with a non-zero parameter count as
-/// in), best first. Ties are broken by catalogue order.
+/// Scores the catalogue terms not yet in `point` (those with a non-zero amplitude count as
+/// in: effect_active), best first. Ties are broken by catalogue order.
 std::vector<CandidateScore> screen_candidates(const ScreeningProblem& problem, const ModelPoint& point);
-
-/// Whether a catalogue term is already part of the point (any of its parameters non-zero).
-bool effect_active(const EffectParams<double>& e, std::size_t effect);
 
 }  // namespace armfit

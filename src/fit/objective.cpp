@@ -95,9 +95,10 @@ double Objective::evaluate(const PassiveParams<double>& p, const EffectParams<do
     const FitTarget& t = targets_[i];
     ConfigurationFit& r = out[i];
     const ArmModel<double> model = make_model(subject_, p, t.experiment, t.load_kg, e);
-    r.sim = simulators_[worker].simulate(model, t.theta0 - e.delta, t.t, r.trajectory);
-    if (e.delta != 0)
-      for (double& th : r.trajectory.theta) th += e.delta;
+    const double delta = measurement_offset(e, t.experiment);
+    r.sim = simulators_[worker].simulate(model, t.theta0 - delta, t.t, r.trajectory);
+    if (delta != 0)
+      for (double& th : r.trajectory.theta) th += delta;
     r.mae = r.sim.ok() ? configuration_mae(t, r.trajectory.theta) : failed_simulation_mae;
   });
   double total = 0;  // in target order: independent of the thread count

@@ -74,8 +74,9 @@ class Objective {
 
   /// Eq. 20 for p; a failed simulation adds failed_simulation_mae for its configuration.
   double operator()(const PassiveParams<double>& p);
-  /// The same with candidate terms added (armfit/effects.hpp). angle_offset (delta) acts on
-  /// the measurement: the simulation starts at theta0 - delta and delta is added to its angles.
+  /// The same with candidate terms added (armfit/terms/). Measurement terms act on the
+  /// measurement: with their offset delta the simulation starts at theta0 - delta and delta
+  /// is added to its angles.
   double operator()(const PassiveParams<double>& p, const EffectParams<double>& e);
 
   /// The same, keeping each configuration's MAE and trajectory in `out` (resized).

@@ -128,12 +128,12 @@ struct Simulator::Impl {
 
   const double* zn1 = nullptr;  // CVODE's Nordsieck column zn[1] = h y'(t_n)
 
-  // Inputs of the candidate terms (armfit/effects.hpp): time since the start of the
-  // simulation (the release), the rest angle, and for the stretch reflex the muscles'
-  // lengthening velocities reflex_delay earlier, from the accepted history.
+  // Inputs of the candidate terms (armfit/terms/): time since the start of the simulation
+  // (the release), the rest angle, and for terms reading the delayed state the muscles'
+  // lengthening velocities `lag` earlier, from the accepted history.
   double t_start = 0;
-  bool reflex = false;
-  bool reflex_step_bound = false;  // CVodeSetMaxStep(reflex_delay) is in force  // model->effects.g_r != 0: keep the delay history
+  double lag = 0;         // delay of the delayed state (delayed_state_lag); 0: no history kept
+  double step_bound = 0;  // CVodeSetMaxStep in force (0: none)
   // Accepted step ends of the whole simulation (t, theta, theta', theta''), in time order.
   // A switching root appears twice, with the acceleration of the mode before and after it,
   // so that each interval between two nodes lies within one smooth segment. Its capacity is
@@ -145,7 +145,7 @@ struct Simulator::Impl {
   std::size_t delay_hint = 0;  // interval of the last look-up (the delayed time mostly advances)
 
   void push_delay(double t, const double* yv, double acc) {
-    if (reflex) delay_hist.push_back({t, yv[0], yv[1], acc});
+    if (lag > 0) delay_hist.push_back({t, yv[0], yv[1], acc});
   }
 
   // theta, theta' at td by cubic Hermite interpolation of the delay history; the first node
@@ -187,11 +187,11 @@ struct Simulator::Impl {
     omega = h00 * a.omega + h10 * dt * a.acc + h01 * b.omega + h11 * dt * b.acc;
   }
 
-  // The effect inputs at time t (ws.in); the delayed velocities only for the reflex.
+  // The effect inputs at time t (ws.in); the delayed velocities only if a term reads them.
   void refresh_inputs(double t) {
     ws.in.t = t - t_start;
-    if (!reflex) return;
-    const double td = t - reflex_delay;
+    if (!(lag > 0)) return;
+    const double td = t - lag;
     if (td <= t_start) {
       ws.in.v_delayed = {0.0, 0.0};  // at rest before the release
       return;
@@ -315,7 +315,7 @@ struct Simulator::Impl {
     const double ydd0 = acc / (opt.rtol * std::fabs(y[0]) + opt.atol);
     const double ydd1 = (jac.dtheta * y[1] + jac.domega * acc) / (opt.rtol * std::fabs(y[1]) + opt.atol);
     const double yddnrm = std::sqrt(0.5 * (ydd0 * ydd0 + ydd1 * ydd1));
-    const double hub = reflex ? std::min(0.1 * (t_end - t0), reflex_delay) : 0.1 * (t_end - t0);
+    const double hub = lag > 0 ? std::min(0.1 * (t_end - t0), lag) : 0.1 * (t_end - t0);
     const double hlb = 100 * uround * std::max(std::fabs(t0), std::fabs(t_end));
     const double hnew = yddnrm * hub * hub > 2.0 ? std::sqrt(2.0 / yddnrm) : hub;
     const double h0 = std::min(std::max(0.5 * hnew, hlb), hub);
@@ -519,23 +519,28 @@ SimResult Simulator::simulate(const ArmModel<double>& model, double theta0,
   const double t_end = t_grid.back();
   y[0] = theta0;
   y[1] = 0.0;
-  // The effect inputs: time from the start (the release), rest angle theta0; with the
-  // stretch reflex the delay history, and steps no longer than the delay, so that the
-  // delayed time of every evaluation lies in the accepted history (method of steps). The
-  // Simulator is reused: the step bound is set (or lifted, 0) for every simulation.
+  // The effect inputs: time from the start (the release), rest angle theta0; for terms
+  // reading the delayed state the delay history, and steps no longer than the delay, so
+  // that the delayed time of every evaluation lies in the accepted history (method of
+  // steps). The Simulator is reused: the step bound is set (or lifted, 0) for every simulation.
   s.t_start = t;
   s.ws.in = EffectInputs<double>{};
   s.ws.in.theta_rest = theta0;
-  const bool reflex = model.effects.g_r != 0.0;
-  if (reflex != s.reflex_step_bound) {
-    if (CVodeSetMaxStep(s.h.cvode, reflex ? reflex_delay : 0.0) != CV_SUCCESS)
-      return fail(SimStatus::solver_error, "CVodeSetMaxStep failed: " + s.last_message);
-    s.reflex_step_bound = reflex;
+  double lag = 0;
+  try {
+    lag = delayed_state_lag(model.effects);
+  } catch (const std::invalid_argument& e) {
+    return fail(SimStatus::invalid_input, e.what());
   }
-  s.reflex = reflex;
+  if (lag != s.step_bound) {
+    if (CVodeSetMaxStep(s.h.cvode, lag) != CV_SUCCESS)
+      return fail(SimStatus::solver_error, "CVodeSetMaxStep failed: " + s.last_message);
+    s.step_bound = lag;
+  }
+  s.lag = lag;
   s.delay_hist.clear();
   s.delay_hint = 0;
-  if (reflex && s.delay_hist.capacity() == 0) s.delay_hist.reserve(1024);
+  if (lag > 0 && s.delay_hist.capacity() == 0) s.delay_hist.reserve(1024);
   s.refresh_active_forces(t);
   s.ws.mode = mode_from_state(model, y[0], y[1], s.ws.fce, nullptr, s.ws.in);
   out.theta[0] = y[0];
@@ -660,7 +665,7 @@ SimResult Simulator::simulate(const ArmModel<double>& model, double theta0,
     // before it from this step, record the event, enter the new mode, restart there.
     double t_root = tret;
     if (!s.locate_root(tret, t_step, t_root, crossing)) return fail_dky();
-    if (s.reflex) {
+    if (s.lag > 0) {
       // The step end past the root is not part of the trajectory; the root is, with the
       // acceleration of the mode that led to it (the new mode's is added at the restart).
       s.delay_hist.pop_back();

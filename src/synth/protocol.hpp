@@ -18,10 +18,10 @@
 //    in one of the seven markers of the angle, eqs. 13-15), or an explicit list;
 //  - the truth's not_relaxed trial has a constant contractile force (ActiveForceFunction);
 //  - positions rounded to 0.1 mm (Vicon's resolution) and written with one decimal in mm;
-//  - the truth's hidden effects (armfit/effects.hpp) in every trial's simulation, the
-//    thixotropy and the reflex from the trial's own rest angle and release; angle_offset
-//    places the arm markers at the true angle + delta (the measurement is biased, the
-//    dynamics are not).
+//  - the truth's hidden effects (armfit/terms/) in every trial's simulation, those needing
+//    time, the rest angle or the delayed state from the trial's own rest angle and release;
+//    measurement terms place the arm markers at the true angle + their offset (the
+//    measurement is biased, the dynamics are not).
 //
 // Output formats: Vicon Nexus CSV files as above, or (OutputFormat::angle, for compact
 // datasets) plain t,theta CSVs (recordings/angle_csv.hpp) computed from those same noisy

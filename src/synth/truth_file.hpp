@@ -18,14 +18,14 @@
 //   gaps: 3                          # count drawn at random, or an explicit list:
 //   # gaps: [{experiment: 2, trial: 4, marker: WriA, start: 0.8, frames: 10}]
 //   #        start: seconds after the release (negative: before it); frames: length
-//   effects:                         # hidden candidate terms (armfit/effects.hpp), or []
+//   effects:                         # hidden candidate terms (armfit/terms/), or []
 //     - {name: joint_coulomb_friction, tau_c: 0.05}
 //     - {name: joint_limit_stiffening, k_lim_exp1: 150}   # a term's parameters not given are 0
 //
 // An effect is a catalogue name (effect_catalogue()) with values for one or more of its
 // parameters (EffectParameterInfo::name), each finite and within the catalogue's bounds; an
-// effect may be listed once. The generator simulates every trial with them (angle_offset:
-// the markers are placed at the true angle + delta).
+// effect may be listed once. The generator simulates every trial with them (measurement
+// terms, e.g. angle_offset: the markers are placed at the true angle + their offset).
 //
 // `trial` is the trial number 1-16 within the experiment (the NN of exp{E}_{L}kg_t{NN}.csv);
 // `load` must be that trial's hand load in the journal's protocol (a check against a slip).
