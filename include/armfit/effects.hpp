@@ -104,7 +104,7 @@ struct EffectParameterInfo {
 
 /// One term of the catalogue.
 struct EffectInfo {
-  std::string_view name;      ///< e.g. "joint_coulomb_friction"
+  std::string_view name;      ///< TermDescription::name
   std::string_view physics;   ///< one plain sentence: what is missing
   std::string_view equation;  ///< where it enters the equations
   std::string_view signature; ///< its signature in the moment deviation dM(t)

@@ -95,9 +95,9 @@ struct TorqueTerms {
   T F2;             ///< triceps tension [N]
   // Candidate terms (armfit/terms/), summed by place; zero in the journal's model. Muscle
   // terms are inside biceps / triceps, the constant ones inside gravity and the inertia.
-  T damping_terms = T(0);  ///< Acts::joint_damping (e.g. Coulomb and quadratic friction)
-  T limit_terms = T(0);    ///< Acts::limit_torque (e.g. a stiffening limit)
-  T joint_terms = T(0);    ///< Acts::joint_torque (e.g. thixotropy)
+  T damping_terms = T(0);  ///< Acts::joint_damping
+  T limit_terms = T(0);    ///< Acts::limit_torque
+  T joint_terms = T(0);    ///< Acts::joint_torque
 
   T total() const {
     return gravity + joint_damping + biceps + triceps + lim1 + lim2 + damping_terms + limit_terms +
@@ -119,14 +119,11 @@ void for_each_active_term(const EffectParams<T>& e, F&& f) {
   });
 }
 
-/// The partial derivatives of Term's value at a (the two state variables of its place):
-/// the term's own partials() if it declares them, else by forward-mode automatic
-/// differentiation of value() (Dual), with the place's two variables seeded.
+/// The partial derivatives of Term's value at a with respect to the two state variables of
+/// its place, by forward-mode automatic differentiation of value() (Dual).
 template <typename Term, typename T>
-TermPartials<T> term_partials(const TermArgs<T>& a) {
-  if constexpr (has_partials<Term>::value) {
-    return Term::partials(a);
-  } else {
+TermPartials<T> term_partials_ad(const TermArgs<T>& a) {
+  {
     using D = Dual<T>;
     constexpr std::size_t W = block_width(Term::params);
     std::array<D, W> p;
@@ -162,6 +159,16 @@ TermPartials<T> term_partials(const TermArgs<T>& a) {
     const D v = Term::value(d);
     return {v.d[0], v.d[1]};
   }
+}
+
+/// The term's own partials() if it declares them (tests/test_terms.cpp checks them against
+/// term_partials_ad), else term_partials_ad.
+template <typename Term, typename T>
+TermPartials<T> term_partials(const TermArgs<T>& a) {
+  if constexpr (has_partials<Term>::value)
+    return Term::partials(a);
+  else
+    return term_partials_ad<Term>(a);
 }
 
 /// The arguments of the muscle terms of muscle i.

@@ -233,12 +233,13 @@ std::vector<std::string_view> nearest_names(std::string_view word, const std::ve
 /// `effects:`: a list of {name: CATALOGUE_NAME, PARAM: value, ...}.
 void read_effects(const Reader& top, SyntheticTruth& t) {
   const YAML::Node list = top.required("effects");
-  if (!list.IsSequence())
-    top.fail(list, "effects",
-             fmt::format("expected a list of effects (none: []), e.g. [{{name: joint_coulomb_friction, "
-                         "tau_c: 0.05}}], got {}",
-                         describe(list)));
   const auto& catalogue = effect_catalogue();
+  if (!list.IsSequence()) {
+    const EffectParameterInfo& example = catalogue.front().params.front();
+    top.fail(list, "effects",
+             fmt::format("expected a list of effects (none: []), e.g. [{{name: {}, {}: {:g}}}], got {}",
+                         catalogue.front().name, example.name, example.scale, describe(list)));
+  }
   std::vector<std::string_view> names;
   for (const EffectInfo& e : catalogue) names.push_back(e.name);
   std::map<std::size_t, int> seen;  // catalogue index -> line
