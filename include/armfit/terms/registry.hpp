@@ -10,6 +10,7 @@
 #include <utility>
 
 #include "armfit/terms/angle_offset.hpp"
+#include "armfit/terms/fading_muscle_tone.hpp"
 #include "armfit/terms/gravity_moment_error.hpp"
 #include "armfit/terms/inertia_error.hpp"
 #include "armfit/terms/joint_coulomb_friction.hpp"
@@ -31,7 +32,7 @@ struct TermList {
 using Registry = TermList<terms::JointCoulombFriction, terms::JointLimitStiffening, terms::MusclePassiveNonlinear,
                           terms::ResidualMuscleTone, terms::InertiaError, terms::GravityMomentError,
                           terms::OrientationOffset, terms::StretchReflex, terms::QuadraticDamping,
-                          terms::AngleOffset, terms::Thixotropy>;
+                          terms::AngleOffset, terms::Thixotropy, terms::FadingMuscleTone>;
 
 /// A registered term with its position in the catalogue and its block in the flat layout of
 /// EffectParams.
