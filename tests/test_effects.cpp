@@ -67,6 +67,7 @@ EffectParams<double> one_effect(const std::string& name) {
   if (name == "quadratic_damping") e["b_q"] = 0.05;
   if (name == "angle_offset") e["delta"] = 0.05;
   if (name == "thixotropy") e["k_thix"] = 5;
+  if (name == "fading_muscle_tone") e["F_fade1"] = e["F_fade2"] = 20;
   return e;
 }
 

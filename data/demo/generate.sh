@@ -35,3 +35,4 @@ gen quadratic_damping 113
 gen residual_muscle_tone 109
 gen orientation_offset 112
 gen angle_offset 114
+gen fading_muscle_tone 116

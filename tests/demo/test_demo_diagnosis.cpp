@@ -97,6 +97,7 @@ DEMO_CASE(stretch_reflex)
 DEMO_CASE(quadratic_damping)
 DEMO_CASE(angle_offset)
 DEMO_CASE(thixotropy)
+DEMO_CASE(fading_muscle_tone)
 
 // An effect outside the catalogue: the Coulomb-friction demo diagnosed with that term ruled
 // out. The mismatch is still located; no other term may take its name; what remains is

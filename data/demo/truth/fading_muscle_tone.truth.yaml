@@ -1,0 +1,21 @@
+# HIDDEN TRUTH of the demo dataset data/demo/fading_muscle_tone.yaml (armfit_synth --seed 116):
+# the biceps is still active at every release: a 10 N contractile force that relaxes with
+# the fade time tau_fade = 0.3 s.
+# The passive parameters and noise are those of data/synthetic/P4.truth.yaml; no
+# not-relaxed trial and no marker gaps, so that the hidden effect is the only departure
+# from the journal's model. armfit's processing, fit and diagnosis never read this file.
+synthetic: true
+subject: P4
+params:
+  b_arm: 0.15    # N m s/rad
+  k_m1:  320     # N/m, biceps
+  b_m1:  0.4     # N s/m
+  k_m2:  35      # N/m, triceps
+  b_m2:  0.6     # N s/m
+  k_lim: 90      # N m/rad (far above Table 3: with its values the arm swings far past the limit, model-notes.md)
+  b_lim: 2.8     # N m s/rad
+noise: {marker_sd_mm: 0.3, drift_mm: 3.0, theta0_sd_deg: 1.0}
+not_relaxed: null
+gaps: 0
+effects:
+  - {name: fading_muscle_tone, F_fade1: 10}
