@@ -33,6 +33,10 @@ if(ARMFIT_BUILD_APPS)
   include(${CMAKE_CURRENT_SOURCE_DIR}/apps_smoke.cmake)
 endif()
 
+# A candidate term is named by its own header and the registry only (armfit/terms/).
+add_test(NAME terms_named_once
+  COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -P ${CMAKE_CURRENT_SOURCE_DIR}/terms_named_once.cmake)
+
 # An outside project builds against the installed package (find_package(armfit CONFIG)).
 add_test(NAME install_and_consume
   COMMAND ${CMAKE_COMMAND}

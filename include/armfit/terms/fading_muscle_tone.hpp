@@ -1,6 +1,6 @@
 // fading_muscle_tone: a muscle still active at release relaxes over a fade time; a force
-// F_fade,i exp(-t / tau_fade) is added to its contractile force F_CE,i (eq. 3). Unlike
-// residual_muscle_tone it is gone after the first swing. It declares no partials: the model
+// F_fade,i exp(-t / tau_fade) is added to its contractile force F_CE,i (eq. 3). Unlike a
+// constant tone it is gone after the first swing. It declares no partials: the model
 // differentiates value() itself (terms/dual.hpp).
 #pragma once
 
