@@ -1,0 +1,237 @@
+"""Event-driven integration of one free fall: SciPy's DOP853 between switching surfaces,
+each surface located as a root by solve_ivp's event machinery and the integration restarted
+there with the new mode (model notes: "locate them as roots and restart").
+
+Surfaces: theta = theta_lim1 and theta_lim2 (limit springs), theta' = 0 (the one-sided limit
+dampers, dry friction and stiction), a muscle's drive = 0 (tendon slack), a muscle's stretch
+= 0 when its exponential term is on. Each event function carries the direction in which the
+current mode can leave, so a restart exactly on a surface does not fire it again.
+
+Stiction: at theta' = 0 the arm sticks while |torque| <= tau_s (static friction), and starts
+moving in the direction of the torque once |torque| exceeds it; while moving the friction is
+the kinetic tau_k against the motion (no smoothing).
+
+Stretch reflex (a delay equation): tau_a a_i' = max(0, v_i(t - delay) - threshold) - a_i,
+F_reflex,i = g_r a_i, v_i the lengthening velocity of muscle i. Solved by the method of steps:
+no integration interval is longer than the delay, so v(t - delay) always comes from the dense
+output of intervals already finished (or from the rest before the release).
+"""
+
+import bisect
+import math
+
+import numpy as np
+from scipy.integrate import solve_ivp
+
+
+REST_TORQUE = 1e-6  # N m: 2e-8 rad off equilibrium at a limit stiffness of 50 N m/rad
+
+
+class Trajectory:
+    """Piecewise dense output of a simulated trial, time from the release."""
+
+    def __init__(self, theta0):
+        self.starts = []
+        self.ends = []
+        self.pieces = []  # OdeSolution, or a constant state vector while stuck
+        self.theta0 = theta0
+        self.events = []  # (t, name)
+
+    def add(self, t0, t1, piece):
+        if t1 > t0:
+            self.starts.append(t0)
+            self.ends.append(t1)
+            self.pieces.append(piece)
+
+    def state(self, t):
+        """(theta, omega) at time t; the rest state before the release."""
+        if t <= 0.0 or not self.starts:
+            return self.theta0, 0.0
+        i = bisect.bisect_right(self.starts, t) - 1
+        i = max(0, min(i, len(self.pieces) - 1))
+        p = self.pieces[i]
+        y = p if isinstance(p, np.ndarray) else p(min(t, self.ends[i]))
+        return float(y[0]), float(y[1])
+
+    def sample(self, times):
+        """theta and omega at an array of times (>= 0)."""
+        times = np.asarray(times, dtype=float)
+        theta = np.full(times.shape, self.theta0)
+        omega = np.zeros(times.shape)
+        idx = np.searchsorted(np.asarray(self.starts), times, side="right") - 1
+        for i in np.unique(idx[idx >= 0]):
+            m = idx == i
+            p = self.pieces[i]
+            if isinstance(p, np.ndarray):
+                theta[m], omega[m] = p[0], p[1]
+            else:
+                y = p(np.minimum(times[m], self.ends[i]))
+                theta[m], omega[m] = y[0], y[1]
+        return theta, omega
+
+
+class FreeFall:
+    """One trial: physics, experiment, load, rest angle, per-trial tone forces."""
+
+    def __init__(self, phys, experiment, load, theta_rest, tone=(0.0, 0.0)):
+        self.p = phys
+        self.e = experiment
+        self.load = load
+        self.theta_rest = theta_rest
+        self.tone = tone
+        self.J = phys.J(load)
+        self.reflex = phys.g_r > 0.0
+        self.traj = None
+
+    # ---------------------------------------------------------------- forces
+    def delayed_lengthening(self, t):
+        th, om = self.traj.state(t - self.p.reflex_delay)
+        return self.p.dl1(th) * om, self.p.dl2(th) * om
+
+    def active(self, y):
+        """Contractile force per muscle: residual tone plus the reflex."""
+        if not self.reflex:
+            return self.tone
+        return (self.tone[0] + self.p.g_r * y[2], self.tone[1] + self.p.g_r * y[3])
+
+    def drives(self, y):
+        act = self.active(y)
+        return (self.p.muscle_drive(0, y[0], y[1], act[0]), self.p.muscle_drive(1, y[0], y[1], act[1]))
+
+    def torque_without_dry(self, t, y, mode):
+        dr = self.drives(y)
+        forces = (dr[0] if mode["taut1"] else 0.0, dr[1] if mode["taut2"] else 0.0)
+        tau = self.p.smooth_torque(y[0], y[1], t, self.e, self.load, forces, self.theta_rest)
+        return tau + self.p.limit_torque(y[0], y[1], mode["zone"], mode["s"])
+
+    def rhs(self, t, y, mode):
+        out = np.zeros(len(y))
+        if self.reflex:
+            v = self.delayed_lengthening(t)
+            th = self.p.reflex_threshold
+            out[2] = (max(0.0, v[0] - th) - y[2]) / self.p.reflex_tau
+            out[3] = (max(0.0, v[1] - th) - y[3]) / self.p.reflex_tau
+        if mode["s"] == 0:  # stuck
+            return out
+        tau = self.torque_without_dry(t, y, mode) - mode["s"] * self.p.dry_friction_level(y[0])
+        out[0] = y[1]
+        out[1] = tau / self.J
+        return out
+
+    # ---------------------------------------------------------------- modes and events
+    def mode_from_state(self, t, y):
+        zone = 1 if y[0] > self.p.theta_lim1 else (-1 if y[0] < self.p.theta_lim2 else 0)
+        dr = self.drives(y)
+        s1, s2 = self.p.stretch(y[0])
+        return {"zone": zone, "taut1": dr[0] > 0, "taut2": dr[1] > 0,
+                "str1": s1 > 0, "str2": s2 > 0, "s": 0}
+
+    def static_level(self, y):
+        """Torque the arm at rest withstands: static friction, at least the kinetic level,
+        and at least REST_TORQUE (an arm that stops within 1e-6 N m of equilibrium has come
+        to rest; integrating on would only chatter about the equilibrium)."""
+        return max(self.p.tau_s, self.p.dry_friction_level(y[0]), REST_TORQUE)
+
+    def start_motion(self, t, y, mode):
+        """At theta' = 0: stick, or move the way the torque pushes."""
+        mode = dict(mode, s=0)
+        tau = self.torque_without_dry(t, y, mode)
+        if abs(tau) <= self.static_level(y):
+            return mode
+        mode["s"] = 1 if tau > 0 else -1
+        return mode
+
+    def events(self, mode):
+        p = self.p
+        ev = []
+
+        def make(fn, name, direction):
+            fn.terminal = True
+            fn.direction = direction
+            fn.name = name
+            ev.append(fn)
+
+        if mode["zone"] == 0:
+            make(lambda t, y: y[0] - p.theta_lim1, "enter_ext", 1)
+            make(lambda t, y: y[0] - p.theta_lim2, "enter_flex", -1)
+        elif mode["zone"] > 0:
+            make(lambda t, y: y[0] - p.theta_lim1, "leave_ext", -1)
+        else:
+            make(lambda t, y: y[0] - p.theta_lim2, "leave_flex", 1)
+        make(lambda t, y: self.drives(y)[0], "taut1", -1 if mode["taut1"] else 1)
+        make(lambda t, y: self.drives(y)[1], "taut2", -1 if mode["taut2"] else 1)
+        if p.k_e[0]:
+            make(lambda t, y: p.stretch(y[0])[0], "str1", -1 if mode["str1"] else 1)
+        if p.k_e[1]:
+            make(lambda t, y: p.stretch(y[0])[1], "str2", -1 if mode["str2"] else 1)
+        if mode["s"] != 0:
+            make(lambda t, y: y[1], "stop", -mode["s"])
+        else:
+            make(lambda t, y: self.torque_without_dry(t, y, mode) - self.static_level(y), "unstick+", 1)
+            make(lambda t, y: -self.torque_without_dry(t, y, mode) - self.static_level(y), "unstick-", 1)
+        return ev
+
+    def apply_event(self, name, t, y, mode):
+        mode = dict(mode)
+        if name in ("enter_ext", "leave_flex"):
+            mode["zone"] = 1 if name == "enter_ext" else 0
+        elif name in ("leave_ext", "enter_flex"):
+            mode["zone"] = 0 if name == "leave_ext" else -1
+        elif name in ("taut1", "taut2", "str1", "str2"):
+            mode[name] = not mode[name]
+        elif name == "stop":
+            y[1] = 0.0
+            mode = self.start_motion(t, y, mode)
+        elif name.startswith("unstick"):
+            mode["s"] = 1 if name == "unstick+" else -1
+        return mode
+
+    # ---------------------------------------------------------------- driver
+    def run(self, omega0, t_end, rtol=1e-9, atol=1e-11, max_events=20000):
+        """Simulates from the release (t = 0) at theta_rest with initial rate omega0 to t_end.
+        Returns the Trajectory (dense, with the list of located events)."""
+        n = 4 if self.reflex else 2
+        y = np.zeros(n)
+        y[0], y[1] = self.theta_rest, omega0
+        self.traj = Trajectory(self.theta_rest)
+        t = 0.0
+        mode = self.mode_from_state(t, y)
+        mode = self.start_motion(t, y, mode) if omega0 == 0.0 else dict(mode, s=1 if omega0 > 0 else -1)
+        max_len = self.p.reflex_delay if self.reflex else t_end
+        count = 0
+        stalled = 0
+        while t < t_end - 1e-12:
+            t1 = min(t_end, t + max_len)
+            if mode["s"] == 0 and not self.reflex and not self.time_dependent():
+                # Stuck, and nothing changes with time: stuck to the end.
+                self.traj.add(t, t_end, y.copy())
+                break
+            sol = solve_ivp(lambda tt, yy: self.rhs(tt, yy, mode), (t, t1), y, method="DOP853",
+                            rtol=rtol, atol=atol, dense_output=True, events=self.events(mode))
+            if sol.status < 0:
+                raise RuntimeError(f"integration failed at t = {t}: {sol.message}")
+            piece = sol.sol if mode["s"] != 0 or self.reflex else sol.y[:, -1].copy()
+            if sol.status == 1:
+                hits = [(te[0], k) for k, te in enumerate(sol.t_events) if len(te)]
+                te, k = min(hits)
+                name = self.events(mode)[k].name
+                y = sol.y_events[k][0].copy()
+                self.traj.add(t, te, piece)
+                self.traj.events.append((te, name))
+                mode = self.apply_event(name, te, y, mode)
+                stalled = stalled + 1 if te - t < 1e-12 else 0
+                if stalled > 3 and name == "stop":
+                    # Zero-length turns at a turning point: the arm is at rest (numerically
+                    # at equilibrium); hold it.
+                    mode["s"] = 0
+                t = te
+                count += 1
+                if count > max_events:
+                    raise RuntimeError(f"more than {max_events} switching events (chattering?)")
+            else:
+                self.traj.add(t, t1, piece)
+                t, y = t1, sol.y[:, -1].copy()
+        return self.traj
+
+    def time_dependent(self):
+        return bool(self.p.k_thix or self.p.b_transient)
