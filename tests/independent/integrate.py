@@ -187,13 +187,13 @@ class FreeFall:
         return mode
 
     # ---------------------------------------------------------------- driver
-    def run(self, omega0, t_end, rtol=1e-9, atol=1e-11, max_events=20000):
-        """Simulates from the release (t = 0) at theta_rest with initial rate omega0 to t_end.
-        Returns the Trajectory (dense, with the list of located events)."""
+    def run(self, omega0, t_end, theta_start=None, rtol=1e-9, atol=1e-11, max_events=20000):
+        """Simulates from the release (t = 0) at theta_start (default: the rest angle) with
+        initial rate omega0 to t_end. Returns the Trajectory (dense, with the located events)."""
         n = 4 if self.reflex else 2
         y = np.zeros(n)
-        y[0], y[1] = self.theta_rest, omega0
-        self.traj = Trajectory(self.theta_rest)
+        y[0], y[1] = (self.theta_rest if theta_start is None else theta_start), omega0
+        self.traj = Trajectory(y[0])
         t = 0.0
         mode = self.mode_from_state(t, y)
         mode = self.start_motion(t, y, mode) if omega0 == 0.0 else dict(mode, s=1 if omega0 > 0 else -1)
@@ -232,6 +232,16 @@ class FreeFall:
                 self.traj.add(t, t1, piece)
                 t, y = t1, sol.y[:, -1].copy()
         return self.traj
+
+    def rest_acceleration(self):
+        """Angular acceleration just after a release from rest at the rest angle (dry
+        friction against the motion) [rad/s^2]."""
+        y = np.zeros(4 if self.reflex else 2)
+        y[0] = self.theta_rest
+        mode = self.mode_from_state(0.0, y)
+        tau = self.torque_without_dry(0.0, y, mode)
+        dry = self.p.dry_friction_level(y[0])
+        return math.copysign(max(0.0, abs(tau) - dry), tau) / self.J
 
     def time_dependent(self):
         return bool(self.p.k_thix or self.p.b_transient)
