@@ -206,8 +206,9 @@ class FreeFall:
                 # Stuck, and nothing changes with time: stuck to the end.
                 self.traj.add(t, t_end, y.copy())
                 break
-            sol = solve_ivp(lambda tt, yy: self.rhs(tt, yy, mode), (t, t1), y, method="DOP853",
-                            rtol=rtol, atol=atol, dense_output=True, events=self.events(mode))
+            with np.errstate(invalid="ignore", divide="ignore"):  # 0/0 error norm while stuck
+                sol = solve_ivp(lambda tt, yy: self.rhs(tt, yy, mode), (t, t1), y, method="DOP853",
+                                rtol=rtol, atol=atol, dense_output=True, events=self.events(mode))
             if sol.status < 0:
                 raise RuntimeError(f"integration failed at t = {t}: {sol.message}")
             piece = sol.sol if mode["s"] != 0 or self.reflex else sol.y[:, -1].copy()
