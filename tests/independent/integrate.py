@@ -120,11 +120,7 @@ class FreeFall:
 
     # ---------------------------------------------------------------- modes and events
     def mode_from_state(self, t, y):
-        zone = 1 if y[0] > self.p.theta_lim1 else (-1 if y[0] < self.p.theta_lim2 else 0)
-        dr = self.drives(y)
-        s1, s2 = self.p.stretch(y[0])
-        return {"zone": zone, "taut1": dr[0] > 0, "taut2": dr[1] > 0,
-                "str1": s1 > 0, "str2": s2 > 0, "s": 0}
+        return self.resync(t, y, {"s": 0})
 
     def static_level(self, y):
         """Torque the arm at rest withstands: static friction, at least the kinetic level,
@@ -139,6 +135,47 @@ class FreeFall:
         if abs(tau) <= self.static_level(y):
             return mode
         mode["s"] = 1 if tau > 0 else -1
+        return mode
+
+    def has_muscle(self, i):
+        """Whether muscle i can carry force at all (otherwise its drive is identically 0
+        and its slack surface is no surface)."""
+        p = self.p
+        k, b = (p.k_m1, p.b_m1) if i == 0 else (p.k_m2, p.b_m2)
+        return bool(k or b or p.k_e[i] or self.tone[i] or self.reflex)
+
+    def switches(self):
+        """(flag, g(t, y)) of the state-defined switching surfaces: the flag is g > 0."""
+        p = self.p
+        out = [("ext", lambda t, y: y[0] - p.theta_lim1), ("flex", lambda t, y: p.theta_lim2 - y[0])]
+        for i, key in ((0, "taut1"), (1, "taut2")):
+            if self.has_muscle(i):
+                out.append((key, lambda t, y, i=i: self.drives(y)[i]))
+        for i, key in ((0, "str1"), (1, "str2")):
+            if p.k_e[i]:
+                out.append((key, lambda t, y, i=i: p.stretch(y[0])[i]))
+        return out
+
+    def resync(self, t, y, mode):
+        """Sets every state-defined flag from the state. Two surfaces can be crossed at the
+        same instant (a tendon goes slack exactly where the stretch changes sign when its
+        damper is off), and solve_ivp stops at only one of them: so after every event each
+        flag is re-derived, and a function sitting on its surface is decided by where the
+        flow takes it in the next microseconds."""
+        mode = dict(mode)
+        ahead = None
+        for key, g in self.switches():
+            v = g(t, y)
+            if abs(v) <= 1e-9:
+                if ahead is None:
+                    h = 1e-6
+                    y1 = y + h * self.rhs(t, y, mode)
+                    ahead = (t + 2 * h, y1 + h * self.rhs(t + h, y1, mode))
+                v = g(*ahead)
+            mode[key] = v > 0 if v != 0 else mode.get(key, False)
+        mode["zone"] = 1 if mode["ext"] else (-1 if mode["flex"] else 0)
+        for key in ("taut1", "taut2", "str1", "str2"):
+            mode.setdefault(key, False)
         return mode
 
     def events(self, mode):
@@ -158,12 +195,9 @@ class FreeFall:
             make(lambda t, y: y[0] - p.theta_lim1, "leave_ext", -1)
         else:
             make(lambda t, y: y[0] - p.theta_lim2, "leave_flex", 1)
-        make(lambda t, y: self.drives(y)[0], "taut1", -1 if mode["taut1"] else 1)
-        make(lambda t, y: self.drives(y)[1], "taut2", -1 if mode["taut2"] else 1)
-        if p.k_e[0]:
-            make(lambda t, y: p.stretch(y[0])[0], "str1", -1 if mode["str1"] else 1)
-        if p.k_e[1]:
-            make(lambda t, y: p.stretch(y[0])[1], "str2", -1 if mode["str2"] else 1)
+        for key, g in self.switches():
+            if key not in ("ext", "flex"):
+                make(g, key, -1 if mode[key] else 1)
         if mode["s"] != 0:
             make(lambda t, y: y[1], "stop", -mode["s"])
         else:
@@ -174,17 +208,17 @@ class FreeFall:
     def apply_event(self, name, t, y, mode):
         mode = dict(mode)
         if name in ("enter_ext", "leave_flex"):
-            mode["zone"] = 1 if name == "enter_ext" else 0
+            mode["zone"], mode["ext"], mode["flex"] = (1, True, False) if name == "enter_ext" else (0, False, False)
         elif name in ("leave_ext", "enter_flex"):
-            mode["zone"] = 0 if name == "leave_ext" else -1
+            mode["zone"], mode["ext"], mode["flex"] = (0, False, False) if name == "leave_ext" else (-1, False, True)
         elif name in ("taut1", "taut2", "str1", "str2"):
             mode[name] = not mode[name]
         elif name == "stop":
             y[1] = 0.0
-            mode = self.start_motion(t, y, mode)
+            mode = self.start_motion(t, y, self.resync(t, y, dict(mode, s=0)))
         elif name.startswith("unstick"):
             mode["s"] = 1 if name == "unstick+" else -1
-        return mode
+        return self.resync(t, y, mode)
 
     # ---------------------------------------------------------------- driver
     def run(self, omega0, t_end, theta_start=None, rtol=1e-9, atol=1e-11, max_events=20000):
