@@ -43,6 +43,9 @@ add_test(NAME install_and_consume
     -DGENERATOR=${CMAKE_GENERATOR}
     -P ${CMAKE_CURRENT_SOURCE_DIR}/consumer/run_consumer.cmake)
 
+# The independent generator's physics checks and harness smoke run (label independent).
+add_subdirectory(independent)
+
 # Hardening: the bad-input catalogue, kill, determinism and valgrind tests.
 if(ARMFIT_BUILD_APPS)
   include(${CMAKE_CURRENT_SOURCE_DIR}/hardening.cmake)
