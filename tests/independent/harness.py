@@ -36,19 +36,35 @@ SUBJECTS = ["P1", "P2", "P3", "P4"]
 
 
 def plan(draws, clean, seed):
-    """The list of (name, mechanism, subject, seed, u) of a run: deterministic in seed."""
+    """The list of (name, mechanism, subject, seed, u) of a run: deterministic in seed.
+    Ordered in rounds so that a run cut short is still balanced: each round has one draw of
+    every mechanism (the middle third of the magnitude range first, then the top, then the
+    bottom) and its share of the clean draws."""
     rng = np.random.default_rng(seed)
-    out = []
+    by_mech = {}
     for mech in effects.CATALOGUE_MECHANISMS + effects.OUTSIDE_MECHANISMS:
+        by_mech[mech] = []
         for j in range(draws):
             u = (j + float(rng.uniform())) / draws
             subj = SUBJECTS[int(rng.integers(4))]
             s = int(rng.integers(1, 10 ** 6))
-            out.append((f"{mech}_{subj}_s{s}", mech, subj, s, u))
+            by_mech[mech].append((f"{mech}_{subj}_s{s}", mech, subj, s, u))
+    cleans = []
     for j in range(clean):
         subj = SUBJECTS[int(rng.integers(4))]
         s = int(rng.integers(1, 10 ** 6))
-        out.append((f"none_{subj}_s{s}", "none", subj, s, None))
+        cleans.append((f"none_{subj}_s{s}", "none", subj, s, None))
+    order = sorted(range(draws), key=lambda j: (j != draws // 2, -j))  # middle, top, ..., bottom
+    out = []
+    for r, j in enumerate(order):
+        share = cleans[r * clean // draws:(r + 1) * clean // draws]
+        row = [by_mech[m][j] for m in by_mech]
+        step = max(1, len(row) // max(1, len(share)))
+        for i, c in enumerate(share):  # spread the clean draws through the round
+            row.insert(min(len(row), i * (step + 1)), c)
+        out += row
+    if draws == 0:
+        out = cleans
     return out
 
 
@@ -271,6 +287,7 @@ def main(argv=None):
     ap.add_argument("--report", help="write the markdown report here")
     ap.add_argument("--records", help="write one JSON record per protocol here (JSON lines)")
     ap.add_argument("--keep", action="store_true", help="keep the recordings")
+    ap.add_argument("--resume", action="store_true", help="reuse the records of --records already there (same plan)")
     ap.add_argument("--smoke", action="store_true", help="one clean protocol: check the harness parses armfit's result")
     a = ap.parse_args(argv)
     os.makedirs(a.work, exist_ok=True)
@@ -279,8 +296,16 @@ def main(argv=None):
     todo = plan(a.draws, a.clean, a.seed)
     if a.only:
         todo = [t for t in todo if t[1] == a.only]
-    records = []
+    records, done = [], {}
+    if a.resume and a.records and os.path.exists(a.records):
+        with open(a.records) as fh:
+            for line in fh:
+                r = json.loads(line)
+                done[r["name"]] = r
     for i, (name, mech, subj, seed, u) in enumerate(todo, 1):
+        if name in done:
+            records.append(done[name])
+            continue
         rec = run_one(a.armfit, a.work, name, mech, subj, seed, u, keep=a.keep)
         records.append(rec)
         if a.records:
