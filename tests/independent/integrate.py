@@ -156,15 +156,18 @@ class FreeFall:
                 out.append((key, lambda t, y, i=i: p.stretch(y[0])[i]))
         return out
 
-    def resync(self, t, y, mode):
+    def resync(self, t, y, mode, fired=None):
         """Sets every state-defined flag from the state. Two surfaces can be crossed at the
         same instant (a tendon goes slack exactly where the stretch changes sign when its
         damper is off), and solve_ivp stops at only one of them: so after every event each
         flag is re-derived, and a function sitting on its surface is decided by where the
-        flow takes it in the next microseconds."""
+        flow takes it in the next microseconds. The flag of the event that fired is left as
+        the event set it."""
         mode = dict(mode)
         ahead = None
         for key, g in self.switches():
+            if key == fired:
+                continue  # the event itself decided this one (a tangential touch included)
             v = g(t, y)
             if abs(v) <= 1e-9:
                 if ahead is None:
@@ -218,7 +221,8 @@ class FreeFall:
             mode = self.start_motion(t, y, self.resync(t, y, dict(mode, s=0)))
         elif name.startswith("unstick"):
             mode["s"] = 1 if name == "unstick+" else -1
-        return self.resync(t, y, mode)
+        fired = {"enter_ext": "ext", "leave_ext": "ext", "enter_flex": "flex", "leave_flex": "flex"}.get(name, name)
+        return self.resync(t, y, mode, fired)
 
     # ---------------------------------------------------------------- driver
     def run(self, omega0, t_end, theta_start=None, rtol=1e-9, atol=1e-11, max_events=20000):
