@@ -1,0 +1,286 @@
+"""Event-driven integration of one free fall: SciPy's DOP853 between switching surfaces,
+each surface located as a root by solve_ivp's event machinery and the integration restarted
+there with the new mode (model notes: "locate them as roots and restart").
+
+Surfaces: theta = theta_lim1 and theta_lim2 (limit springs), theta' = 0 (the one-sided limit
+dampers, dry friction and stiction), a muscle's drive = 0 (tendon slack), a muscle's stretch
+= 0 when its exponential term is on. Each event function carries the direction in which the
+current mode can leave, so a restart exactly on a surface does not fire it again.
+
+Stiction: at theta' = 0 the arm sticks while |torque| <= tau_s (static friction), and starts
+moving in the direction of the torque once |torque| exceeds it; while moving the friction is
+the kinetic tau_k against the motion (no smoothing).
+
+Stretch reflex (a delay equation): tau_a a_i' = max(0, v_i(t - delay) - threshold) - a_i,
+F_reflex,i = g_r a_i, v_i the lengthening velocity of muscle i. Solved by the method of steps:
+no integration interval is longer than the delay, so v(t - delay) always comes from the dense
+output of intervals already finished (or from the rest before the release).
+"""
+
+import bisect
+import math
+
+import numpy as np
+from scipy.integrate import solve_ivp
+
+
+REST_TORQUE = 1e-6  # N m: 2e-8 rad off equilibrium at a limit stiffness of 50 N m/rad
+
+
+class Trajectory:
+    """Piecewise dense output of a simulated trial, time from the release."""
+
+    def __init__(self, theta0):
+        self.starts = []
+        self.ends = []
+        self.pieces = []  # OdeSolution, or a constant state vector while stuck
+        self.theta0 = theta0
+        self.events = []  # (t, name)
+
+    def add(self, t0, t1, piece):
+        if t1 > t0:
+            self.starts.append(t0)
+            self.ends.append(t1)
+            self.pieces.append(piece)
+
+    def state(self, t):
+        """(theta, omega) at time t; the rest state before the release."""
+        if t <= 0.0 or not self.starts:
+            return self.theta0, 0.0
+        i = bisect.bisect_right(self.starts, t) - 1
+        i = max(0, min(i, len(self.pieces) - 1))
+        p = self.pieces[i]
+        y = p if isinstance(p, np.ndarray) else p(min(t, self.ends[i]))
+        return float(y[0]), float(y[1])
+
+    def sample(self, times):
+        """theta and omega at an array of times (>= 0)."""
+        times = np.asarray(times, dtype=float)
+        theta = np.full(times.shape, self.theta0)
+        omega = np.zeros(times.shape)
+        idx = np.searchsorted(np.asarray(self.starts), times, side="right") - 1
+        for i in np.unique(idx[idx >= 0]):
+            m = idx == i
+            p = self.pieces[i]
+            if isinstance(p, np.ndarray):
+                theta[m], omega[m] = p[0], p[1]
+            else:
+                y = p(np.minimum(times[m], self.ends[i]))
+                theta[m], omega[m] = y[0], y[1]
+        return theta, omega
+
+
+class FreeFall:
+    """One trial: physics, experiment, load, rest angle, per-trial tone forces."""
+
+    def __init__(self, phys, experiment, load, theta_rest, tone=(0.0, 0.0)):
+        self.p = phys
+        self.e = experiment
+        self.load = load
+        self.theta_rest = theta_rest
+        self.tone = tone
+        self.J = phys.J(load)
+        self.reflex = phys.g_r > 0.0
+        self.traj = None
+
+    # ---------------------------------------------------------------- forces
+    def delayed_lengthening(self, t):
+        th, om = self.traj.state(t - self.p.reflex_delay)
+        return self.p.dl1(th) * om, self.p.dl2(th) * om
+
+    def active(self, y):
+        """Contractile force per muscle: residual tone plus the reflex."""
+        if not self.reflex:
+            return self.tone
+        return (self.tone[0] + self.p.g_r * y[2], self.tone[1] + self.p.g_r * y[3])
+
+    def drives(self, y):
+        act = self.active(y)
+        return (self.p.muscle_drive(0, y[0], y[1], act[0]), self.p.muscle_drive(1, y[0], y[1], act[1]))
+
+    def torque_without_dry(self, t, y, mode):
+        dr = self.drives(y)
+        forces = (dr[0] if mode["taut1"] else 0.0, dr[1] if mode["taut2"] else 0.0)
+        tau = self.p.smooth_torque(y[0], y[1], t, self.e, self.load, forces, self.theta_rest)
+        return tau + self.p.limit_torque(y[0], y[1], mode["zone"], mode["s"])
+
+    def rhs(self, t, y, mode):
+        out = np.zeros(len(y))
+        if self.reflex:
+            v = self.delayed_lengthening(t)
+            th = self.p.reflex_threshold
+            out[2] = (max(0.0, v[0] - th) - y[2]) / self.p.reflex_tau
+            out[3] = (max(0.0, v[1] - th) - y[3]) / self.p.reflex_tau
+        if mode["s"] == 0:  # stuck
+            return out
+        tau = self.torque_without_dry(t, y, mode) - mode["s"] * self.p.dry_friction_level(y[0])
+        out[0] = y[1]
+        out[1] = tau / self.J
+        return out
+
+    # ---------------------------------------------------------------- modes and events
+    def mode_from_state(self, t, y):
+        return self.resync(t, y, {"s": 0})
+
+    def static_level(self, y):
+        """Torque the arm at rest withstands: static friction, at least the kinetic level,
+        and at least REST_TORQUE (an arm that stops within 1e-6 N m of equilibrium has come
+        to rest; integrating on would only chatter about the equilibrium)."""
+        return max(self.p.tau_s, self.p.dry_friction_level(y[0]), REST_TORQUE)
+
+    def start_motion(self, t, y, mode):
+        """At theta' = 0: stick, or move the way the torque pushes."""
+        mode = dict(mode, s=0)
+        tau = self.torque_without_dry(t, y, mode)
+        if abs(tau) <= self.static_level(y):
+            return mode
+        mode["s"] = 1 if tau > 0 else -1
+        return mode
+
+    def has_muscle(self, i):
+        """Whether muscle i can carry force at all (otherwise its drive is identically 0
+        and its slack surface is no surface)."""
+        p = self.p
+        k, b = (p.k_m1, p.b_m1) if i == 0 else (p.k_m2, p.b_m2)
+        return bool(k or b or p.k_e[i] or self.tone[i] or self.reflex)
+
+    def switches(self):
+        """(flag, g(t, y)) of the state-defined switching surfaces: the flag is g > 0."""
+        p = self.p
+        out = [("ext", lambda t, y: y[0] - p.theta_lim1), ("flex", lambda t, y: p.theta_lim2 - y[0])]
+        for i, key in ((0, "taut1"), (1, "taut2")):
+            if self.has_muscle(i):
+                out.append((key, lambda t, y, i=i: self.drives(y)[i]))
+        for i, key in ((0, "str1"), (1, "str2")):
+            if p.k_e[i]:
+                out.append((key, lambda t, y, i=i: p.stretch(y[0])[i]))
+        return out
+
+    def resync(self, t, y, mode, fired=None):
+        """Sets every state-defined flag from the state. Two surfaces can be crossed at the
+        same instant (a tendon goes slack exactly where the stretch changes sign when its
+        damper is off), and solve_ivp stops at only one of them: so after every event each
+        flag is re-derived, and a function sitting on its surface is decided by where the
+        flow takes it in the next microseconds. The flag of the event that fired is left as
+        the event set it."""
+        mode = dict(mode)
+        ahead = None
+        for key, g in self.switches():
+            if key == fired:
+                continue  # the event itself decided this one (a tangential touch included)
+            v = g(t, y)
+            if abs(v) <= 1e-9:
+                if ahead is None:
+                    h = 1e-6
+                    y1 = y + h * self.rhs(t, y, mode)
+                    ahead = (t + 2 * h, y1 + h * self.rhs(t + h, y1, mode))
+                v = g(*ahead)
+            mode[key] = v > 0 if v != 0 else mode.get(key, False)
+        mode["zone"] = 1 if mode["ext"] else (-1 if mode["flex"] else 0)
+        for key in ("taut1", "taut2", "str1", "str2"):
+            mode.setdefault(key, False)
+        return mode
+
+    def events(self, mode):
+        p = self.p
+        ev = []
+
+        def make(fn, name, direction):
+            fn.terminal = True
+            fn.direction = direction
+            fn.name = name
+            ev.append(fn)
+
+        if mode["zone"] == 0:
+            make(lambda t, y: y[0] - p.theta_lim1, "enter_ext", 1)
+            make(lambda t, y: y[0] - p.theta_lim2, "enter_flex", -1)
+        elif mode["zone"] > 0:
+            make(lambda t, y: y[0] - p.theta_lim1, "leave_ext", -1)
+        else:
+            make(lambda t, y: y[0] - p.theta_lim2, "leave_flex", 1)
+        for key, g in self.switches():
+            if key not in ("ext", "flex"):
+                make(g, key, -1 if mode[key] else 1)
+        if mode["s"] != 0:
+            make(lambda t, y: y[1], "stop", -mode["s"])
+        else:
+            make(lambda t, y: self.torque_without_dry(t, y, mode) - self.static_level(y), "unstick+", 1)
+            make(lambda t, y: -self.torque_without_dry(t, y, mode) - self.static_level(y), "unstick-", 1)
+        return ev
+
+    def apply_event(self, name, t, y, mode):
+        mode = dict(mode)
+        if name in ("enter_ext", "leave_flex"):
+            mode["zone"], mode["ext"], mode["flex"] = (1, True, False) if name == "enter_ext" else (0, False, False)
+        elif name in ("leave_ext", "enter_flex"):
+            mode["zone"], mode["ext"], mode["flex"] = (0, False, False) if name == "leave_ext" else (-1, False, True)
+        elif name in ("taut1", "taut2", "str1", "str2"):
+            mode[name] = not mode[name]
+        elif name == "stop":
+            y[1] = 0.0
+            mode = self.start_motion(t, y, self.resync(t, y, dict(mode, s=0)))
+        elif name.startswith("unstick"):
+            mode["s"] = 1 if name == "unstick+" else -1
+        fired = {"enter_ext": "ext", "leave_ext": "ext", "enter_flex": "flex", "leave_flex": "flex"}.get(name, name)
+        return self.resync(t, y, mode, fired)
+
+    # ---------------------------------------------------------------- driver
+    def run(self, omega0, t_end, theta_start=None, rtol=1e-9, atol=1e-11, max_events=20000):
+        """Simulates from the release (t = 0) at theta_start (default: the rest angle) with
+        initial rate omega0 to t_end. Returns the Trajectory (dense, with the located events)."""
+        n = 4 if self.reflex else 2
+        y = np.zeros(n)
+        y[0], y[1] = (self.theta_rest if theta_start is None else theta_start), omega0
+        self.traj = Trajectory(y[0])
+        t = 0.0
+        mode = self.mode_from_state(t, y)
+        mode = self.start_motion(t, y, mode) if omega0 == 0.0 else dict(mode, s=1 if omega0 > 0 else -1)
+        max_len = self.p.reflex_delay if self.reflex else t_end
+        count = 0
+        stalled = 0
+        while t < t_end - 1e-12:
+            t1 = min(t_end, t + max_len)
+            if mode["s"] == 0 and not self.reflex and not self.time_dependent():
+                # Stuck, and nothing changes with time: stuck to the end.
+                self.traj.add(t, t_end, y.copy())
+                break
+            with np.errstate(invalid="ignore", divide="ignore"):  # 0/0 error norm while stuck
+                sol = solve_ivp(lambda tt, yy: self.rhs(tt, yy, mode), (t, t1), y, method="DOP853",
+                                rtol=rtol, atol=atol, dense_output=True, events=self.events(mode))
+            if sol.status < 0:
+                raise RuntimeError(f"integration failed at t = {t}: {sol.message}")
+            piece = sol.sol if mode["s"] != 0 or self.reflex else sol.y[:, -1].copy()
+            if sol.status == 1:
+                hits = [(te[0], k) for k, te in enumerate(sol.t_events) if len(te)]
+                te, k = min(hits)
+                name = self.events(mode)[k].name
+                y = sol.y_events[k][0].copy()
+                self.traj.add(t, te, piece)
+                self.traj.events.append((te, name))
+                mode = self.apply_event(name, te, y, mode)
+                stalled = stalled + 1 if te - t < 1e-12 else 0
+                if stalled > 3 and name == "stop":
+                    # Zero-length turns at a turning point: the arm is at rest (numerically
+                    # at equilibrium); hold it.
+                    mode["s"] = 0
+                t = te
+                count += 1
+                if count > max_events:
+                    raise RuntimeError(f"more than {max_events} switching events (chattering?)")
+            else:
+                self.traj.add(t, t1, piece)
+                t, y = t1, sol.y[:, -1].copy()
+        return self.traj
+
+    def rest_acceleration(self):
+        """Angular acceleration just after a release from rest at the rest angle (dry
+        friction against the motion) [rad/s^2]."""
+        y = np.zeros(4 if self.reflex else 2)
+        y[0] = self.theta_rest
+        mode = self.mode_from_state(0.0, y)
+        tau = self.torque_without_dry(0.0, y, mode)
+        dry = self.p.dry_friction_level(y[0])
+        return math.copysign(max(0.0, abs(tau) - dry), tau) / self.J
+
+    def time_dependent(self):
+        return bool(self.p.k_thix or self.p.b_transient)
