@@ -8,6 +8,7 @@
 #include <random>
 #include <string>
 
+#include "io/yaml_document.hpp"
 #include "pipeline/results_folder_name.hpp"
 
 namespace fs = std::filesystem;
@@ -52,7 +53,7 @@ TEST_CASE("results folder name: any bytes stay inside results/", "[results_folde
     for (int n = length(rng); n > 0; --n)
       name.push_back(coin(rng) ? special[pick(rng)] : static_cast<char>(any_byte(rng)));
     const std::string f = results_folder_name(name);
-    INFO(armfit::quoted_name(name) << " -> " << armfit::quoted_name(f));
+    INFO(armfit::quote_text(name) << " -> " << armfit::quote_text(f));
     REQUIRE(!f.empty());
     REQUIRE(f.size() <= 100);
     REQUIRE(f.find_first_of(std::string("/\\\0", 3)) == std::string::npos);

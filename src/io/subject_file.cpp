@@ -7,7 +7,6 @@
 #include "io/text_file.hpp"
 #include "io/yaml_document.hpp"
 
-#include <yaml-cpp/eventhandler.h>
 #include <yaml-cpp/yaml.h>
 
 #include <algorithm>
@@ -19,7 +18,6 @@
 #include <initializer_list>
 #include <map>
 #include <optional>
-#include <sstream>
 #include <stdexcept>
 #include <system_error>
 

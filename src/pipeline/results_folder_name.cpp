@@ -1,7 +1,5 @@
 #include "pipeline/results_folder_name.hpp"
 
-#include <fmt/format.h>
-
 namespace armfit {
 
 std::string results_folder_name(std::string_view name) {
@@ -30,22 +28,6 @@ std::string results_folder_name(std::string_view name) {
     out.resize(cut);
   }
   return out.empty() ? "subject" : out;
-}
-
-std::string quoted_name(std::string_view name) {
-  std::string out = "\"";
-  for (const char ch : name) {
-    const unsigned char c = static_cast<unsigned char>(ch);
-    if (ch == '"' || ch == '\\') {
-      out.push_back('\\');
-      out.push_back(ch);
-    } else if (c < 0x20 || c == 0x7f) {
-      out += fmt::format("\\x{:02x}", c);
-    } else {
-      out.push_back(ch);
-    }
-  }
-  return out + "\"";
 }
 
 }  // namespace armfit

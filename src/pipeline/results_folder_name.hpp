@@ -16,8 +16,4 @@ namespace armfit {
 /// like P1, S-03 or Müller.
 std::string results_folder_name(std::string_view name);
 
-/// `name` in double quotes for a one-line message: '"' and '\' escaped, control bytes as
-/// \xNN (a newline in a name must not break the message).
-std::string quoted_name(std::string_view name);
-
 }  // namespace armfit

@@ -14,6 +14,7 @@
 #include "fit/uncertainty.hpp"
 #include "io/input_error.hpp"
 #include "io/subject_file.hpp"
+#include "io/yaml_document.hpp"
 #include "pipeline/results_folder_name.hpp"
 #include "recordings/session.hpp"
 #include "report/fit_report.hpp"
@@ -99,7 +100,7 @@ SubjectRunSummary run_subject_fit(const SubjectRunOptions& o) {
     if (log && folder != loaded.subject.name)
       fmt::print(*log, "warning: subject name {} is not usable as a folder name; results go to {}/ (--out "
                        "chooses the folder)\n",
-                 quoted_name(loaded.subject.name), summary.out_dir.string());
+                 quote_text(loaded.subject.name), summary.out_dir.string());
   }
   {  // The results folder, before any work: a folder that cannot be made is bad input.
     std::error_code ec;
