@@ -7,9 +7,12 @@
 #include "io/text_file.hpp"
 #include "io/yaml_document.hpp"
 
+<<<<<<< HEAD
 #include <sys/stat.h>
 
 #include <yaml-cpp/eventhandler.h>
+=======
+>>>>>>> wip-names
 #include <yaml-cpp/yaml.h>
 
 #include <algorithm>
@@ -22,7 +25,6 @@
 #include <initializer_list>
 #include <map>
 #include <optional>
-#include <sstream>
 #include <stdexcept>
 #include <system_error>
 

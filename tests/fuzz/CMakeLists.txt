@@ -19,12 +19,14 @@ set(ARMFIT_FUZZ_SEEDS_vicon ${ARMFIT_FUZZ_DIR}/corpus/vicon ${ARMFIT_TESTDATA}/v
 # Names as they reach the figures: the hostile names and the subject files (any bytes).
 set(ARMFIT_FUZZ_SEEDS_gnuplot ${ARMFIT_FUZZ_DIR}/corpus/gnuplot ${ARMFIT_TESTDATA}/bad)
 
-# fuzz_gnuplot needs only report/gnuplot.cpp: it builds in seconds, without the engine.
+# fuzz_gnuplot needs only report/gnuplot.cpp and the two file helpers it calls: it builds in
+# seconds, without the engine.
 function(armfit_fuzz_link target t)
   if(t STREQUAL "gnuplot")
-    target_sources(${target} PRIVATE ${PROJECT_SOURCE_DIR}/src/report/gnuplot.cpp)
+    target_sources(${target} PRIVATE ${PROJECT_SOURCE_DIR}/src/report/gnuplot.cpp
+      ${PROJECT_SOURCE_DIR}/src/io/complete_file.cpp ${PROJECT_SOURCE_DIR}/src/io/stale_files.cpp)
     target_include_directories(${target} PRIVATE ${PROJECT_SOURCE_DIR}/src)
-    target_link_libraries(${target} PRIVATE fmt::fmt)
+    target_link_libraries(${target} PRIVATE fmt::fmt nlohmann_json::nlohmann_json)
   else()
     target_link_libraries(${target} PRIVATE armfit::engine)
   endif()
