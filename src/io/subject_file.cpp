@@ -7,12 +7,8 @@
 #include "io/text_file.hpp"
 #include "io/yaml_document.hpp"
 
-<<<<<<< HEAD
 #include <sys/stat.h>
 
-#include <yaml-cpp/eventhandler.h>
-=======
->>>>>>> wip-names
 #include <yaml-cpp/yaml.h>
 
 #include <algorithm>
