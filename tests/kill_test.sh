@@ -55,6 +55,13 @@ complete() {  # FILE: complete by its kind?
   esac
 }
 
+# gnuplot_children PID: the pids of PID's gnuplot children, from /proc/*/stat (pid, (comm),
+# state, ppid): no procps needed, which a minimal Debian lacks. Through cat, which goes on
+# past a process that ended since the glob (mawk would stop there).
+gnuplot_children() {
+  cat /proc/[0-9]*/stat 2> /dev/null | awk -v parent="$1" '$2 == "(gnuplot)" && $4 == parent { print $1 }'
+}
+
 failures=0
 problem() { echo "  $sig $i at $moment: $1"; failures=$((failures + 1)); }
 
@@ -80,18 +87,19 @@ for i in $(seq 1 "$kills"); do
   [ -d "$out.interrupted" ] && printf 't,x\n0,1\n' > "$out.interrupted/fit_exp9_9kg.csv"
   "$cli" --subject "$subject" --out "$out" $fast > "$work/run$i.log" 2>&1 &
   pid=$!
+  g=""
   if [ "$figure_moment" = 1 ]; then
-    # while gnuplot draws figure k (k = 1, 2, 3: recordings figures, then fit.png)
-    want=$(( (i % 3) + 1 )) seen="" moment="figure $want"
-    deadline=$(awk -v t="$(now)" -v d="$duration" 'BEGIN { print t + 3 * d + 5 }')
-    while kill -0 "$pid" 2> /dev/null; do
-      g=$(pgrep -P "$pid" -x gnuplot | head -1)
-      if [ -n "$g" ] && [[ " $seen " != *" $g "* ]]; then
-        seen="$seen $g"
-        [ "$(echo $seen | wc -w)" -ge "$want" ] && break
+    # while gnuplot draws figure k (k = 1, 2, 3: recordings figures, then fit.png); polled
+    # as fast as /proc can be read (bash's clock, no process per check but the scan)
+    want=$(( (i % 3) + 1 )) seen=0 last="" moment="figure $want"
+    deadline=$(( ${EPOCHREALTIME/./} + 3000000 * ${duration%.*} + 8000000 ))
+    while kill -0 "$pid" 2> /dev/null && [ "${EPOCHREALTIME/./}" -lt "$deadline" ]; do
+      g=$(gnuplot_children "$pid" | head -1)
+      if [ -n "$g" ] && [ "$g" != "$last" ]; then
+        last=$g seen=$((seen + 1))
+        [ "$seen" -ge "$want" ] && break
       fi
-      awk -v t="$(now)" -v d="$deadline" 'BEGIN { exit !(t > d) }' && break
-      sleep 0.01
+      g=""
     done
   else
     # moment i of the first KILLS - NFIG over 1.1 x the run's duration, jittered by +-40 % of a slot
@@ -100,8 +108,10 @@ for i in $(seq 1 "$kills"); do
     sleep "$moment"
     moment="$moment s"
   fi
-  gnuplot_running=$(pgrep -P "$pid" -x gnuplot | wc -l)
   kill -s "$sig" -- "-$pid" 2> /dev/null
+  # gnuplot (in a group of its own) still there after the signal: it came while it drew
+  gnuplot_running=0
+  [ -n "$g" ] && kill -0 "$g" 2> /dev/null && gnuplot_running=1
   wait "$pid" 2> /dev/null
   rc=$?
   sleep 0.1  # a gnuplot child may still finish its temporary
