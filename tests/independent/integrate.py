@@ -244,9 +244,14 @@ class FreeFall:
                 # Stuck, and nothing changes with time: stuck to the end.
                 self.traj.add(t, t_end, y.copy())
                 break
-            with np.errstate(invalid="ignore", divide="ignore"):  # 0/0 error norm while stuck
-                sol = solve_ivp(lambda tt, yy: self.rhs(tt, yy, mode), (t, t1), y, method="DOP853",
-                                rtol=rtol, atol=atol, dense_output=True, events=self.events(mode))
+            # DOP853; where it gives up (the reflex's kinked delayed feedback about a resting
+            # equilibrium can defeat its step control) the implicit Radau method takes over.
+            for method in ("DOP853", "Radau"):
+                with np.errstate(invalid="ignore", divide="ignore"):  # 0/0 error norm while stuck
+                    sol = solve_ivp(lambda tt, yy: self.rhs(tt, yy, mode), (t, t1), y, method=method,
+                                    rtol=rtol, atol=atol, dense_output=True, events=self.events(mode))
+                if sol.status >= 0:
+                    break
             if sol.status < 0:
                 raise RuntimeError(f"integration failed at t = {t}: {sol.message}")
             piece = sol.sol if mode["s"] != 0 or self.reflex else sol.y[:, -1].copy()
