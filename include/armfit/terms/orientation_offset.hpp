@@ -16,7 +16,7 @@ struct OrientationOffset {
   enum : std::size_t { phi, phi_exp };
   static constexpr std::array<ParamSpec, 2> params{{
       amplitude("phi", "rad", -0.35, 0.35, 0.02, 0.005, 0.12),
-      fixed_per_experiment("phi_exp", "rad", -0.35, 0.35, 0.02),
+      fixed_per_experiment("phi_exp", "rad", -0.35, 0.35, 0.02, 0.005, 0.12),
   }};
 
   template <typename T>

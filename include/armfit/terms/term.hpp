@@ -79,8 +79,8 @@ constexpr ParamSpec fixed_shape(std::string_view name, std::string_view unit, do
 
 /// An amplitude with one value per experiment, held at zero (not fitted).
 constexpr ParamSpec fixed_per_experiment(std::string_view name, std::string_view unit, double lower,
-                                         double upper, double scale) {
-  return {name, unit, lower, upper, scale, lower, upper, ParamKind::amplitude, false, true, 0.0, -1, lower < 0};
+                                         double upper, double scale, double phys_low, double phys_high) {
+  return {name, unit, lower, upper, scale, phys_low, phys_high, ParamKind::amplitude, false, true, 0.0, -1, lower < 0};
 }
 
 /// Number of experiments a per-experiment parameter holds values for.
