@@ -156,32 +156,32 @@ class Engine {
     return objective(point.passive, point.effects);
   }
 
-  /// Every free parameter of `point` (Layout order) with its standard error and 95 %
-  /// interval (within its bounds), from the sensitivity of the simulated `targets`.
-  std::vector<EffectParameterEstimate> estimates(const ModelPoint& point, const std::vector<std::size_t>& free_effects,
-                                                 const std::vector<std::size_t>& targets) {
-    Objective objective(subject_, subset(targets), pool_, solver_);
-    const Layout layout(free_effects);
-    std::vector<ConfigurationFit> scratch;
-    const SampleFunction simulate = [&](const std::vector<double>& x, std::vector<double>& out) {
-      const ModelPoint m = layout.unpack(x, point);
-      return simulated_samples(objective, m.passive, m.effects, out, scratch);
-    };
-    const std::vector<double> x = layout.pack(point);
-    const VectorUncertainty u =
-        estimate_uncertainty_vector(objective.targets(), simulate, x, layout.lo, layout.hi, layout.scale);
+  /// The free parameters x (Layout order) with their standard errors and 95 % intervals
+  /// (within the bounds).
+  static std::vector<EffectParameterEstimate> with_intervals(const Layout& layout, const std::vector<double>& x,
+                                                             const std::vector<double>& se) {
     std::vector<EffectParameterEstimate> out;
     for (std::size_t k = 0; k < x.size(); ++k) {
       EffectParameterEstimate e;
       e.name = layout.names[k];
       e.unit = layout.units[k];
       e.value = x[k];
-      e.se = u.se[k];
+      e.se = se[k];
       e.ci_low = std::max(e.value - 1.96 * e.se, layout.lo[k]);
       e.ci_high = std::min(e.value + 1.96 * e.se, layout.hi[k]);
       out.push_back(e);
     }
     return out;
+  }
+
+  /// Every free parameter of `point` with its standard error and 95 % interval, from the
+  /// sensitivity of the simulated `targets` (fit/uncertainty.hpp).
+  std::vector<EffectParameterEstimate> estimates(const ModelPoint& point, const std::vector<std::size_t>& free_effects,
+                                                 const std::vector<std::size_t>& targets) {
+    const LinearisedFit lin = linearise(point, free_effects, targets);
+    std::vector<std::size_t> every(targets.size());
+    for (std::size_t i = 0; i < every.size(); ++i) every[i] = i;
+    return with_intervals(Layout(free_effects), lin.x(), lin.subset_uncertainty(every, lin.x()).se);
   }
 
   /// The estimates of one term's parameters.
@@ -250,11 +250,10 @@ class Engine {
     test_agreement(check, partitions, layout.names, layout.scale, opt_.alpha / 2);
     std::vector<std::size_t> whole;
     for (std::size_t pos = 0; pos < fit_set.size(); ++pos) whole.push_back(pos);
-    const VectorUncertainty u = lin.subset_uncertainty(whole, lin.x());
     std::vector<double> lo, hi;
-    for (std::size_t k = 0; k < u.se.size(); ++k) {
-      lo.push_back(std::max(lin.x()[k] - 1.96 * u.se[k], layout.lo[k]));
-      hi.push_back(std::min(lin.x()[k] + 1.96 * u.se[k], layout.hi[k]));
+    for (const EffectParameterEstimate& e : with_intervals(layout, lin.x(), lin.subset_uncertainty(whole, lin.x()).se)) {
+      lo.push_back(e.ci_low);
+      hi.push_back(e.ci_high);
     }
     check.implausible = implausible_parameters(layout.names, layout.units, lin.x(), lo, hi);
     return check;
