@@ -126,6 +126,14 @@ AngleRecording parse_angle_csv(std::string_view raw, const std::string& file) {
   double spacings = 0;
   for (std::size_t i = 0; i + 1 < n; ++i) {
     const double m = std::max(1.0, std::round(steps[i] / step));
+    // A hole longer than a million samples is no hole in one recording (and would make the
+    // grid of the trial unbounded).
+    if (!(m <= 1e6)) {
+      fail(rec.line[i + 1], "t",
+           fmt::format("t = {} jumps {:.9g} s after the previous sample, more than a million times the usual step "
+                       "of {:.9g} s: not one recording",
+                       rec.t[i + 1], steps[i], step));
+    }
     spacings += m;
     if (std::abs(steps[i] - m * step) > spacing_tolerance * m * step) {
       fail(rec.line[i + 1], "t",
