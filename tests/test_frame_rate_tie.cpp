@@ -10,6 +10,7 @@
 
 #include "io/input_error.hpp"
 #include "io/subject_file.hpp"
+#include "file_text.hpp"
 #include "recordings/session.hpp"
 
 namespace fs = std::filesystem;
@@ -18,17 +19,8 @@ namespace {
 
 const std::string source = ARMFIT_SOURCE_DIR;
 
-std::string read(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
-
-void write(const fs::path& p, const std::string& text) {
-  std::ofstream out(p, std::ios::binary);
-  out << text;
-}
+using armfit_test::read;
+using armfit_test::write;
 
 /// data/P1.yaml with the given files as its recordings (experiment 2, 0 kg).
 fs::path subject_listing(const fs::path& dir, const std::vector<fs::path>& files) {
