@@ -55,8 +55,11 @@ target_compile_options(armfit_warnings INTERFACE
 add_library(armfit_dynamics INTERFACE)
 add_library(armfit::dynamics ALIAS armfit_dynamics)
 set_target_properties(armfit_dynamics PROPERTIES EXPORT_NAME dynamics)
+# armfit/version.hpp is generated from project(VERSION) into the build tree.
+configure_file(cmake/version.hpp.in ${PROJECT_BINARY_DIR}/include/armfit/version.hpp @ONLY)
 target_include_directories(armfit_dynamics INTERFACE
   $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>
+  $<BUILD_INTERFACE:${PROJECT_BINARY_DIR}/include>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_compile_features(armfit_dynamics INTERFACE cxx_std_17)
 
@@ -68,8 +71,7 @@ add_library(armfit::engine ALIAS armfit_engine)
 set_target_properties(armfit_engine PROPERTIES EXPORT_NAME engine OUTPUT_NAME armfit
   POSITION_INDEPENDENT_CODE ON)
 target_include_directories(armfit_engine PUBLIC
-  $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/src>
-  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/armfit>)
+  $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/src>)
 target_link_libraries(armfit_engine
   PUBLIC armfit::dynamics Threads::Threads
   PRIVATE ${ARMFIT_NLOPT} Eigen3::Eigen $<BUILD_INTERFACE:armfit_warnings> SUNDIALS::cvode_shared SUNDIALS::nvecserial_shared
@@ -94,18 +96,24 @@ if(ARMFIT_BUILD_FUZZERS OR ARMFIT_BUILD_TESTS)
   add_subdirectory(tests/fuzz)
 endif()
 
-# Installation and the CMake package: find_package(armfit CONFIG) gives armfit::dynamics and
-# armfit::engine.
+# Installation and the CMake package: find_package(armfit CONFIG [COMPONENTS dynamics engine])
+# gives armfit::dynamics (header-only, needs no other package) and armfit::engine. Every
+# header installs under armfit/: the dynamics as armfit/*.hpp, the engine's as
+# armfit/engine/<room>/*.hpp (engine headers include each other by relative paths, so that
+# no generic folder such as io/ is put on a consumer's include path).
 install(DIRECTORY include/armfit DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+install(FILES ${PROJECT_BINARY_DIR}/include/armfit/version.hpp DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/armfit)
 foreach(h ${ARMFIT_ENGINE_HEADERS})
   get_filename_component(dir ${h} DIRECTORY)
-  install(FILES src/${h} DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/armfit/${dir})
+  install(FILES src/${h} DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/armfit/engine/${dir})
 endforeach()
-install(TARGETS armfit_dynamics armfit_engine EXPORT armfitTargets
+install(TARGETS armfit_dynamics EXPORT armfitDynamicsTargets)
+install(TARGETS armfit_engine EXPORT armfitEngineTargets
   LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
   ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
   RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
-install(EXPORT armfitTargets NAMESPACE armfit:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/armfit)
+install(EXPORT armfitDynamicsTargets NAMESPACE armfit:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/armfit)
+install(EXPORT armfitEngineTargets NAMESPACE armfit:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/armfit)
 include(CMakePackageConfigHelpers)
 configure_package_config_file(cmake/armfitConfig.cmake.in
   ${PROJECT_BINARY_DIR}/armfitConfig.cmake INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/armfit)
@@ -113,3 +121,16 @@ write_basic_package_version_file(${PROJECT_BINARY_DIR}/armfitConfigVersion.cmake
   COMPATIBILITY SameMinorVersion)
 install(FILES ${PROJECT_BINARY_DIR}/armfitConfig.cmake ${PROJECT_BINARY_DIR}/armfitConfigVersion.cmake
   DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/armfit)
+
+# pkg-config files: armfit-dynamics (headers) and armfit (the static engine and what it links).
+set(ARMFIT_PC_SUNDIALS_LIBS "")
+foreach(lib cvode nvecserial sunlinsoldense sunmatrixdense sunnonlinsolfixedpoint sunnonlinsolnewton)
+  string(APPEND ARMFIT_PC_SUNDIALS_LIBS " -lsundials_${lib}")
+endforeach()
+string(STRIP "${ARMFIT_PC_SUNDIALS_LIBS}" ARMFIT_PC_SUNDIALS_LIBS)
+# The prefix relative to the .pc file's folder, so that an installed tree can be moved.
+file(RELATIVE_PATH ARMFIT_PC_TO_PREFIX /prefix/${CMAKE_INSTALL_LIBDIR}/pkgconfig /prefix)
+configure_file(cmake/armfit.pc.in ${PROJECT_BINARY_DIR}/armfit.pc @ONLY)
+configure_file(cmake/armfit-dynamics.pc.in ${PROJECT_BINARY_DIR}/armfit-dynamics.pc @ONLY)
+install(FILES ${PROJECT_BINARY_DIR}/armfit.pc ${PROJECT_BINARY_DIR}/armfit-dynamics.pc
+  DESTINATION ${CMAKE_INSTALL_LIBDIR}/pkgconfig)

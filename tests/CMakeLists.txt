@@ -37,6 +37,10 @@ endif()
 add_test(NAME terms_named_once
   COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -P ${CMAKE_CURRENT_SOURCE_DIR}/terms_named_once.cmake)
 
+# Engine headers include each other by relative paths (they install under armfit/engine/).
+add_test(NAME engine_includes_relative
+  COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -P ${CMAKE_CURRENT_SOURCE_DIR}/engine_includes_relative.cmake)
+
 # An outside project builds against the installed package (find_package(armfit CONFIG)).
 add_test(NAME install_and_consume
   COMMAND ${CMAKE_COMMAND}
@@ -45,6 +49,7 @@ add_test(NAME install_and_consume
     -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/consumer_check
     -DSUBJECT=${PROJECT_SOURCE_DIR}/data/P1.yaml
     -DGENERATOR=${CMAKE_GENERATOR}
+    -DCXX=${CMAKE_CXX_COMPILER}
     -P ${CMAKE_CURRENT_SOURCE_DIR}/consumer/run_consumer.cmake)
 
 # The independent generator's physics checks and harness smoke run (label independent).

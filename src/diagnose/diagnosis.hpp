@@ -18,11 +18,11 @@
 
 #include "armfit/effects.hpp"
 #include "armfit/parameters.hpp"
-#include "diagnose/consistency.hpp"
-#include "fit/objective.hpp"
-#include "fit/optimizer.hpp"
-#include "fit/thread_pool.hpp"
-#include "simulate/simulator.hpp"
+#include "consistency.hpp"
+#include "../fit/objective.hpp"
+#include "../fit/optimizer.hpp"
+#include "../fit/thread_pool.hpp"
+#include "../simulate/simulator.hpp"
 
 namespace armfit {
 

@@ -12,8 +12,8 @@
 
 #include <vector>
 
-#include "diagnose/diagnosis.hpp"
-#include "diagnose/residuals.hpp"
+#include "diagnosis.hpp"
+#include "residuals.hpp"
 
 namespace armfit {
 

@@ -14,8 +14,8 @@
 #include <cstddef>
 #include <vector>
 
-#include "fit/objective.hpp"
-#include "fit/uncertainty.hpp"
+#include "../fit/objective.hpp"
+#include "../fit/uncertainty.hpp"
 
 namespace armfit {
 

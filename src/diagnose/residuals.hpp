@@ -10,10 +10,10 @@
 #include <vector>
 
 #include "armfit/effects.hpp"
-#include "diagnose/diagnosis.hpp"
-#include "fit/objective.hpp"
-#include "fit/thread_pool.hpp"
-#include "simulate/simulator.hpp"
+#include "diagnosis.hpp"
+#include "../fit/objective.hpp"
+#include "../fit/thread_pool.hpp"
+#include "../simulate/simulator.hpp"
 
 namespace armfit {
 

@@ -15,7 +15,7 @@
 
 #include <Eigen/Dense>
 
-#include "diagnose/inverse_dynamics.hpp"
+#include "inverse_dynamics.hpp"
 
 namespace armfit {
 

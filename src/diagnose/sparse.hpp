@@ -6,8 +6,8 @@
 
 #include <vector>
 
-#include "diagnose/diagnosis.hpp"
-#include "diagnose/screening.hpp"
+#include "diagnosis.hpp"
+#include "screening.hpp"
 
 namespace armfit {
 

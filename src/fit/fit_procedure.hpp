@@ -14,8 +14,8 @@
 #include <string>
 #include <vector>
 
-#include "fit/objective.hpp"
-#include "fit/optimizer.hpp"
+#include "objective.hpp"
+#include "optimizer.hpp"
 
 namespace armfit {
 

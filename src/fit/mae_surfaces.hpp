@@ -7,7 +7,7 @@
 #include <cstddef>
 #include <vector>
 
-#include "fit/objective.hpp"
+#include "objective.hpp"
 
 namespace armfit {
 

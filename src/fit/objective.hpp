@@ -9,9 +9,9 @@
 #include <vector>
 
 #include "armfit/model.hpp"
-#include "fit/thread_pool.hpp"
-#include "recordings/averaging.hpp"
-#include "simulate/simulator.hpp"
+#include "thread_pool.hpp"
+#include "../recordings/averaging.hpp"
+#include "../simulate/simulator.hpp"
 
 namespace armfit {
 

@@ -10,8 +10,8 @@
 #include <vector>
 
 #include "armfit/parameters.hpp"
-#include "fit/objective.hpp"
-#include "io/fit_settings.hpp"
+#include "objective.hpp"
+#include "../io/fit_settings.hpp"
 
 namespace armfit {
 

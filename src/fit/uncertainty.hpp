@@ -7,7 +7,7 @@
 #include <functional>
 #include <vector>
 
-#include "fit/objective.hpp"
+#include "objective.hpp"
 
 namespace armfit {
 

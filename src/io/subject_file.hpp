@@ -73,10 +73,10 @@
 #include "armfit/muscle.hpp"
 #include "armfit/parameters.hpp"
 #include "armfit/subject.hpp"
-#include "io/fit_settings.hpp"
-#include "io/input_error.hpp"
-#include "io/recording_entry.hpp"
-#include "io/marker_names.hpp"
+#include "fit_settings.hpp"
+#include "input_error.hpp"
+#include "recording_entry.hpp"
+#include "marker_names.hpp"
 
 namespace armfit {
 

@@ -7,8 +7,8 @@
 #include <filesystem>
 #include <ostream>
 
-#include "diagnose/diagnosis.hpp"
-#include "simulate/simulator.hpp"
+#include "../diagnose/diagnosis.hpp"
+#include "../simulate/simulator.hpp"
 
 namespace armfit {
 

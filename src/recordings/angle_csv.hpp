@@ -15,7 +15,7 @@
 #include <string_view>
 #include <vector>
 
-#include "io/input_error.hpp"
+#include "../io/input_error.hpp"
 
 namespace armfit {
 

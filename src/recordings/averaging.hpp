@@ -13,7 +13,7 @@
 #include <vector>
 
 #include "armfit/experiment.hpp"
-#include "recordings/trial.hpp"
+#include "trial.hpp"
 
 namespace armfit {
 

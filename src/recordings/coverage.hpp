@@ -9,8 +9,8 @@
 #include <vector>
 
 #include "armfit/experiment.hpp"
-#include "io/subject_file.hpp"
-#include "recordings/session.hpp"
+#include "../io/subject_file.hpp"
+#include "session.hpp"
 
 namespace armfit {
 

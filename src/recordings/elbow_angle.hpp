@@ -17,8 +17,8 @@
 #include <string>
 #include <vector>
 
-#include "recordings/marker_data.hpp"
-#include "io/marker_names.hpp"
+#include "marker_data.hpp"
+#include "../io/marker_names.hpp"
 
 namespace armfit {
 

@@ -51,7 +51,7 @@
 
 #include <vector>
 
-#include "recordings/trial.hpp"
+#include "trial.hpp"
 
 namespace armfit {
 

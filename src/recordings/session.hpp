@@ -4,10 +4,10 @@
 
 #include <vector>
 
-#include "io/subject_file.hpp"
-#include "recordings/averaging.hpp"
-#include "recordings/quality.hpp"
-#include "recordings/trial.hpp"
+#include "../io/subject_file.hpp"
+#include "averaging.hpp"
+#include "quality.hpp"
+#include "trial.hpp"
 
 namespace armfit {
 

@@ -29,11 +29,11 @@
 #include <vector>
 
 #include "armfit/experiment.hpp"
-#include "io/recording_entry.hpp"
-#include "recordings/elbow_angle.hpp"
-#include "recordings/marker_data.hpp"
-#include "io/marker_names.hpp"
-#include "recordings/release.hpp"
+#include "../io/recording_entry.hpp"
+#include "elbow_angle.hpp"
+#include "marker_data.hpp"
+#include "../io/marker_names.hpp"
+#include "release.hpp"
 
 namespace armfit {
 

@@ -30,8 +30,8 @@
 #include <string>
 #include <string_view>
 
-#include "io/input_error.hpp"
-#include "recordings/marker_data.hpp"
+#include "../io/input_error.hpp"
+#include "marker_data.hpp"
 
 namespace armfit {
 

@@ -11,7 +11,7 @@
 #include <filesystem>
 #include <string>
 
-#include "diagnose/diagnosis.hpp"
+#include "../diagnose/diagnosis.hpp"
 
 namespace armfit {
 

@@ -7,7 +7,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "diagnose/diagnosis.hpp"
+#include "../diagnose/diagnosis.hpp"
 
 namespace armfit {
 

@@ -8,12 +8,12 @@
 #include <string>
 #include <vector>
 
-#include "fit/fit_procedure.hpp"
-#include "fit/mae_surfaces.hpp"
-#include "fit/uncertainty.hpp"
-#include "io/fit_settings.hpp"
-#include "recordings/coverage.hpp"
-#include "recordings/session.hpp"
+#include "../fit/fit_procedure.hpp"
+#include "../fit/mae_surfaces.hpp"
+#include "../fit/uncertainty.hpp"
+#include "../io/fit_settings.hpp"
+#include "../recordings/coverage.hpp"
+#include "../recordings/session.hpp"
 
 namespace armfit {
 

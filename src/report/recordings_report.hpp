@@ -5,7 +5,7 @@
 #include <filesystem>
 #include <string>
 
-#include "recordings/session.hpp"
+#include "../recordings/session.hpp"
 
 namespace armfit {
 

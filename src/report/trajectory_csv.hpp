@@ -4,7 +4,7 @@
 #include <string>
 
 #include "armfit/model.hpp"
-#include "simulate/simulator.hpp"
+#include "../simulate/simulator.hpp"
 
 namespace armfit {
 

@@ -16,7 +16,7 @@
 #include <vector>
 
 #include "armfit/experiment.hpp"
-#include "recordings/marker_data.hpp"
+#include "../recordings/marker_data.hpp"
 
 namespace armfit {
 

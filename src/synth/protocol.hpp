@@ -47,10 +47,10 @@
 
 #include "armfit/experiment.hpp"
 #include "armfit/subject.hpp"
-#include "recordings/marker_data.hpp"
-#include "simulate/simulator.hpp"
-#include "synth/marker_kinematics.hpp"
-#include "synth/truth_file.hpp"
+#include "../recordings/marker_data.hpp"
+#include "../simulate/simulator.hpp"
+#include "marker_kinematics.hpp"
+#include "truth_file.hpp"
 
 namespace armfit {
 

@@ -42,7 +42,7 @@
 #include "armfit/experiment.hpp"
 #include "armfit/muscle.hpp"
 #include "armfit/parameters.hpp"
-#include "io/input_error.hpp"
+#include "../io/input_error.hpp"
 
 namespace armfit {
 

@@ -1,8 +1,6 @@
-# A minimal outside project: what an FES controller prototype does to use armfit.
+# A minimal outside project: what an FES controller prototype does to use armfit's engine.
 cmake_minimum_required(VERSION 3.22)
 project(armfit_consumer LANGUAGES CXX)
-find_package(armfit CONFIG REQUIRED)
+find_package(armfit 0.1 CONFIG REQUIRED COMPONENTS engine)
 add_executable(consumer consumer.cpp)
 target_link_libraries(consumer PRIVATE armfit::engine)
-add_executable(consumer_dynamics_only dynamics_only.cpp)
-target_link_libraries(consumer_dynamics_only PRIVATE armfit::dynamics)

@@ -2,8 +2,8 @@
 // checks the forearm falls from the extension limit towards the hanging position.
 #include <cstdio>
 
-#include <armfit/io/subject_file.hpp>
-#include <armfit/simulate/simulator.hpp>
+#include <armfit/engine/io/subject_file.hpp>
+#include <armfit/engine/simulate/simulator.hpp>
 
 int main(int argc, char** argv) {
   if (argc != 2) return 2;

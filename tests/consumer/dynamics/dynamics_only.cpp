@@ -3,6 +3,7 @@
 #include <cstdio>
 
 #include <armfit/armfit.hpp>
+#include <armfit/version.hpp>
 
 int main() {
   armfit::ArmModel<double> m;
@@ -14,6 +15,7 @@ int main() {
   const armfit::Mode mode = armfit::mode_from_state(m, 1.5708, 0.0);
   const double passive = armfit::acceleration(m, mode, 1.5708, 0.0);
   const double active = armfit::acceleration(m, mode, 1.5708, 0.0, armfit::ActiveForces<double>{50.0, 0.0});
-  std::printf("dynamics only: theta'' passive %.3f, with 50 N biceps %.3f rad/s^2\n", passive, active);
+  static_assert(armfit::version_number >= 100, "armfit/version.hpp gives the version");
+  std::printf("armfit %s, dynamics only: theta'' passive %.3f, with 50 N biceps %.3f rad/s^2\n", armfit::version_string, passive, active);
   return active < passive ? 0 : 1;
 }

@@ -1,0 +1,15 @@
+# An outside project using only the header-only dynamics: find_package(armfit COMPONENTS
+# dynamics) must look for no engine dependency (SUNDIALS, NLopt, yaml-cpp, fmt, ...).
+cmake_minimum_required(VERSION 3.22)
+project(armfit_dynamics_consumer LANGUAGES CXX)
+find_package(armfit 0.1 CONFIG REQUIRED COMPONENTS dynamics)
+foreach(dep SUNDIALS yaml-cpp fmt NLopt nlohmann_json Eigen3)
+  if(DEFINED ${dep}_FOUND OR DEFINED ${dep}_DIR)
+    message(FATAL_ERROR "find_package(armfit COMPONENTS dynamics) looked for ${dep}")
+  endif()
+endforeach()
+if(TARGET armfit::engine)
+  message(FATAL_ERROR "find_package(armfit COMPONENTS dynamics) defined armfit::engine")
+endif()
+add_executable(consumer_dynamics_only dynamics_only.cpp)
+target_link_libraries(consumer_dynamics_only PRIVATE armfit::dynamics)
