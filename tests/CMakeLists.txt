@@ -52,6 +52,9 @@ add_test(NAME install_and_consume
     -DCXX=${CMAKE_CXX_COMPILER}
     -P ${CMAKE_CURRENT_SOURCE_DIR}/consumer/run_consumer.cmake)
 
+# The examples, built against the installed package and run (tests/examples.cmake).
+include(${CMAKE_CURRENT_SOURCE_DIR}/examples.cmake)
+
 # The independent generator's physics checks and harness smoke run (label independent).
 add_subdirectory(independent)
 
