@@ -52,6 +52,17 @@ add_test(NAME install_and_consume
     -DCXX=${CMAKE_CXX_COMPILER}
     -P ${CMAKE_CURRENT_SOURCE_DIR}/consumer/run_consumer.cmake)
 
+# The API reference builds without a doxygen warning (docs/Doxyfile).
+find_program(DOXYGEN_EXECUTABLE doxygen)
+if(DOXYGEN_EXECUTABLE)
+  add_test(NAME doxygen_no_warnings
+    COMMAND ${CMAKE_COMMAND} -DDOXYGEN=${DOXYGEN_EXECUTABLE} -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
+      -DOUT_DIR=${CMAKE_CURRENT_BINARY_DIR}/doxygen -P ${CMAKE_CURRENT_SOURCE_DIR}/doxygen_no_warnings.cmake)
+  set_tests_properties(doxygen_no_warnings PROPERTIES LABELS no_asan)
+else()
+  message(STATUS "doxygen not found: the test doxygen_no_warnings is left out")
+endif()
+
 # The examples, built against the installed package and run (tests/examples.cmake).
 include(${CMAKE_CURRENT_SOURCE_DIR}/examples.cmake)
 

@@ -14,7 +14,7 @@ namespace armfit {
 
 struct SubjectRunOptions {
   std::filesystem::path subject_file;
-  std::filesystem::path out_dir;      ///< empty: results/<subject>
+  std::filesystem::path out_dir;      ///< empty: `results/<subject>`
   unsigned threads = 0;               ///< 0: the hardware's
   bool surfaces = true;               ///< compute and draw the MAE surfaces
   bool diagnose = true;               ///< run the diagnosis of model mismatch after the fit

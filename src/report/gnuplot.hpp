@@ -15,7 +15,7 @@ std::string gnuplot_datablock(const std::string& name, const std::vector<std::ve
 
 /// A gnuplot string expression whose value is exactly `text`, for any bytes: text from input
 /// files (a subject's name, a recording's file name, a reason) is data, never code. Printable
-/// runs go in single quotes, where gnuplot substitutes nothing (no `command`, no @macro, no
+/// runs go in single quotes, where gnuplot substitutes nothing (no `command`, no `@macro`, no
 /// escapes); control bytes (newline included) and single quotes become octal escapes in
 /// double quotes; several pieces are joined as ('a'."\012".'b'). The result holds no newline, so it cannot end the
 /// command. NUL, which a gnuplot string cannot hold, becomes U+FFFD.

@@ -105,7 +105,7 @@ constexpr std::size_t block_width(const std::array<ParamSpec, N>& ps) {
 
 /// A term's name and plain-language description.
 struct TermDescription {
-  std::string_view name;       ///< the term's name, also its header's: terms/<name>.hpp
+  std::string_view name;       ///< the term's name, also its header's: `terms/<name>.hpp`
   std::string_view physics;    ///< one plain sentence: what is missing
   std::string_view equation;   ///< where it enters the equations
   std::string_view signature;  ///< its signature in the moment deviation dM(t)

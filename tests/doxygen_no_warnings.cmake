@@ -1,0 +1,17 @@
+# Builds the API reference (docs/Doxyfile) and fails on any doxygen warning.
+file(REMOVE_RECURSE ${OUT_DIR})
+file(MAKE_DIRECTORY ${OUT_DIR})
+set(ENV{ARMFIT_DOXYGEN_OUT} ${OUT_DIR})
+execute_process(COMMAND ${DOXYGEN} docs/Doxyfile WORKING_DIRECTORY ${SOURCE_DIR}
+                RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+if(NOT rc EQUAL 0)
+  message(FATAL_ERROR "doxygen failed (${rc}):\n${out}\n${err}")
+endif()
+file(READ ${OUT_DIR}/warnings.log warnings)
+if(NOT warnings STREQUAL "")
+  message(FATAL_ERROR "doxygen warnings:\n${warnings}")
+endif()
+if(NOT EXISTS ${OUT_DIR}/html/index.html)
+  message(FATAL_ERROR "doxygen wrote no ${OUT_DIR}/html/index.html")
+endif()
+message("API reference without warnings: ${OUT_DIR}/html/index.html")
