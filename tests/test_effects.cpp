@@ -1,7 +1,7 @@
 // Physics tests of the candidate terms (armfit/terms/) in simulation: the Simulator with
 // each term on against the independent RK4 reference (which fills the effect inputs its own
 // way), the analytic Jacobian against central differences, and one analytic or independent
-// statement per term: the inertia error scales the period by sqrt(1 + c_J), friction
+// statement per term: the inertia error scales the period by sqrt(1 + c_J_forearm J_forearm / J), friction
 // dissipates exactly the energy its power integrates to, Coulomb friction decays a small
 // oscillation linearly by 4 tau_c / K per cycle, the thixotropic spring acts about the rest
 // angle and fades with tau_thix, and the stretch reflex force at t is g_r max(0, v(t - delay)
@@ -60,7 +60,7 @@ EffectParams<double> one_effect(const std::string& name) {
   if (name == "joint_limit_stiffening") e["k_lim_exp1"] = e["k_lim_exp2"] = 100;
   if (name == "muscle_passive_nonlinear") e["k_e1"] = e["k_e2"] = 500;
   if (name == "residual_muscle_tone") e["F_tone1"] = e["F_tone2"] = 5;
-  if (name == "inertia_error") e["c_J"] = 0.2;
+  if (name == "inertia_error") e["c_J_forearm"] = 0.2;
   if (name == "gravity_moment_error") e["dmd"] = 0.02;
   if (name == "orientation_offset") e["phi"] = 0.1;
   if (name == "stretch_reflex") e["g_r"] = 200;
@@ -100,11 +100,11 @@ double equilibrium(const armfit::ArmModel<double>& m, double lo, double hi) {
 
 /// The oscillation test's setup: experiment 2, P1, both muscle springs 200 N/m, no damping;
 /// the equilibrium lies near 90 deg with both muscles taut, well inside the limits.
-armfit::ArmModel<double> oscillator(const EffectParams<double>& e = {}) {
+armfit::ArmModel<double> oscillator(const EffectParams<double>& e = {}, double load_kg = 0.0) {
   armfit::PassiveParams<double> p = armfit_test::table3(1);
   p.k_m1 = p.k_m2 = 200.0;
   p.b_arm = p.b_m1 = p.b_m2 = p.b_lim = 0.0;
-  auto m = armfit_test::model(1, p, 2, 0.0);
+  auto m = armfit_test::model(1, p, 2, load_kg);
   m.effects = e;
   return m;
 }
@@ -248,20 +248,23 @@ TEST_CASE("effects: acceleration_jacobian matches central differences with each 
   std::cout << "effects: worst Jacobian vs central difference with a term on (relative) " << worst << "\n";
 }
 
-TEST_CASE("effects: inertia_error scales the small-oscillation period by sqrt(1 + c_J)") {
-  const auto m0 = oscillator();
+TEST_CASE("effects: inertia_error scales the small-oscillation period by sqrt(1 + c_J_forearm J_forearm / J)") {
+  const auto m0 = oscillator({}, 1.0);
   const double th_star = equilibrium(m0, 1.1, 2.1);
   const double K = -m0.J * armfit::acceleration_jacobian(m0, armfit::mode_from_state(m0, th_star, 0.0),
                                                          th_star, 0.0).dtheta;
   REQUIRE(K > 0);
   const double T0 = 2 * M_PI * std::sqrt(m0.J / K);
   armfit::Simulator sim(tight());
+  // Only the forearm's cylinder (eq. 12 without the load) is scaled; J holds the load's part.
+  const double J_forearm = m0.arm.m_arm * m0.arm.r_arm * m0.arm.r_arm / 4 + m0.arm.m_arm * m0.arm.l_arm * m0.arm.l_arm / 3;
+  REQUIRE(J_forearm < m0.J);  // a 1-kg hand load, so the two scalings differ
   for (double c_J : {-0.3, 0.0, 0.25, 0.8}) {
     EffectParams<double> e;
-    e["c_J"] = c_J;
-    const auto m = oscillator(e);
+    e["c_J_forearm"] = c_J;
+    const auto m = oscillator(e, 1.0);
     CHECK(equilibrium(m, 1.1, 2.1) == Approx(th_star).margin(1e-12));  // inertia moves no equilibrium
-    const double T_pred = T0 * std::sqrt(1 + c_J);
+    const double T_pred = T0 * std::sqrt(1 + c_J * J_forearm / m0.J);
     armfit::Trajectory tr;
     const auto t = grid(10 * T_pred, 2000 / T_pred);
     REQUIRE(sim.simulate(m, th_star + 1e-3, t, tr).ok());

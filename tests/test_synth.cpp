@@ -443,8 +443,8 @@ TEST_CASE("synth: hidden effects in the truth file", "[synth]") {
         "t.yaml:7: effects[0]: no parameter value given for joint_coulomb_friction (expected tau_c)");
   CHECK(error_of("effects: [{name: joint_coulomb_friction, tau_c: 3}]") ==
         "t.yaml:7: effects[0].tau_c: must be within [0, 2] (N m), got 3");
-  CHECK(error_of("effects: [{name: inertia_error, c_J: -0.6}]") ==
-        "t.yaml:7: effects[0].c_J: must be within [-0.5, 1] (1), got -0.6");
+  CHECK(error_of("effects: [{name: inertia_error, c_J_forearm: -0.6}]") ==
+        "t.yaml:7: effects[0].c_J_forearm: must be within [-0.5, 1] (1), got -0.6");
   CHECK(error_of("effects: [{name: thixotropy, k_thix: .nan}]") ==
         "t.yaml:7: effects[0].k_thix: expected a finite number, got \".nan\"");
   CHECK(error_of("effects: [{name: thixotropy, k_thix: lots}]") ==

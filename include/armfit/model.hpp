@@ -207,12 +207,16 @@ T gravity_moment(const ArmModel<T>& m) {
   return md + m.m_load * m.arm.d_load;
 }
 
-/// The moment of inertia the dynamics use, J (1 + inertia terms) [kg m^2].
+/// The moment of inertia the dynamics use, J + (inertia terms) J_forearm [kg m^2], where
+/// J_forearm = m_arm r_arm^2 / 4 + m_arm l_arm^2 / 3 is eq. 12's cylinder without the load:
+/// an inertia error belongs to the forearm, whose shape eq. 12 assumes, not to the hand load,
+/// a known mass at a measured distance (J's load part m_load d_load^2 is exact).
 template <typename T>
 T effective_inertia(const ArmModel<T>& m) {
-  T f = T(1);
+  T f = T(0);
   add_constant_terms<Acts::inertia>(m.effects, m.experiment, f);
-  return m.J * f;
+  if (f == T(0)) return m.J;  // bit-identical J without the term
+  return m.J + f * inertia_eq12(m.arm, T(0));
 }
 
 /// The angle at which gravity acts, theta + gravity-angle terms (the upper arm's orientation).

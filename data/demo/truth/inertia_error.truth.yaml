@@ -1,5 +1,5 @@
 # HIDDEN TRUTH of the demo dataset data/demo/inertia_error.yaml (armfit_synth --seed 110):
-# the forearm's moment of inertia is 2 % larger than the listed J.
+# the forearm's own moment of inertia (eq. 12's cylinder) is 6 % larger; the hand load's part is exact.
 # The passive parameters and noise are those of data/synthetic/P2.truth.yaml; no
 # not-relaxed trial and no marker gaps, so that the hidden effect is the only departure
 # from the journal's model. armfit's processing, fit and diagnosis never read this file.
@@ -17,4 +17,4 @@ noise: {marker_sd_mm: 0.3, drift_mm: 3.0, theta0_sd_deg: 1.0}
 not_relaxed: null
 gaps: 0
 effects:
-  - {name: inertia_error, c_J: 0.06}
+  - {name: inertia_error, c_J_forearm: 0.06}

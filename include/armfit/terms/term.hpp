@@ -24,7 +24,7 @@ namespace armfit {
 /// Where a term enters the equations, and the two state variables its partials are taken
 /// with respect to.
 enum class Acts {
-  inertia,            ///< relative change of J: J (1 + sum) [-]; no state
+  inertia,            ///< relative change of the forearm's own inertia (eq. 12's cylinder): J + sum J_forearm [-]; no state
   gravity_moment,     ///< added to m_arm d_arm in the gravity torque [kg m]; no state
   gravity_angle,      ///< added to theta in G(theta + sum) [rad]; no state
   muscle_activation,  ///< force added to F_CE,i before the Hill element (eq. 3) [N]; (stretch, velocity)
