@@ -6,19 +6,11 @@
 #include <chrono>
 #include <cmath>
 
-#include "diagnose/diagnosis.hpp"
-#include "fit/fit_procedure.hpp"
-#include "fit/mae_surfaces.hpp"
-#include "fit/objective.hpp"
-#include "fit/thread_pool.hpp"
-#include "fit/uncertainty.hpp"
 #include "io/input_error.hpp"
-#include "io/subject_file.hpp"
 #include "io/yaml_document.hpp"
+#include "pipeline/pipeline.hpp"
 #include "pipeline/results_folder.hpp"
 #include "pipeline/results_folder_name.hpp"
-#include "recordings/coverage.hpp"
-#include "recordings/session.hpp"
 #include "report/fit_report.hpp"
 #include "report/recordings_report.hpp"
 
@@ -30,15 +22,6 @@ using clock_type = std::chrono::steady_clock;
 
 double seconds_since(clock_type::time_point t0) {
   return std::chrono::duration<double>(clock_type::now() - t0).count();
-}
-
-ConfigurationResults evaluate_group(Objective* objective, const PassiveParams<double>& p) {
-  ConfigurationResults g;
-  g.mae = std::nan("");
-  if (!objective) return g;
-  g.targets = objective->targets();
-  g.mae = objective->evaluate(p, g.fits);
-  return g;
 }
 
 void print_recordings(std::ostream& out, const std::string& subject, const RecordingsResult& r) {
@@ -54,20 +37,6 @@ void print_recordings(std::ostream& out, const std::string& subject, const Recor
     fmt::print(out, "  {:>4} {:>5g} {:>7} {:>13.1f} {:>18.2f}\n", number(a.experiment), a.load_kg, a.n_trials,
                a.theta0_mean * 180 / M_PI, n ? sd / static_cast<double>(n) * 180 / M_PI : 0.0);
   }
-}
-
-/// The uncertainty of a run interrupted before it was estimated: unknown (NaN, written as
-/// null), never the zeros of a default that would read as certainty.
-ParameterUncertainty unknown_uncertainty() {
-  const double nan = std::nan("");
-  ParameterUncertainty u;
-  u.se.fill(nan);
-  u.se_residuals.fill(nan);
-  u.se_trials.fill(nan);
-  for (auto& row : u.correlation) row.fill(nan);
-  u.residual_sd = u.lag1_correlation = u.effective_fraction = nan;
-  u.samples = 0;
-  return u;
 }
 
 /// Runs a writer into the staging folder; a failure (a full disk, gnuplot) becomes
@@ -113,13 +82,10 @@ void print_table(std::ostream& out, const FitReport& r) {
 SubjectRunSummary run_subject_fit(const SubjectRunOptions& o) {
   const auto t_start = clock_type::now();
   std::ostream* log = o.progress;
-  LoadedSubject loaded = load_subject(o.subject_file);
+  const SubjectInput input = read_subject_input(o.subject_file);  // the earlier fit too: before any work
+  const LoadedSubject& loaded = input.loaded;
   if (log)
     for (const auto& w : loaded.warnings) fmt::print(*log, "warning: {}\n", w);
-  const FitSettings& fs = loaded.fit;
-  if (fs.muscle_torque_sign) loaded.subject.sign = *fs.muscle_torque_sign;
-  std::optional<PassiveParams<double>> earlier;
-  if (fs.earlier_fit) earlier = load_params(*fs.earlier_fit);  // checked before any work
 
   SubjectRunSummary summary;
   summary.out_dir = o.out_dir;
@@ -134,36 +100,20 @@ SubjectRunSummary run_subject_fit(const SubjectRunOptions& o) {
   // The results folder, before any work (pipeline/results_folder.hpp): everything is
   // written into its staging folder, which replaces it only at the end.
   ResultsFolder folder(summary.out_dir);
-  const double window = std::max(fs.window_s, fs.validation_window_s);
-  const RecordingsResult recordings = process_recordings(loaded, window);
-  const FitCoverage coverage = fit_coverage(loaded, recordings);  // throws when nothing is fitted
-  std::vector<FitTarget> fit_targets = make_targets(recordings.averages, fs.experiments, fs.loads, fs.window_s,
-                                                    fs.weight_by_spread, &recordings.trials);
-  if (fit_targets.empty())
-    throw InputError(loaded.file.string(), 0, "fit",
-                     "no usable trial in any fitted configuration (experiments and loads of the fit section)");
-  std::vector<FitTarget> val_targets =
-      make_targets(recordings.averages, fs.validation_experiments, {0.0, 1.0, 2.0}, fs.validation_window_s, false);
+  const Recordings recordings = recordings_from_files(loaded);
+  TargetSet targets = make_target_set(recordings, loaded);
 
-  staged(folder, [&] { write_recordings_report(folder.staging(), loaded.subject.name, recordings); });
-  if (log) print_recordings(*log, loaded.subject.name, recordings);
+  staged(folder, [&] { write_recordings_report(folder.staging(), loaded.subject.name, recordings.result); });
+  if (log) print_recordings(*log, loaded.subject.name, recordings.result);
   if (log)
-    for (const auto& w : coverage.warnings) fmt::print(*log, "warning: {}\n", w);
+    for (const auto& w : recordings.coverage->warnings) fmt::print(*log, "warning: {}\n", w);
 
-  ThreadPool pool(o.threads);
-  Objective objective(loaded.subject, std::move(fit_targets), pool, o.solver);
-  std::optional<Objective> validation;
-  if (!val_targets.empty()) validation.emplace(loaded.subject, std::move(val_targets), pool, o.solver);
-
-  std::vector<Seed> seeds;
-  if (earlier) seeds.push_back({"earlier fit", *earlier});
-  seeds.push_back({"physiological", physiological_seed()});
-  seeds.push_back({"zeros", PassiveParams<double>{}});
-
+  FitProblem problem(loaded.subject, std::move(targets), o.threads, o.solver);
+  const std::vector<Seed> seeds = fit_seeds(input.earlier);
   if (log)
     fmt::print(*log, "{}: fitting {} configurations ({} held out) on {} thread{}, {} seeds\n", loaded.subject.name,
-               objective.targets().size(), validation ? validation->targets().size() : 0, pool.size(),
-               pool.size() == 1 ? "" : "s", seeds.size());
+               problem.objective.targets().size(), problem.validation ? problem.validation->targets().size() : 0,
+               problem.pool.size(), problem.pool.size() == 1 ? "" : "s", seeds.size());
   auto last_print = clock_type::now();
   const FitProgressFunction progress = [&](int stage, const std::string& run, std::size_t evals, double best) {
     if (!log || seconds_since(last_print) < 0.5) return;
@@ -171,66 +121,41 @@ SubjectRunSummary run_subject_fit(const SubjectRunOptions& o) {
     fmt::print(*log, "  stage {} {:<14} {:>6} evaluations, best MAE {:.6g} rad\n", stage, run, evals, best);
     log->flush();
   };
-  FitProcedureOptions fopt;
-  fopt.local.algorithm = fs.algorithm;
-  const auto t_fit = clock_type::now();
-  FitReport r;
-  r.outcome = fit_parameters(objective, seeds, fopt, o.stop, progress);
-  r.timing.wall_s = seconds_since(t_fit);
+  const FitRun fit = run_fit(problem, seeds, fit_procedure_options(loaded.fit), o.stop, progress);
   if (log) {
-    for (const SeedOutcome& s : r.outcome.seeds)
+    for (const SeedOutcome& s : fit.outcome.seeds)
       fmt::print(*log, "  stage 1 seed {:<14} MAE {:.6g} rad after {} evaluations{}\n", s.seed.name, s.run.mae,
                  s.run.evaluations, s.local_minimum ? "  <- worse local minimum" : "");
-    fmt::print(*log, "  stage 2: {} restart{}, MAE {:.6g} rad{}\n", r.outcome.restarts.size(),
-               r.outcome.restarts.size() == 1 ? "" : "s", r.outcome.mae,
-               r.outcome.journal_rule_restart > 0
+    fmt::print(*log, "  stage 2: {} restart{}, MAE {:.6g} rad{}\n", fit.outcome.restarts.size(),
+               fit.outcome.restarts.size() == 1 ? "" : "s", fit.outcome.mae,
+               fit.outcome.journal_rule_restart > 0
                    ? fmt::format(" (the journal's 3-s.f. rule would have stopped after restart {})",
-                                 r.outcome.journal_rule_restart)
+                                 fit.outcome.journal_rule_restart)
                    : std::string());
   }
 
-  r.subject = loaded.subject.name;
-  r.subject_file = o.subject_file.string();
-  r.settings = fs;
-  r.sign = loaded.subject.sign;
-  r.solver = o.solver;
-  r.recordings = &recordings;
-  r.coverage = &coverage;
-  r.warnings = loaded.warnings;
-  r.warnings.insert(r.warnings.end(), coverage.warnings.begin(), coverage.warnings.end());
-  r.fitted = evaluate_group(&objective, r.outcome.params);
-  r.validation = evaluate_group(validation ? &*validation : nullptr, r.outcome.params);
-  const bool stopped = o.stop && o.stop->load();
-  r.uncertainty = stopped ? unknown_uncertainty() : estimate_uncertainty(objective, r.outcome.params);
-  if (!stopped && o.surfaces) {
-    if (log) fmt::print(*log, "  MAE surfaces: 21 pairs of {}x{} points\n", o.surface_points, o.surface_points);
-    r.surfaces = mae_surfaces(objective, r.outcome.params, o.surface_points, o.stop);
-  }
+  const auto stopped = [&] { return o.stop && o.stop->load(); };
+  AssessmentOptions ao;
+  ao.uncertainty = !stopped();
+  ao.surfaces = ao.uncertainty && o.surfaces;
+  ao.surface_points = o.surface_points;
+  if (log && ao.surfaces)
+    fmt::print(*log, "  MAE surfaces: 21 pairs of {}x{} points\n", o.surface_points, o.surface_points);
+  FitAssessment assessment = assess_fit(problem, fit.outcome.params, ao, o.stop);
   Diagnosis diagnosis;
-  if (!(o.stop && o.stop->load()) && o.diagnose) {
-    // The held-out configurations over the fit's window, with their trials: the diagnosis
-    // judges them like the fitted ones.
-    DiagnosisInput in;
-    in.subject = &loaded.subject;
-    in.fitted = objective.targets();
-    in.held_out = make_targets(recordings.averages, fs.validation_experiments, {0.0, 1.0, 2.0}, fs.window_s,
-                               fs.weight_by_spread, &recordings.trials);
-    in.params = r.outcome.params;
+  const bool diagnosed = !stopped() && o.diagnose;
+  if (diagnosed) {
     if (log) fmt::print(*log, "{}: diagnosis of the fitted model\n", loaded.subject.name);
     const DiagnosisProgress say = [&](const std::string& line) {
       if (!log) return;
       fmt::print(*log, "  {}\n", line);
       log->flush();
     };
-    diagnosis = diagnose(in, pool, o.diagnosis, o.solver, o.stop, say);
-    r.diagnosis = &diagnosis;
+    diagnosis = diagnose_fit(problem, fit.outcome.params, o.diagnosis, o.stop, say);
   }
-  r.outcome.interrupted = r.outcome.interrupted || (o.stop && o.stop->load());
-  const ObjectiveCounters& c = objective.counters();
-  r.timing.evaluations = c.evaluations;
-  r.timing.simulations = c.simulations + (validation ? validation->counters().simulations : 0);
-  r.timing.failures = c.failures + (validation ? validation->counters().failures : 0);
-  r.timing.threads = pool.size();
+  FitReport r = make_report(input, o.subject_file, recordings, problem, fit, std::move(assessment),
+                            diagnosed ? &diagnosis : nullptr);
+  r.outcome.interrupted = r.outcome.interrupted || stopped();
   r.timing.total_s = seconds_since(t_start);
   staged(folder, [&] { write_fit_report(folder.staging(), r, o.stop); });
   const PublishedResults published = folder.publish(r.outcome.interrupted);

@@ -1,6 +1,7 @@
 // The main job for one subject: recordings -> averaged trajectories -> fit -> held-out
-// prediction -> uncertainty and MAE surfaces -> results folder. Every stage lives in its own
-// room; this one only runs them in order and reports progress.
+// prediction -> uncertainty and MAE surfaces -> diagnosis -> results folder. The stages are
+// those of pipeline/pipeline.hpp; this one only runs them in order, reports progress and
+// publishes the results folder.
 #pragma once
 
 #include <atomic>
