@@ -10,15 +10,10 @@
 #include <vector>
 
 #include "diagnose/diagnosis.hpp"
-#include "fit/fit_procedure.hpp"
-#include "fit/objective.hpp"
-#include "fit/thread_pool.hpp"
+#include "exit_codes.hpp"
 #include "io/atomic_file.hpp"
 #include "io/subject_file.hpp"
-#include "recordings/averaging.hpp"
-#include "recordings/quality.hpp"
-#include "recordings/trial.hpp"
-#include "recordings/vicon_csv.hpp"
+#include "pipeline/pipeline.hpp"
 #include "synth/protocol.hpp"
 #include "synth/random.hpp"
 #include "synth/truth_file.hpp"
@@ -75,7 +70,6 @@ void run_diagnose_benchmark(const DiagnoseBenchOptions& o) {
   if (!o.only.empty())
     plan.erase(std::remove_if(plan.begin(), plan.end(), [&](const Draw& d) { return d.truth_effect != o.only; }),
                plan.end());
-  armfit::ThreadPool pool(2);
   fmt::print("diagnosis benchmark: {} draws ({} per term, {} without), 2 threads\n", plan.size(), o.draws_per_effect,
              o.null_draws);
   for (std::size_t k = 0; k < plan.size(); ++k) {
@@ -100,32 +94,16 @@ void run_diagnose_benchmark(const DiagnoseBenchOptions& o) {
     run.seed = d.seed;
     const armfit::GeneratedProtocol p =
         armfit::generate_protocol(s.subject, truth, run, armfit::protocol_options_for(s.subject));
-    std::vector<armfit::ProcessedTrial> trials;
-    for (const auto& rec : p.trials) {
-      const auto f = std::find_if(p.files.begin(), p.files.end(), [&](const auto& x) { return x.name == rec.plan.file_name; });
-      trials.push_back(armfit::process_trial(armfit::parse_vicon_csv(f->text, f->name), s.markers, rec.plan.experiment,
-                                             rec.plan.load_kg, 2.0));
-    }
-    armfit::apply_quality_control(trials);
-    const auto averages = armfit::average_configurations(trials);
-    const armfit::FitSettings fs;
-    armfit::Objective objective(s.subject, armfit::make_targets(averages, fs.experiments, fs.loads, fs.window_s,
-                                                                fs.weight_by_spread, &trials),
-                                pool);
-    const std::vector<armfit::Seed> seeds = {{"physiological", armfit::physiological_seed()},
-                                             {"zeros", armfit::PassiveParams<double>{}}};
-    const armfit::FitOutcome fit = armfit::fit_parameters(objective, seeds, armfit::FitProcedureOptions{});
-    armfit::DiagnosisInput in;
-    in.subject = &s.subject;
-    in.fitted = objective.targets();
-    in.held_out = armfit::make_targets(averages, fs.validation_experiments, {0.0, 1.0, 2.0}, fs.window_s,
-                                       fs.weight_by_spread, &trials);
-    in.params = fit.params;
-    const armfit::Diagnosis diag = armfit::diagnose(in, pool, armfit::DiagnosisOptions{});
+    // The generated recordings, then the stages of `armfit_cli diagnose` (no earlier fit).
+    const armfit::Recordings rec = armfit::recordings_from_protocol(s, p, armfit::recordings_window(s.fit));
+    armfit::FitProblem problem(s.subject, armfit::make_target_set(rec, s), 2);
+    const armfit::FitRun fit =
+        armfit::run_fit(problem, armfit::fit_seeds(std::nullopt), armfit::fit_procedure_options(s.fit));
+    const armfit::Diagnosis diag = armfit::diagnose_fit(problem, fit.outcome.params, armfit::DiagnosisOptions{});
     d.verdict = armfit::to_string(diag.verdict);
     d.named = diag.effects.empty() ? "none" : diag.effects.front().name;
     d.seconds = std::chrono::duration<double>(clock_type::now() - t0).count();
-    d.mae_before = fit.mae;
+    d.mae_before = fit.outcome.mae;
     fmt::print("  {:>3}/{} {:<24} {:>9.4g} {} seed {:>7}: MAE {:.4f}, {:<11} first {:<24} ({:.1f} s; diagnosis {:.1f} s)\n",
                k + 1, plan.size(), d.truth_effect, d.value, d.subject, d.seed, d.mae_before, d.verdict, d.named,
                d.seconds, diag.seconds);
@@ -183,7 +161,7 @@ void run_diagnose_benchmark(const DiagnoseBenchOptions& o) {
   }
   t += "\n";
   fmt::print("\n{}", t);
-  if (!o.table_file.empty()) armfit::write_file_atomically(o.table_file, t);
+  if (!o.table_file.empty()) armfit_cli::write_output([&] { armfit::write_file_atomically(o.table_file, t); });
 }
 
 }  // namespace armfit_bench

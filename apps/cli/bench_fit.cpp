@@ -1,0 +1,142 @@
+#include "bench_fit.hpp"
+
+#include <fmt/format.h>
+#include <sys/resource.h>
+
+#include <algorithm>
+#include <chrono>
+#include <vector>
+
+#include "io/subject_file.hpp"
+#include "pipeline/pipeline.hpp"
+#include "synth/protocol.hpp"
+#include "synth/truth_file.hpp"
+
+namespace armfit_bench {
+
+namespace {
+
+using clock_type = std::chrono::steady_clock;
+
+double seconds_since(clock_type::time_point t0) {
+  return std::chrono::duration<double>(clock_type::now() - t0).count();
+}
+
+double median(std::vector<double> v) {
+  std::sort(v.begin(), v.end());
+  const std::size_t n = v.size();
+  return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
+}
+
+double peak_rss_mb() {
+  rusage u{};
+  getrusage(RUSAGE_SELF, &u);
+  return static_cast<double>(u.ru_maxrss) / 1024.0;  // ru_maxrss is in KiB on Linux
+}
+
+// A generated protocol of a default truth, through the recordings path, in memory.
+armfit::Recordings generated_recordings(const std::string& name, std::uint64_t seed, armfit::LoadedSubject& subject,
+                                        armfit::PassiveParams<double>& truth_params) {
+  subject = armfit::load_subject("data/" + name + ".yaml");
+  const armfit::SyntheticTruth truth = armfit::load_truth("data/synthetic/" + name + ".truth.yaml");
+  armfit::GeneratorRun run;
+  run.seed = seed;
+  const armfit::GeneratedProtocol p =
+      armfit::generate_protocol(subject.subject, truth, run, armfit::protocol_options_for(subject.subject));
+  truth_params = truth.params;
+  return armfit::recordings_from_protocol(subject, p, armfit::recordings_window(subject.fit));
+}
+
+}  // namespace
+
+void run_fit_benchmarks(const FitBenchOptions& o) {
+  // The subject's recordings, targets, seeds and fit options as `armfit_cli fit` has them.
+  const armfit::SubjectInput input = armfit::read_subject_input(o.subject_file);
+  const armfit::LoadedSubject& loaded = input.loaded;
+  const armfit::Recordings rec = armfit::recordings_from_files(loaded);
+  const armfit::TargetSet targets = armfit::make_target_set(rec, loaded);
+  const std::vector<armfit::Seed> seeds = armfit::fit_seeds(input.earlier);
+  const armfit::FitProcedureOptions fit_options = armfit::fit_procedure_options(loaded.fit);
+  armfit::PassiveParams<double> p = armfit::physiological_seed();
+
+  // 1. One objective evaluation (six 2-s simulations), 1 and 2 threads, alternating batches
+  //    so that both see the same machine.
+  fmt::print("objective evaluation of {} ({} configurations), median of {} batches x {} evaluations\n",
+             loaded.subject.name, targets.fitted.size(), o.batches, o.reps);
+  armfit::FitProblem problem1(loaded.subject, targets, 1), problem2(loaded.subject, targets, 2);
+  std::vector<double> t1, t2;
+  problem1.objective(p);
+  problem2.objective(p);
+  for (int b = 0; b < o.batches; ++b) {
+    for (int which = 0; which < 2; ++which) {
+      armfit::Objective& obj = which == 0 ? problem1.objective : problem2.objective;
+      const auto start = clock_type::now();
+      for (int i = 0; i < o.reps; ++i) obj(p);
+      (which == 0 ? t1 : t2).push_back(seconds_since(start) * 1e6 / o.reps);
+    }
+  }
+  const double m1 = median(t1), m2 = median(t2);
+  fmt::print("  1 thread : {:8.1f} us per evaluation, {:7.0f} simulations/s\n", m1,
+             static_cast<double>(targets.fitted.size()) / m1 * 1e6);
+  fmt::print("  2 threads: {:8.1f} us per evaluation, {:7.0f} simulations/s, speedup {:.2f}\n", m2,
+             static_cast<double>(targets.fitted.size()) / m2 * 1e6, m1 / m2);
+  const armfit::PoolOverhead po = armfit::measure_pool_overhead(2, 6, 150.0, 200);
+  fmt::print("  pool alone (6 busy tasks of 150 us): {:.1f} us vs {:.1f} us inline, overhead {:.1f} us per call, "
+             "worker share {:.2f}\n\n",
+             po.pool_us, po.inline_us, po.overhead_us(), po.worker_share);
+
+  // 2. Full fits of the subject (both stages) with its own seeds, as armfit_cli runs them.
+  for (unsigned threads : {2u, 1u}) {
+    armfit::FitProblem problem(loaded.subject, targets, threads);
+    const armfit::FitRun f = armfit::run_fit(problem, seeds, fit_options);
+    fmt::print("full fit of {} on {} thread{}: {:.2f} s wall, {} evaluations, {} simulations, MAE {:.6g} rad, "
+               "peak RSS so far {:.1f} MB\n",
+               loaded.subject.name, threads, threads == 1 ? "" : "s", f.wall_s, problem.objective.counters().evaluations,
+               problem.objective.counters().simulations, f.outcome.mae, peak_rss_mb());
+  }
+
+  // 3. The MAE of the fit converged in the integration tolerance: refit with rtol and atol
+  //    ten times tighter.
+  if (o.tolerance_check) {
+    double mae[2] = {0, 0};
+    for (int k = 0; k < 2; ++k) {
+      armfit::SolverOptions s;
+      if (k == 1) {
+        s.rtol /= 10;
+        s.atol /= 10;
+      }
+      armfit::FitProblem problem(loaded.subject, targets, 2, s);
+      mae[k] = armfit::run_fit(problem, seeds, fit_options).outcome.mae;
+      fmt::print("fit at rtol {:g}, atol {:g}: MAE {:.8f} rad\n", s.rtol, s.atol, mae[k]);
+    }
+    fmt::print("  10x tighter tolerance changes the fitted MAE by {:.2e} rad\n\n", std::abs(mae[1] - mae[0]));
+  }
+
+  // 4. Nelder-Mead against Subplex on generated protocols of the four default truths, from
+  //    the physiological and zero seeds (no earlier fit: the optimisers start alike).
+  if (o.compare_algorithms) {
+    fmt::print("optimiser comparison (generated protocols, seed 21, both stages, 2 threads)\n");
+    fmt::print("  {:<8} {:>12} {:>12} {:>8} {:>12} {:>8} {:>8}\n", "subject", "MAE truth", "NM MAE", "NM evals",
+               "Subplex MAE", "evals", "");
+    for (const char* name : {"P1", "P2", "P3", "P4"}) {
+      armfit::LoadedSubject subject;
+      armfit::PassiveParams<double> truth{};
+      const armfit::Recordings generated = generated_recordings(name, 21, subject, truth);
+      const armfit::TargetSet generated_targets = armfit::make_target_set(generated, subject);
+      double mae[2];
+      std::size_t evals[2];
+      for (int k = 0; k < 2; ++k) {
+        armfit::FitProblem problem(subject.subject, generated_targets, 2);
+        armfit::FitProcedureOptions fo = armfit::fit_procedure_options(subject.fit);
+        fo.local.algorithm = k == 0 ? armfit::FitAlgorithm::nelder_mead : armfit::FitAlgorithm::subplex;
+        mae[k] = armfit::run_fit(problem, armfit::fit_seeds(std::nullopt), fo).outcome.mae;
+        evals[k] = problem.objective.counters().evaluations;
+      }
+      armfit::FitProblem at_truth(subject.subject, generated_targets, 2);
+      fmt::print("  {:<8} {:>12.6g} {:>12.6g} {:>8} {:>12.6g} {:>8}\n", name, at_truth.objective(truth), mae[0],
+                 evals[0], mae[1], evals[1]);
+    }
+  }
+}
+
+}  // namespace armfit_bench

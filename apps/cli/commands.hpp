@@ -1,0 +1,91 @@
+// The subcommands of armfit_cli, one file each (fit.cpp, diagnose.cpp, simulate.cpp,
+// synth.cpp, bench.cpp). Each adds its options to a CLI11 app (a subcommand, or the top
+// level of a short form or an alias program) and runs from the parsed options, returning
+// its exit status or throwing for run_guarded (exit_codes.hpp) to map.
+#pragma once
+
+#include <CLI/CLI.hpp>
+
+#include <cstdint>
+#include <optional>
+#include <string>
+
+#include "bench_diagnose.hpp"
+
+namespace armfit_cli {
+
+// ---- fit (and its short form `armfit_cli --subject FILE`) and diagnose -------------------
+
+struct FitCommandOptions {
+  std::string subject, out;
+  unsigned threads = 0;
+  CLI::Option* threads_option = nullptr;  ///< to tell "--threads 0" from the default
+  bool no_surfaces = false;
+  bool no_diagnose = false;
+  bool surfaces = false;  ///< diagnose: draw the MAE surfaces (off by default there)
+};
+
+/// --subject (required when `subject_required`, described by `subject_help`), --out, --threads.
+void add_subject_options(CLI::App& app, FitCommandOptions& o, bool subject_required, const std::string& subject_help);
+/// Those and --no-surfaces, --no-diagnose.
+void add_fit_options(CLI::App& app, FitCommandOptions& o, bool subject_required);
+/// The main job: recordings, fit, prediction, diagnosis, results folder (pipeline/subject_fit.hpp).
+/// Ctrl-C, SIGTERM, SIGHUP stop it cleanly: exit 128 + signal.
+int run_fit_command(const FitCommandOptions& o);
+
+/// --subject, --out, --threads, --surfaces.
+void add_diagnose_options(CLI::App& app, FitCommandOptions& o);
+/// The fit with the diagnosis on and, unless --surfaces, without the MAE surfaces.
+int run_diagnose_command(FitCommandOptions o);
+
+// ---- simulate ------------------------------------------------------------------------
+
+struct SimulateCommandOptions {
+  std::string subject, params, out;
+  int experiment = 0;
+  double load = 0;
+  std::optional<double> theta0;
+  double duration = 2.0;
+  double rate = 200.0;
+  std::string sign;
+};
+
+void add_simulate_options(CLI::App& app, SimulateCommandOptions& o);
+int run_simulate_command(const SimulateCommandOptions& o);
+
+// ---- synth ---------------------------------------------------------------------------
+
+struct SynthCommandOptions {
+  std::string subject, truth, out;
+  std::uint64_t seed = 1;
+  bool quiet = false;
+  std::string format = "vicon";
+  double angle_rest = 0.5, angle_after = 2.5;
+};
+
+void add_synth_options(CLI::App& app, SynthCommandOptions& o);
+int run_synth_command(const SynthCommandOptions& o);
+
+// ---- bench ---------------------------------------------------------------------------
+
+struct BenchCommandOptions {
+  std::string subject_file = "data/P1.yaml", params_file = "data/P1.table3.yaml";
+  int batches = 7, reps = 200;
+  double rtol = 0, atol = 0;  ///< set by add_bench_options to the fit's tolerances
+  bool fit = false, fit_full = false, diagnose = false;
+  armfit_bench::DiagnoseBenchOptions diagnosis;
+};
+
+void add_bench_options(CLI::App& app, BenchCommandOptions& o);
+int run_bench_command(const BenchCommandOptions& o);
+
+// ---- shared --------------------------------------------------------------------------
+
+/// "armfit 0.1.0" and the libraries' versions (the CMake project's VERSION).
+std::string version_text();
+
+/// Parses argv into `app`; --help prints and exits 0, a parse error prints
+/// "PROGRAM: error: WHAT" and gives exit_usage. Returns nullopt when the command should run.
+std::optional<int> parse_command_line(CLI::App& app, int argc, char** argv, const std::string& program);
+
+}  // namespace armfit_cli

@@ -1,0 +1,104 @@
+// armfit_cli simulate: one free-fall experiment from a parameters file, as CSV.
+#include <fmt/format.h>
+
+#include <cmath>
+#include <stdexcept>
+
+#include "armfit/model.hpp"
+#include "commands.hpp"
+#include "exit_codes.hpp"
+#include "io/atomic_file.hpp"
+#include "io/input_error.hpp"
+#include "io/subject_file.hpp"
+#include "report/trajectory_csv.hpp"
+#include "simulate/simulator.hpp"
+
+namespace armfit_cli {
+
+void add_simulate_options(CLI::App& app, SimulateCommandOptions& o) {
+  app.add_option("--subject", o.subject, "Subject file (YAML, e.g. data/P1.yaml)")->required();
+  app.add_option("--params", o.params, "Passive parameters file (YAML, e.g. data/P1.table3.yaml)")
+      ->required();
+  app.add_option("--experiment", o.experiment,
+                 "1: upper arm vertical, 2: horizontal (flexion), 3: leaned 45 deg")
+      ->required();
+  app.add_option("--load", o.load, "Hand load [kg], 0-10")->default_val(0.0);
+  app.add_option("--out", o.out, "Output CSV file")->required();
+  app.add_option("--theta0", o.theta0,
+                 "Initial elbow angle [rad], 0-pi (pi: straight arm; default: 90 deg for "
+                 "experiment 1, theta_lim1 for 2, 45 deg for 3)");
+  app.add_option("--duration", o.duration, "Simulated time after release [s]")->default_val(2.0);
+  app.add_option("--rate", o.rate, "Output sample rate [Hz]")->default_val(200.0);
+  app.add_option("--sign", o.sign,
+                 "Muscle torque sign: consistent (virtual work, default) or as_printed "
+                 "(eqs. 2, 10, 11 as printed); overrides the subject file");
+}
+
+namespace {
+
+// An elbow angle [rad] lies in [0, pi] (pi: the straight arm). A number above pi but not
+// above 180 is most likely degrees typed by habit: the message gives it in radians.
+void check_theta0(double theta0) {
+  if (!std::isfinite(theta0)) throw armfit::InputError("--theta0", 0, "", "initial angle must be finite");
+  if (theta0 >= 0 && theta0 <= M_PI) return;
+  std::string reason = fmt::format("{:g} is not a plausible elbow angle (in rad, within [0, pi] = [0, {:.4f}]; pi "
+                                   "is the straight arm)",
+                                   theta0, M_PI);
+  if (theta0 > M_PI && theta0 <= 180)
+    reason += fmt::format("; if {:g} is in degrees, give --theta0 {:.4f}", theta0, theta0 * M_PI / 180);
+  throw armfit::InputError("--theta0", 0, "", reason);
+}
+
+}  // namespace
+
+int run_simulate_command(const SimulateCommandOptions& o) {
+  const auto experiment = armfit::experiment_from_number(o.experiment);
+  if (!experiment)
+    throw armfit::InputError("--experiment", 0, "",
+                             fmt::format("unknown experiment {} (expected 1, 2 or 3)", o.experiment));
+  if (!(o.load >= 0) || !std::isfinite(o.load))
+    throw armfit::InputError("--load", 0, "", "hand load must be a finite number of kg >= 0");
+  if (o.load > armfit::max_hand_load_kg)  // the limit of the subject files' loads too
+    throw armfit::InputError("--load", 0, "",
+                             fmt::format("{:g} is not a plausible value (a hand load in kg, at most {:g}; g or lb "
+                                         "instead of kg?)",
+                                         o.load, armfit::max_hand_load_kg));
+  if (o.theta0) check_theta0(*o.theta0);
+  if (!(o.duration > 0) || !std::isfinite(o.duration))
+    throw armfit::InputError("--duration", 0, "", "duration must be a positive number of seconds");
+  if (!(o.rate > 0) || !std::isfinite(o.rate))
+    throw armfit::InputError("--rate", 0, "", "rate must be a positive number of Hz");
+  if (o.duration * o.rate > 1e7)
+    throw armfit::InputError("--duration", 0, "",
+                             fmt::format("{:g} s at {:g} Hz is {:.3g} samples; at most 1e7 are written", o.duration,
+                                         o.rate, o.duration * o.rate));
+
+  armfit::LoadedSubject loaded = armfit::load_subject(o.subject);
+  for (const auto& w : loaded.warnings) fmt::print(stderr, "warning: {}\n", w);
+  if (!o.sign.empty()) {
+    try {
+      loaded.subject.sign = armfit::parse_muscle_torque_sign(o.sign);
+    } catch (const std::invalid_argument& e) {
+      throw armfit::InputError("--sign", 0, "", e.what());
+    }
+  }
+  const armfit::PassiveParams<double> params = armfit::load_params(o.params);
+  const armfit::ArmModel<double> model = armfit::make_model(loaded.subject, params, *experiment, o.load);
+  const double theta0 =
+      o.theta0.value_or(armfit::nominal_theta0(*experiment, loaded.subject.limits.theta_lim1));
+
+  armfit::Simulator sim;
+  armfit::Trajectory traj;
+  const armfit::SimResult r = sim.simulate(model, theta0, armfit::uniform_grid(o.duration, o.rate), traj);
+  if (!r.ok()) {
+    throw SimulationFailed(fmt::format("simulation failed ({}): {}", armfit::to_string(r.status), r.message));
+  }
+  write_output([&] { armfit::write_file_atomically(o.out, armfit::format_simulation_csv(model, traj)); });
+  fmt::print("{}: experiment {}, {} kg, J = {:.4g} kg m^2, theta0 = {:.4f} rad, {} samples, "
+             "{} steps, {} switching events -> {}\n",
+             loaded.subject.name, o.experiment, o.load, model.J, theta0, traj.t.size(), r.steps,
+             r.events, o.out);
+  return exit_ok;
+}
+
+}  // namespace armfit_cli
