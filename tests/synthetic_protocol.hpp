@@ -1,18 +1,15 @@
 // Test helper: a generated protocol (armfit_synth's in-memory form) taken through the
-// recordings path to averaged configurations, as `armfit_cli --subject` would.
+// pipeline's recordings stage (pipeline/pipeline.hpp) to averaged configurations, as
+// `armfit_cli --subject` would take files.
 #pragma once
 
 #include <catch2/catch.hpp>
 
-#include <algorithm>
 #include <string>
 #include <vector>
 
 #include "io/subject_file.hpp"
-#include "recordings/averaging.hpp"
-#include "recordings/quality.hpp"
-#include "recordings/trial.hpp"
-#include "recordings/vicon_csv.hpp"
+#include "pipeline/pipeline.hpp"
 #include "synth/protocol.hpp"
 #include "synth/truth_file.hpp"
 
@@ -36,15 +33,9 @@ inline ProcessedProtocol processed_protocol(const std::string& name, std::uint64
   run.seed = seed;
   const armfit::ProtocolOptions opt = armfit::protocol_options_for(p.subject.subject);
   p.protocol = armfit::generate_protocol(p.subject.subject, p.truth, run, opt);
-  for (const armfit::TrialRecord& rec : p.protocol.trials) {
-    const auto file = std::find_if(p.protocol.files.begin(), p.protocol.files.end(),
-                                   [&](const auto& f) { return f.name == rec.plan.file_name; });
-    REQUIRE(file != p.protocol.files.end());
-    const armfit::MarkerData m = armfit::parse_vicon_csv(file->text, file->name);
-    p.trials.push_back(armfit::process_trial(m, p.subject.markers, rec.plan.experiment, rec.plan.load_kg, window_s));
-  }
-  armfit::apply_quality_control(p.trials);
-  p.averages = armfit::average_configurations(p.trials);
+  armfit::Recordings r = armfit::recordings_from_protocol(p.subject, p.protocol, window_s);
+  p.trials = std::move(r.result.trials);
+  p.averages = std::move(r.result.averages);
   return p;
 }
 

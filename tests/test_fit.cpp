@@ -11,6 +11,7 @@
 #include "fit/objective.hpp"
 #include "fit/thread_pool.hpp"
 #include "fit/uncertainty.hpp"
+#include "pipeline/pipeline.hpp"
 #include "synthetic_protocol.hpp"
 
 namespace {
@@ -26,14 +27,19 @@ std::vector<armfit::Seed> journal_seeds() {
   return {{"physiological", armfit::physiological_seed()}, {"zeros", PassiveParams<double>{}}};
 }
 
+// Through the pipeline's stages, as `armfit_cli fit` runs them (without an earlier fit).
 void check_recovery(const std::string& name, std::uint64_t seed) {
   const auto p = armfit_test::processed_protocol(name, seed);
-  armfit::ThreadPool pool(2);
-  armfit::Objective objective(p.subject.subject, journal_targets(p), pool);
+  armfit::Recordings recordings;
+  recordings.result.trials = p.trials;
+  recordings.result.averages = p.averages;
+  armfit::FitProblem problem(p.subject.subject, armfit::make_target_set(recordings, p.subject), 2);
+  armfit::Objective& objective = problem.objective;
   REQUIRE(objective.targets().size() == 6);
   const double floor = objective(p.truth.params);
-  const armfit::FitOutcome fit = armfit::fit_parameters(objective, journal_seeds(), {});
-  const armfit::ParameterUncertainty u = armfit::estimate_uncertainty(objective, fit.params);
+  const armfit::FitOutcome fit =
+      armfit::run_fit(problem, armfit::fit_seeds(std::nullopt), armfit::fit_procedure_options(p.subject.fit)).outcome;
+  const armfit::ParameterUncertainty u = armfit::assess_fit(problem, fit.params, {}).uncertainty;
   std::cout << name << " seed " << seed << ": MAE at the truth " << floor << " rad, fitted " << fit.mae
             << " rad after " << objective.counters().evaluations << " evaluations; residual SD "
             << u.residual_sd << ", lag-1 correlation " << u.lag1_correlation << "\n";

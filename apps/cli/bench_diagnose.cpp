@@ -161,7 +161,7 @@ void run_diagnose_benchmark(const DiagnoseBenchOptions& o) {
   }
   t += "\n";
   fmt::print("\n{}", t);
-  if (!o.table_file.empty()) armfit_cli::write_output([&] { armfit::write_file_atomically(o.table_file, t); });
+  if (!o.table_file.empty()) armfit_cli::write_output("--table", [&] { armfit::write_file_atomically(o.table_file, t); });
 }
 
 }  // namespace armfit_bench

@@ -20,15 +20,13 @@ std::string exit_status_help() {
          "an earlier complete result kept).";
 }
 
-void write_output(const std::function<void()>& write) {
+void write_output(const std::string& option, const std::function<void()>& write) {
   try {
     write();
   } catch (const armfit::InputError&) {
     throw;
-  } catch (const std::system_error&) {
-    throw;
-  } catch (const std::runtime_error& e) {
-    throw armfit::ResultsNotWritten(e.what());
+  } catch (const std::runtime_error& e) {  // std::filesystem's errors too
+    throw armfit::InputError(option, 0, "", e.what());
   }
 }
 

@@ -27,10 +27,11 @@ class UsageError : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
-/// Runs `write`, which writes an output file atomically (io/atomic_file.hpp): its failure (a
-/// full disk, a folder that does not exist) becomes armfit::ResultsNotWritten, exit_not_written;
-/// an earlier file of that name is then kept.
-void write_output(const std::function<void()>& write);
+/// Runs `write`, which writes the output named by command-line option `option` atomically
+/// (io/atomic_file.hpp): its failure (a folder that does not exist, a file where a folder
+/// should be, a full disk) becomes an InputError of that option, exit_input (the bad-input
+/// catalogue's status for it); an earlier file of that name is kept.
+void write_output(const std::string& option, const std::function<void()>& write);
 
 /// The solver could not simulate what was asked: exit_simulation.
 class SimulationFailed : public std::runtime_error {

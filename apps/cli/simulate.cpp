@@ -93,7 +93,7 @@ int run_simulate_command(const SimulateCommandOptions& o) {
   if (!r.ok()) {
     throw SimulationFailed(fmt::format("simulation failed ({}): {}", armfit::to_string(r.status), r.message));
   }
-  write_output([&] { armfit::write_file_atomically(o.out, armfit::format_simulation_csv(model, traj)); });
+  write_output("--out", [&] { armfit::write_file_atomically(o.out, armfit::format_simulation_csv(model, traj)); });
   fmt::print("{}: experiment {}, {} kg, J = {:.4g} kg m^2, theta0 = {:.4f} rad, {} samples, "
              "{} steps, {} switching events -> {}\n",
              loaded.subject.name, o.experiment, o.load, model.J, theta0, traj.t.size(), r.steps,

@@ -106,7 +106,7 @@ int run_synth_command(const SynthCommandOptions& o) {
     throw SimulationFailed(e.what());
   }
   std::uintmax_t bytes = 0;
-  write_output([&] { bytes = armfit::write_protocol(p, o.out); });
+  write_output("--out", [&] { bytes = armfit::write_protocol(p, o.out); });
   if (!o.quiet) {
     for (const auto& r : p.trials) {
       if (!r.not_relaxed && r.gaps.empty()) continue;
