@@ -31,6 +31,10 @@ endif()
 
 if(ARMFIT_BUILD_APPS)
   include(${CMAKE_CURRENT_SOURCE_DIR}/apps_smoke.cmake)
+  # The command line's exit-status layer (apps/cli/), label "cli".
+  add_executable(armfit_cli_tests main.cpp cli/test_exit_codes.cpp)
+  target_link_libraries(armfit_cli_tests PRIVATE armfit_commands armfit_warnings Catch2::Catch2)
+  catch_discover_tests(armfit_cli_tests TEST_PREFIX "cli: " PROPERTIES LABELS cli)
 endif()
 
 # A candidate term is named by its own header and the registry only (armfit/terms/).

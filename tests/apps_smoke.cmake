@@ -63,6 +63,36 @@ add_test(NAME "synth: the angle format refuses a truth with marker gaps"
 add_test(NAME "synth: --help" COMMAND armfit_synth --help)
 set_tests_properties("synth: --help" PROPERTIES PASS_REGULAR_EXPRESSION "--truth.*--seed.*--out")
 
+# Each subcommand of the one command line (docs/cli.md), and --version.
+add_test(NAME "cli: --version prints the project's version" COMMAND armfit_cli --version)
+set_tests_properties("cli: --version prints the project's version" PROPERTIES
+  PASS_REGULAR_EXPRESSION "^armfit ${PROJECT_VERSION}\nbuilt with SUNDIALS")
+add_test(NAME "cli: the aliases print the same --version" COMMAND armfit_synth --version)
+set_tests_properties("cli: the aliases print the same --version" PROPERTIES
+  PASS_REGULAR_EXPRESSION "^armfit ${PROJECT_VERSION}\n")
+add_test(NAME "cli: --help documents every exit status" COMMAND armfit_cli --help)
+set_tests_properties("cli: --help documents every exit status" PROPERTIES
+  PASS_REGULAR_EXPRESSION "0 success, 1 bad input.*2 bad command line.*3 simulation failed.*4 results.*5 results not written.*70 internal error.*74 a system call failed.*128 \\+ signal")
+add_test(NAME "cli: fit writes the results folder"
+  COMMAND ${CMAKE_COMMAND} -DCLI=$<TARGET_FILE:armfit_cli> -DSOURCE=${PROJECT_SOURCE_DIR} -DSUBCOMMAND=fit
+          -DOUT=${ARMFIT_SMOKE_DIR}/fit_small -P ${CMAKE_CURRENT_SOURCE_DIR}/smoke_fit_command.cmake)
+add_test(NAME "cli: diagnose writes the diagnosis, without surfaces"
+  COMMAND ${CMAKE_COMMAND} -DCLI=$<TARGET_FILE:armfit_cli> -DSOURCE=${PROJECT_SOURCE_DIR} -DSUBCOMMAND=diagnose
+          -DOUT=${ARMFIT_SMOKE_DIR}/diagnose_small -P ${CMAKE_CURRENT_SOURCE_DIR}/smoke_fit_command.cmake)
+add_test(NAME "cli: fit without --subject is a command-line error"
+  COMMAND ${CMAKE_COMMAND} "-DARGS=$<TARGET_FILE:armfit_cli>|fit|--out|${ARMFIT_SMOKE_DIR}/x"
+          -DEXPECT_RC=2 "-DEXPECT_MSG=--subject is required" -P ${CMAKE_CURRENT_SOURCE_DIR}/expect_exit.cmake)
+add_test(NAME "cli: synth regenerates the shipped P1 files"
+  COMMAND ${CMAKE_COMMAND} "-DSYNTH=$<TARGET_FILE:armfit_cli>$<SEMICOLON>synth" -DSOURCE=${PROJECT_SOURCE_DIR}
+          -DOUT=${ARMFIT_SMOKE_DIR}/cli_synth_P1 -P ${CMAKE_CURRENT_SOURCE_DIR}/smoke_synth.cmake)
+add_test(NAME "cli: bench runs one short batch"
+  COMMAND armfit_cli bench --subject ${PROJECT_SOURCE_DIR}/data/P1.yaml
+          --params ${PROJECT_SOURCE_DIR}/data/P1.table3.yaml --batches 1 --reps 1)
+set_tests_properties("cli: bench runs one short batch" PROPERTIES PASS_REGULAR_EXPRESSION "all nine configurations")
+add_test(NAME "cli: a bench command-line error exits 2"
+  COMMAND ${CMAKE_COMMAND} "-DARGS=$<TARGET_FILE:armfit_bench>|--batches|many"
+          -DEXPECT_RC=2 "-DEXPECT_MSG=armfit_bench: error:" -P ${CMAKE_CURRENT_SOURCE_DIR}/expect_exit.cmake)
+
 add_test(NAME "cli: Ctrl-C during a fit writes what was reached, marked interrupted"
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/smoke_interrupt.sh $<TARGET_FILE:armfit_cli>
           ${PROJECT_SOURCE_DIR}/data/P1.yaml ${ARMFIT_SMOKE_DIR}/interrupted)
