@@ -11,15 +11,15 @@
 #include <string>
 #include <vector>
 
-#include "diagnose/diagnosis.hpp"
-#include "fit/fit_procedure.hpp"
-#include "fit/objective.hpp"
-#include "fit/thread_pool.hpp"
-#include "io/subject_file.hpp"
-#include "recordings/coverage.hpp"
-#include "recordings/session.hpp"
-#include "report/fit_report.hpp"
-#include "simulate/simulator.hpp"
+#include "../diagnose/diagnosis.hpp"
+#include "../fit/fit_procedure.hpp"
+#include "../fit/objective.hpp"
+#include "../fit/thread_pool.hpp"
+#include "../io/subject_file.hpp"
+#include "../recordings/coverage.hpp"
+#include "../recordings/session.hpp"
+#include "../report/fit_report.hpp"
+#include "../simulate/simulator.hpp"
 
 namespace armfit {
 
