@@ -63,6 +63,41 @@ T gravity_potential_factor(Experiment e, const T& theta) {
   return T(0);
 }
 
+/// The upper arm's angle to the vertical [rad] in each experiment, phi: 0 (exp. 1), pi/2
+/// (exp. 2), pi/4 (exp. 3), so that G(theta) = sin(theta + phi) in all three.
+inline double posture_angle(Experiment e) {
+  switch (e) {
+    case Experiment::extension_vertical: return 0.0;
+    case Experiment::flexion_horizontal: return M_PI / 2;
+    case Experiment::extension_leaned: return M_PI / 4;
+  }
+  return 0.0;
+}
+
+/// Gravity lever factor of a general posture: the upper arm at angle phi [rad] to the
+/// vertical (0: hanging down along gravity, as in experiment 1; pi/2: horizontal, as in
+/// experiment 2; any value), G(theta) = sin(theta + phi), the form eqs. 2, 10 and 11 take
+/// at phi = 0, pi/2, pi/4.
+template <typename T>
+T gravity_factor_at(double phi, const T& theta) {
+  using std::sin;
+  return sin(theta + T(phi));
+}
+
+/// dG/dtheta of gravity_factor_at: cos(theta + phi).
+template <typename T>
+T gravity_factor_derivative_at(double phi, const T& theta) {
+  using std::cos;
+  return cos(theta + T(phi));
+}
+
+/// P with -dP/dtheta = G of gravity_factor_at: cos(theta + phi).
+template <typename T>
+T gravity_potential_factor_at(double phi, const T& theta) {
+  using std::cos;
+  return cos(theta + T(phi));
+}
+
 /// The journal's starting elbow angle [rad] (sec. 4.2-4.4): 90 deg for experiment 1, the
 /// extension limit for experiment 2, 45 deg for experiment 3.
 inline double nominal_theta0(Experiment e, double theta_lim1) {

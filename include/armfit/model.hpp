@@ -19,6 +19,7 @@
 
 #include <array>
 #include <cmath>
+#include <optional>
 
 #include "armfit/effects.hpp"
 #include "armfit/terms/dual.hpp"
@@ -43,11 +44,15 @@ struct ArmModel {
   T g = T(standard_gravity);  ///< gravitational acceleration [m/s^2], > 0
   MuscleTorqueSign sign = MuscleTorqueSign::consistent;
   EffectParams<T> effects{};  ///< candidate terms beyond the journal's model (zero: none)
+  /// A general posture: the upper arm's angle to the vertical phi [rad], any value, giving
+  /// G(theta) = sin(theta + phi) (gravity_factor_at). Empty: the experiment's own G (eqs. 2,
+  /// 10, 11). `experiment` still selects the per-experiment parameters of the terms.
+  std::optional<double> upper_arm_angle{};
 
   template <typename U>
   ArmModel<U> cast() const {
     return {arm.template cast<U>(), limits.template cast<U>(), params.template cast<U>(),
-            experiment, U(m_load), U(J), U(g), sign, effects.template cast<U>()};
+            experiment, U(m_load), U(J), U(g), sign, effects.template cast<U>(), upper_arm_angle};
   }
 };
 
@@ -226,7 +231,15 @@ T gravity_angle(const ArmModel<T>& m, const T& theta) {
 /// Gravity factor at the model's upper-arm orientation, G(theta + gravity-angle terms).
 template <typename T>
 T model_gravity_factor(const ArmModel<T>& m, const T& theta) {
+  if (m.upper_arm_angle) return gravity_factor_at(*m.upper_arm_angle, gravity_angle(m, theta));
   return gravity_factor(m.experiment, gravity_angle(m, theta));
+}
+
+/// dG/dtheta at the model's upper-arm orientation (model_gravity_factor).
+template <typename T>
+T model_gravity_factor_derivative(const ArmModel<T>& m, const T& theta) {
+  if (m.upper_arm_angle) return gravity_factor_derivative_at(*m.upper_arm_angle, gravity_angle(m, theta));
+  return gravity_factor_derivative(m.experiment, gravity_angle(m, theta));
 }
 
 /// Muscle i's unclipped tension with the candidate muscle terms: eq. 3 with F_CE,i plus the
@@ -356,7 +369,7 @@ AccelerationJacobian<T> acceleration_jacobian(const ArmModel<T>& m, const Mode& 
                                               const ActiveForces<T>& fce = {},
                                               const EffectInputs<T>& in = {}) {
   const T s = m.sign == MuscleTorqueSign::consistent ? T(1) : T(-1);
-  T dth = gravity_moment(m) * m.g * gravity_factor_derivative(m.experiment, gravity_angle(m, theta));
+  T dth = gravity_moment(m) * m.g * model_gravity_factor_derivative(m, theta);
   T dom = -m.params.b_arm;
   TermArgs<T> a = detail::joint_term_args(m, theta, omega, in);
   auto add_joint = [&](auto slot, const T* block) {
@@ -517,7 +530,9 @@ template <typename T>
 EnergyTerms<T> energy_terms(const ArmModel<T>& m, const T& theta, const T& omega) {
   EnergyTerms<T> e;
   e.kinetic = m.J * omega * omega / T(2);
-  e.gravity = gravity_moment(m) * m.g * gravity_potential_factor(m.experiment, theta);
+  e.gravity = gravity_moment(m) * m.g *
+              (m.upper_arm_angle ? gravity_potential_factor_at(*m.upper_arm_angle, theta)
+                                 : gravity_potential_factor(m.experiment, theta));
   auto elastic = [&](Muscle mu) {
     const T x = bulk_length(mu, m.arm, muscle_path(mu, m.arm, theta).l);
     const T stretch = x - natural_length(mu, m.arm);

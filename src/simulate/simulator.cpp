@@ -110,6 +110,7 @@ struct Simulator::Impl {
   // Per-simulation workspace, read by the C callbacks through user_data.
   const ArmModel<double>* model = nullptr;
   const ActiveForceFunction* active = nullptr;
+  const StateForceFunction* active_state = nullptr;  // instead of active (simulate_from)
   Workspace<double> ws;
   std::exception_ptr callback_error;
   std::string last_message;
@@ -285,9 +286,12 @@ struct Simulator::Impl {
     events.reserve(static_cast<std::size_t>(opt.max_events) + 1);
   }
 
-  // Active forces and effect inputs at time t.
-  void refresh_active_forces(double t) {
-    ws.fce = active && *active ? (*active)(t) : ActiveForces<double>{};
+  // Active forces and effect inputs at time t and state (theta, theta').
+  void refresh_active_forces(double t, const double* state) {
+    if (active_state && *active_state)
+      ws.fce = (*active_state)(t, state[0], state[1]);
+    else
+      ws.fce = active && *active ? (*active)(t) : ActiveForces<double>{};
     refresh_inputs(t);
   }
 
@@ -295,7 +299,7 @@ struct Simulator::Impl {
   // a CVODE callback: an exception of the active-force function propagates directly.
   // Returns false (and sets g_nonfinite) if a value is not finite.
   bool eval_g(double t, const double* state, double* g) {
-    refresh_active_forces(t);
+    refresh_active_forces(t, state);
     switching_functions(*model, ws.mode, state[0], state[1], ws.fce, g, ws.in);
     ++g_evals;
     for (int i = 0; i < switch_count; ++i)
@@ -406,7 +410,7 @@ struct Simulator::Impl {
   // stop (negative return); simulate() rethrows it once CVODE has returned.
   int eval_rhs(double t, const double* s, double* d) noexcept {
     try {
-      refresh_active_forces(t);
+      refresh_active_forces(t, s);
       const double acc = acceleration(*model, ws.mode, s[0], s[1], ws.fce, ws.in);
       d[0] = s[1];
       d[1] = acc;
@@ -435,7 +439,7 @@ struct Simulator::Impl {
     auto* self = static_cast<Impl*>(user_data);
     try {
       const double* s = detail::fixed2_data(yv);
-      self->refresh_active_forces(t);
+      self->refresh_active_forces(t, s);
       const auto jac = acceleration_jacobian(*self->model, self->ws.mode, s[0], s[1], self->ws.fce, self->ws.in);
       SM_ELEMENT_D(J, 0, 0) = 0.0;
       SM_ELEMENT_D(J, 0, 1) = 1.0;
@@ -485,6 +489,27 @@ SimResult Simulator::simulate(const ArmModel<double>& model, double theta0,
                               const std::vector<double>& t_grid, Trajectory& out,
                               const ActiveForceFunction* active) {
   if (t_grid.empty()) throw std::invalid_argument("Simulator::simulate: empty time grid");
+  impl_->active_state = nullptr;
+  impl_->active = active;
+  StartState start;
+  start.theta = theta0;
+  start.omega = 0.0;
+  start.t_release = t_grid.front();
+  start.theta_rest = theta0;
+  return run(model, start, t_grid, out);
+}
+
+SimResult Simulator::simulate_from(const ArmModel<double>& model, const StartState& start,
+                                   const std::vector<double>& t_grid, Trajectory& out,
+                                   const StateForceFunction* active) {
+  if (t_grid.empty()) throw std::invalid_argument("Simulator::simulate_from: empty time grid");
+  impl_->active_state = active;
+  impl_->active = nullptr;
+  return run(model, start, t_grid, out);
+}
+
+SimResult Simulator::run(const ArmModel<double>& model, const StartState& start,
+                         const std::vector<double>& t_grid, Trajectory& out) {
   Impl& s = *impl_;
   SimResult r;
   s.events.clear();
@@ -507,31 +532,37 @@ SimResult Simulator::simulate(const ArmModel<double>& model, double theta0,
     if (!(t_grid[k] > t_grid[k - 1]))
       return fail(SimStatus::invalid_input, "time grid is not strictly increasing at sample " +
                                                 std::to_string(k));
-  if (!std::isfinite(theta0) || !std::isfinite(t_grid.front()) || !std::isfinite(t_grid.back()))
-    return fail(SimStatus::invalid_input, "initial angle or time grid is not finite");
+  const double theta0 = start.theta;
+  if (!std::isfinite(theta0) || !std::isfinite(start.omega) || !std::isfinite(t_grid.front()) ||
+      !std::isfinite(t_grid.back()))
+    return fail(SimStatus::invalid_input, "initial state or time grid is not finite");
+  if (!std::isfinite(start.t_release) || !(start.t_release <= t_grid.front()) || !std::isfinite(start.theta_rest))
+    return fail(SimStatus::invalid_input, "release time or rest angle is not finite, or the release is after the start");
   if (!(model.J > 0) || !std::isfinite(model.J))
     return fail(SimStatus::invalid_input, "moment of inertia J must be positive and finite");
 
   s.model = &model;
-  s.active = active;
   double* const y = s.y;
   double t = t_grid.front();
   const double t_end = t_grid.back();
   y[0] = theta0;
-  y[1] = 0.0;
+  y[1] = start.omega;
   // The effect inputs: time from the start (the release), rest angle theta0; for terms
   // reading the delayed state the delay history, and steps no longer than the delay, so
   // that the delayed time of every evaluation lies in the accepted history (method of
   // steps). The Simulator is reused: the step bound is set (or lifted, 0) for every simulation.
-  s.t_start = t;
+  s.t_start = start.t_release;
   s.ws.in = EffectInputs<double>{};
-  s.ws.in.theta_rest = theta0;
+  s.ws.in.theta_rest = start.theta_rest;
   double lag = 0;
   try {
     lag = delayed_state_lag(model.effects);
   } catch (const std::invalid_argument& e) {
     return fail(SimStatus::invalid_input, e.what());
   }
+  if (lag > 0 && (start.omega != 0.0 || start.t_release != t))
+    return fail(SimStatus::invalid_input,
+                "a term reads the delayed state, whose history before a start in motion is unknown");
   if (lag != s.step_bound) {
     if (CVodeSetMaxStep(s.h.cvode, lag) != CV_SUCCESS)
       return fail(SimStatus::solver_error, "CVodeSetMaxStep failed: " + s.last_message);
@@ -541,7 +572,7 @@ SimResult Simulator::simulate(const ArmModel<double>& model, double theta0,
   s.delay_hist.clear();
   s.delay_hint = 0;
   if (lag > 0 && s.delay_hist.capacity() == 0) s.delay_hist.reserve(1024);
-  s.refresh_active_forces(t);
+  s.refresh_active_forces(t, y);
   s.ws.mode = mode_from_state(model, y[0], y[1], s.ws.fce, nullptr, s.ws.in);
   out.theta[0] = y[0];
   out.omega[0] = y[1];
@@ -669,7 +700,7 @@ SimResult Simulator::simulate(const ArmModel<double>& model, double theta0,
       // The step end past the root is not part of the trajectory; the root is, with the
       // acceleration of the mode that led to it (the new mode's is added at the restart).
       s.delay_hist.pop_back();
-      s.refresh_active_forces(t_root);
+      s.refresh_active_forces(t_root, y);
       s.push_delay(t_root, y, acceleration(model, s.ws.mode, y[0], y[1], s.ws.fce, s.ws.in));
     }
     const double root_tol = 1e-12 * std::max(1.0, std::abs(t_root));
@@ -689,7 +720,7 @@ SimResult Simulator::simulate(const ArmModel<double>& model, double theta0,
     // theta' is zero at a limit-rate root; put the state on that surface rather than keep
     // the rounding noise of the interpolated value (see restart).
     if (crossing[switch_limit_rate] != 0) y[1] = 0.0;
-    s.refresh_active_forces(t);
+    s.refresh_active_forces(t, y);
     s.ws.mode = mode_from_state(model, y[0], y[1], s.ws.fce, crossing.data(), s.ws.in);
     add_counters();
     segment_steps = 0;

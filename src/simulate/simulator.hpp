@@ -82,6 +82,20 @@ struct Trajectory {
 /// Active contractile forces as functions of time [N]; empty for passive movement.
 using ActiveForceFunction = std::function<ActiveForces<double>(double t)>;
 
+/// Active contractile forces as functions of time and state (theta [rad], theta' [rad/s]) [N]:
+/// a contractile element whose force depends on muscle length and velocity, or a continuous
+/// feedback controller. Called inside the integration (right-hand side, switching functions).
+using StateForceFunction = std::function<ActiveForces<double>(double t, double theta, double omega)>;
+
+/// Where simulate_from starts: any state, with the inputs of the candidate terms that read
+/// the time since the release and the rest angle.
+struct StartState {
+  double theta = 0;       ///< elbow angle [rad]
+  double omega = 0;       ///< angular velocity [rad/s]
+  double t_release = 0;   ///< time of the release [s] (EffectInputs::t counts from it), <= t_grid[0]
+  double theta_rest = 0;  ///< rest angle of the terms that read it [rad]
+};
+
 class Simulator {
  public:
   explicit Simulator(SolverOptions options = {});
@@ -98,12 +112,22 @@ class Simulator {
   SimResult simulate(const ArmModel<double>& model, double theta0, const std::vector<double>& t_grid,
                      Trajectory& out, const ActiveForceFunction* active = nullptr);
 
+  /// As simulate, from any state: theta, theta' at t_grid[0], with contractile forces that
+  /// may depend on the state. Models with terms that read the delayed state are refused
+  /// (invalid_input) unless the start is the release from rest (omega 0, t_release ==
+  /// t_grid[0]): their history before t_grid[0] is not known.
+  SimResult simulate_from(const ArmModel<double>& model, const StartState& start,
+                          const std::vector<double>& t_grid, Trajectory& out,
+                          const StateForceFunction* active = nullptr);
+
   /// The switching events located by the last simulate() call, in time order.
   const std::vector<SwitchEvent>& events() const;
 
   const SolverOptions& options() const;
 
  private:
+  SimResult run(const ArmModel<double>& model, const StartState& start,
+                const std::vector<double>& t_grid, Trajectory& out);
   struct Impl;
   std::unique_ptr<Impl> impl_;
 };

@@ -1,0 +1,175 @@
+// A stepping interface to the arm for closed-loop control (FES controller prototypes): the
+// fitted passive model of armfit/model.hpp in any posture, driven by muscle forces or by
+// stimulation through recruitment, activation dynamics and a Hill contractile element
+// (armfit/activation.hpp), advanced interval by interval from any state.
+//
+// Each step integrates with the free-fall simulator's CVODE machinery (Simulator::
+// simulate_from): one fixed mode between switching events, every joint-limit, limit-damper
+// and tendon-slack event inside the step located and the integrator restarted there, so a
+// step is exact over events like a whole free fall. The excitation is held over a step (or
+// over a control period), so the activation follows its exact exponential and only
+// (theta, theta') are integrated; the contractile force, which depends on the muscle's
+// length and velocity, is evaluated inside the integration.
+//
+// Not thread-safe; one Stepper per thread. Internal to the engine (src/simulate).
+#pragma once
+
+#include <array>
+#include <functional>
+#include <optional>
+#include <vector>
+
+#include "armfit/activation.hpp"
+#include "armfit/model.hpp"
+#include "armfit/subject.hpp"
+#include "simulate/simulator.hpp"
+
+namespace armfit {
+
+/// What drives the two muscles over one interval (biceps, triceps).
+struct MuscleCommand {
+  enum class Kind {
+    force,        ///< contractile forces F_CE [N], >= 0, applied directly (activation not used)
+    stimulation,  ///< stimulation through recruitment and activation dynamics
+  };
+  Kind kind = Kind::force;
+  StimulationUnit unit = StimulationUnit::intensity;  ///< for stimulation
+  std::array<double, 2> value{0.0, 0.0};  ///< forces [N] or stimulation ([0, 1] or [us])
+
+  static MuscleCommand forces(double F_biceps, double F_triceps) {
+    return {Kind::force, StimulationUnit::intensity, {F_biceps, F_triceps}};
+  }
+  static MuscleCommand intensity(double q_biceps, double q_triceps) {
+    return {Kind::stimulation, StimulationUnit::intensity, {q_biceps, q_triceps}};
+  }
+  static MuscleCommand pulse_width(double pw_biceps_us, double pw_triceps_us) {
+    return {Kind::stimulation, StimulationUnit::pulse_width_us, {pw_biceps_us, pw_triceps_us}};
+  }
+};
+
+/// The stepper's state.
+struct StepperState {
+  double t = 0;      ///< time [s]
+  double theta = 0;  ///< elbow angle [rad]
+  double omega = 0;  ///< angular velocity [rad/s]
+  std::array<double, 2> activation{0.0, 0.0};  ///< biceps, triceps activation, [0, 1]
+};
+
+/// What one step reports, at its end.
+struct StepOutput {
+  StepperState state;
+  MuscleCommand command;                    ///< the command in force at the end of the step
+  std::array<double, 2> excitation{0, 0};   ///< recruitment u of a stimulation command (0 for forces)
+  std::array<double, 2> F_CE{0, 0};         ///< contractile forces [N]
+  TorqueTerms<double> torques{};            ///< every torque term [N m]; tensions F1, F2 [N]
+  SimResult sim;                            ///< solver counters and status (over the whole step)
+};
+
+/// A continuous state-feedback law u = controller(t, state), or the law a sampled-data
+/// controller evaluates at each sampling instant.
+using Controller = std::function<MuscleCommand(double t, const StepperState& state)>;
+
+/// A sampled-data controller: `law` evaluated at t0, t0 + period, t0 + 2 period, ... and its
+/// command held in between (zero-order hold). Pass to Stepper::step, which splits its
+/// interval at the sampling instants.
+class ZeroOrderHold {
+ public:
+  /// period [s] > 0; the first sample is at the first step's start. Throws
+  /// std::invalid_argument for a period that is not positive and finite.
+  ZeroOrderHold(Controller law, double period);
+  double period() const { return period_; }
+  long samples() const { return evaluations_; }  ///< evaluations of the law so far
+  const MuscleCommand& held() const { return held_; }
+
+ private:
+  friend class Stepper;
+  Controller law_;
+  double period_;
+  std::optional<double> t0_;  // time of sample 0
+  long samples_ = 0;      // index of the next sampling instant
+  long evaluations_ = 0;
+  MuscleCommand held_{};
+};
+
+struct StepperOptions {
+  double m_load = 0;                ///< hand load [kg], >= 0
+  EffectParams<double> effects{};   ///< candidate terms of a diagnosed model (none: the journal's)
+  /// Experiment whose per-experiment term parameters apply (orientation offset etc.); the
+  /// gravity direction is the posture's, not the experiment's.
+  Experiment experiment = Experiment::extension_vertical;
+  /// Active parameters of biceps and triceps; empty: default_active_params of the subject.
+  std::optional<std::array<MuscleActiveParams<double>, 2>> muscles{};
+  SolverOptions solver{};
+};
+
+class Stepper {
+ public:
+  /// The arm of `subject` with the fitted passive parameters, the upper arm at
+  /// `upper_arm_angle` [rad] to the vertical (0: hanging, pi/2: horizontal; any finite value;
+  /// the experiments are posture_angle(Experiment)). Starts at t = 0 at rest at 90 deg,
+  /// activations 0. Throws std::invalid_argument naming the field for a parameter outside
+  /// its range, and for terms that read the delayed state (their history is not kept
+  /// across steps).
+  Stepper(const Subject& subject, const PassiveParams<double>& params, double upper_arm_angle,
+          StepperOptions options = {});
+  ~Stepper();
+  Stepper(const Stepper&) = delete;
+  Stepper& operator=(const Stepper&) = delete;
+
+  /// Sets the state (any time). Throws std::invalid_argument for a non-finite value or an
+  /// activation outside [0, 1].
+  void set_state(const StepperState& s);
+  const StepperState& state() const { return state_; }
+
+  /// The time and rest angle the terms reading them count from (fading tone, thixotropy):
+  /// default the construction's start, t = 0 and theta = 90 deg; set_state does not move it.
+  void set_release(double t_release, double theta_rest);
+
+  /// Advances by dt [s] > 0 with the command held. Events inside are located exactly. On a
+  /// solver failure (sim.status != ok) the state is not advanced. Throws
+  /// std::invalid_argument for a bad dt or command (negative or non-finite force or
+  /// stimulation).
+  StepOutput step(double dt, const MuscleCommand& command);
+
+  /// Advances by dt with the continuous feedback law evaluated inside the integration (at
+  /// every right-hand side and switching-function evaluation). The law must command forces
+  /// (a stimulation law needs the activation integrated with the state: use a
+  /// ZeroOrderHold); anything it throws is rethrown here, never across the solver.
+  StepOutput step(double dt, const Controller& law);
+
+  /// Advances by dt with a sampled-data controller: at every sampling instant in [t, t + dt)
+  /// the law is evaluated on the state there and its command held until the next.
+  StepOutput step(double dt, ZeroOrderHold& controller);
+
+  /// The switching events located by the last step, in time order.
+  const std::vector<SwitchEvent>& events() const { return events_; }
+
+  const ArmModel<double>& model() const { return model_; }
+  const std::array<MuscleActiveParams<double>, 2>& muscles() const { return muscles_; }
+
+  /// Contractile forces [N] of activations a at (theta, omega).
+  ActiveForces<double> contractile_forces(const std::array<double, 2>& a, double theta, double omega) const;
+  /// Every torque term at a state with contractile forces fce.
+  TorqueTerms<double> torques_at(double t, double theta, double omega, const ActiveForces<double>& fce) const;
+
+ private:
+  StepOutput advance(double dt, const MuscleCommand* held, const Controller* law);
+  EffectInputs<double> inputs_at(double t) const;
+
+  ArmModel<double> model_;
+  std::array<MuscleActiveParams<double>, 2> muscles_;
+  Simulator sim_;
+  StepperState state_;
+  double t_release_ = 0, theta_rest_ = 0;
+  std::vector<SwitchEvent> events_;
+  std::vector<double> grid_;
+  Trajectory traj_;
+  // What the force function reads during one integration.
+  StateForceFunction force_fn_;
+  const MuscleCommand* cmd_ = nullptr;
+  const Controller* law_ = nullptr;
+  double t0_ = 0;
+  std::array<double, 2> u_{0, 0}, a0_{0, 0};
+};
+
+}  // namespace armfit
