@@ -21,6 +21,7 @@
 #include "armfit/model.hpp"
 #include "bench_diagnose.hpp"
 #include "bench_fit.hpp"
+#include "bench_stepper.hpp"
 #include "io/subject_file.hpp"
 #include "simulate/simulator.hpp"
 
@@ -105,7 +106,10 @@ int main(int argc, char** argv) {
   app.add_option("--draw-seed", dopt.seed, "--diagnose: seed of the draws")->capture_default_str();
   app.add_option("--only", dopt.only, "--diagnose: one catalogue term (or none) alone");
   app.add_option("--table", dopt.table_file, "--diagnose: also write the Markdown tables to this file");
+  bool stepper = false;
+  app.add_flag("--stepper", stepper, "Only the stepper benchmarks (apps/bench_stepper.cpp)");
   CLI11_PARSE(app, argc, argv);
+  if (stepper) return armfit_bench::run_stepper_benchmarks(subject_file, params_file);
   if (diagnose) {
     try {
       fmt::print("armfit_bench {} | {} | {} hardware threads\n", today(), cpu_model(), std::thread::hardware_concurrency());

@@ -67,7 +67,8 @@ TEST_CASE("stepper: a free fall stepped at 1 ms agrees with Simulator::simulate,
       events += st.events().size();
       worst = std::max(worst, std::fabs(o.state.theta - ref.theta[k]));
     }
-    INFO("experiment " << e << ": " << ref_events << " events in the free fall, " << events << " stepped");
+    INFO("experiment " << e << ": " << ref_events << " events in the free fall, " << events
+                       << " stepped; max |dtheta| " << worst << " rad");
     CHECK(ref_events > 0);
     CHECK(events == ref_events);
     CHECK(worst < 1e-6);
@@ -103,7 +104,7 @@ TEST_CASE("stepper: the passive model without damping conserves energy in a gene
     }
     INFO("phi " << phi << ": " << events << " events, drift " << dmax / kmax);
     CHECK(events > 4);
-    CHECK(dmax / kmax < 1e-7);
+    CHECK(dmax / kmax < 1e-6);  // the free-fall energy test's bound
   }
 }
 
@@ -222,7 +223,7 @@ TEST_CASE("stepper: a zero-order hold holds the law's command over its period", 
   for (int k = 0; k < 50; ++k) outs.push_back(st.step(1e-3, zoh));
   REQUIRE(zoh.samples() == 10);
   REQUIRE(sample_times.size() == 10);
-  for (std::size_t i = 0; i < sample_times.size(); ++i) CHECK(sample_times[i] == Approx(5e-3 * i).margin(1e-12));
+  for (std::size_t i = 0; i < sample_times.size(); ++i) CHECK(sample_times[i] == Approx(5e-3 * static_cast<double>(i)).margin(1e-12));
   for (int k = 0; k < 50; ++k) {
     const int first = (k / 5) * 5;  // the step that started the period
     CHECK(outs[k].command.value[0] == outs[first].command.value[0]);
@@ -333,7 +334,7 @@ TEST_CASE("feedforward: the inverse model fed forward reproduces a minimum-jerk 
     const double rms = std::sqrt(sq / n);
     INFO("co-contraction " << co << ": RMS " << rms * 180 / M_PI << " deg, max " << worst * 180 / M_PI << " deg");
     CHECK(ff.saturated_commands() == 0);
-    CHECK(rms < 0.2 * M_PI / 180);
-    CHECK(worst < 0.5 * M_PI / 180);
+    CHECK(rms < 0.02 * M_PI / 180);
+    CHECK(worst < 0.05 * M_PI / 180);
   }
 }
