@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <ctime>
 #include <exception>
 #include <vector>
 
@@ -18,6 +19,14 @@ namespace armfit_bench {
 namespace {
 
 using Clock = std::chrono::steady_clock;
+
+// CPU time of this thread [s]: unlike the wall time, not inflated when other processes
+// take the core.
+double thread_cpu_seconds() {
+  timespec ts{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
+  return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
+}
 
 double median(std::vector<double> v) {
   std::sort(v.begin(), v.end());
@@ -69,7 +78,7 @@ int run_stepper_benchmarks(const std::string& subject_file, const std::string& p
 
     // 1. One control step: a new stimulation pair every 1 ms (the tracking law sampled at the
     //    step's start, then one step through recruitment, activation and the Hill CE).
-    std::vector<double> step_medians, run_times, rms_errors;
+    std::vector<double> step_medians, run_times, run_cpu, rms_errors;
     std::vector<double> cvode_steps;
     for (int r = 0; r < o.runs; ++r) {
       armfit::Stepper st(subject, params, 0.0);
@@ -111,6 +120,7 @@ int run_stepper_benchmarks(const std::string& subject_file, const std::string& p
       armfit::ZeroOrderHold zoh([&](double t, const armfit::StepperState& s) { return law(t, s); }, h);
       double sq = 0;
       const auto t0 = Clock::now();
+      const double c0 = thread_cpu_seconds();
       for (int k = 0; k < o.steps; ++k) {
         const armfit::StepOutput out = st.step(h, zoh);
         if (!out.sim.ok()) throw std::runtime_error(std::string("stepper failed: ") + out.sim.message);
@@ -119,24 +129,34 @@ int run_stepper_benchmarks(const std::string& subject_file, const std::string& p
       }
       const std::chrono::duration<double> dt = Clock::now() - t0;
       run_times.push_back(dt.count());
+      run_cpu.push_back(thread_cpu_seconds() - c0);
       rms_errors.push_back(std::sqrt(sq / o.steps) * 180 / M_PI);
     }
-    fmt::print("{}-s closed-loop run at 1 kHz (zero-order hold, tracking 60 deg min-jerk): median {:.3f} s "
-               "(runs: {:.3f}-{:.3f} s; target <= 0.2 s); RMS tracking error {:.4f} deg\n",
+    fmt::print("{}-s closed-loop run at 1 kHz (zero-order hold, tracking 60 deg min-jerk): median wall {:.3f} s "
+               "(runs: {:.3f}-{:.3f} s), median thread CPU {:.3f} s (runs: {:.3f}-{:.3f} s); target <= 0.2 s; "
+               "RMS tracking error {:.4f} deg\n",
                o.steps * h, median(run_times), *std::min_element(run_times.begin(), run_times.end()),
-               *std::max_element(run_times.begin(), run_times.end()), median(rms_errors));
+               *std::max_element(run_times.begin(), run_times.end()), median(run_cpu),
+               *std::min_element(run_cpu.begin(), run_cpu.end()), *std::max_element(run_cpu.begin(), run_cpu.end()),
+               median(rms_errors));
 
     // 3. Accuracy at the fit's tolerance: a free fall stepped at 1 ms against the simulator.
+    for (const double rtol : {1e-6, 1e-10})
     for (int e = 1; e <= 3; ++e) {
+      armfit::SolverOptions solver;
+      solver.rtol = rtol;
+      solver.atol = rtol * 1e-2;
+      solver.max_steps = 1000000;
       const armfit::Experiment ex = *armfit::experiment_from_number(e);
       const armfit::ArmModel<double> m = armfit::make_model(subject, params, ex, 0.0);
       const double theta0 = armfit::nominal_theta0(ex, subject.limits.theta_lim1);
       const std::vector<double> grid = armfit::uniform_grid(2.0, 1000.0);
-      armfit::Simulator sim;
+      armfit::Simulator sim(solver);
       armfit::Trajectory ref;
       if (!sim.simulate(m, theta0, grid, ref).ok()) throw std::runtime_error("free fall failed");
       armfit::StepperOptions so;
       so.experiment = ex;
+      so.solver = solver;
       armfit::Stepper st(subject, params, armfit::posture_angle(ex), so);
       armfit::StepperState x;
       x.theta = theta0;
@@ -149,9 +169,9 @@ int run_stepper_benchmarks(const std::string& subject_file, const std::string& p
         worst = std::max(worst, std::fabs(out.state.theta - ref.theta[k]));
         events += out.sim.events;
       }
-      fmt::print("free fall, experiment {}, stepped at 1 ms vs Simulator::simulate (rtol 1e-6): max |dtheta| "
-                 "{:.2e} rad over 2 s, {} events stepped, {} in the free fall\n",
-                 e, worst, events, sim.events().size());
+      fmt::print("free fall, experiment {}, stepped at 1 ms vs Simulator::simulate (rtol {:.0e}, atol {:.0e}): "
+                 "max |dtheta| {:.2e} rad over 2 s, {} events stepped, {} in the free fall\n",
+                 e, rtol, solver.atol, worst, events, sim.events().size());
     }
     return 0;
   } catch (const std::exception& e) {

@@ -156,7 +156,8 @@ StepOutput Stepper::step(double dt, ZeroOrderHold& zoh) {
   const double eps = 1e-9 * zoh.period_;
   StepOutput total;
   bool first = true;
-  std::vector<SwitchEvent> all_events;
+  std::vector<SwitchEvent>& all_events = zoh_events_;  // capacity kept across steps
+  all_events.clear();
   while (true) {
     const double t = state_.t;
     // Sample k is due at t0 + k period; a due sample is taken on the state now (instants

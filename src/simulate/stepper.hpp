@@ -161,7 +161,7 @@ class Stepper {
   Simulator sim_;
   StepperState state_;
   double t_release_ = 0, theta_rest_ = 0;
-  std::vector<SwitchEvent> events_;
+  std::vector<SwitchEvent> events_, zoh_events_;
   std::vector<double> grid_;
   Trajectory traj_;
   // What the force function reads during one integration.
