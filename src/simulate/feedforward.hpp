@@ -45,7 +45,8 @@ class FeedforwardController {
   /// the inverse model's activation at t + h. Advances the prediction.
   MuscleCommand command(double t, double h);
 
-  /// The inverse model at time t on the desired trajectory.
+  /// The inverse model at time t on the desired trajectory (the candidate terms that read
+  /// the time since the release count it from t = 0).
   InverseSolution<double> inverse_at(double t) const;
 
   /// Sets the predicted activations (e.g. to the plant's at the start).

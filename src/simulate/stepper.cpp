@@ -69,8 +69,7 @@ Stepper::Stepper(const Subject& subject, const PassiveParams<double>& params, do
   model_ = make_model(subject, params, options.experiment, options.m_load, options.effects);
   model_.upper_arm_angle = upper_arm_angle;
   require(model_.J > 0 && std::isfinite(model_.J), "the moment of inertia J must be positive");
-  double lag = 0;
-  lag = delayed_state_lag(model_.effects);  // throws std::invalid_argument for a bad delay
+  const double lag = delayed_state_lag(model_.effects);  // throws std::invalid_argument for a bad delay
   require(!(lag > 0), "terms that read the delayed state are not supported (their history is not kept across steps)");
   muscles_ = options.muscles ? *options.muscles
                              : std::array<MuscleActiveParams<double>, 2>{
