@@ -94,7 +94,7 @@ class ZeroOrderHold {
 struct StepperOptions {
   double m_load = 0;                ///< hand load [kg], >= 0
   EffectParams<double> effects{};   ///< candidate terms of a diagnosed model (none: the journal's)
-  /// Experiment whose per-experiment term parameters apply (orientation offset etc.); the
+  /// Experiment whose per-experiment term parameters apply; the
   /// gravity direction is the posture's, not the experiment's.
   Experiment experiment = Experiment::extension_vertical;
   /// Active parameters of biceps and triceps; empty: default_active_params of the subject.
@@ -121,7 +121,7 @@ class Stepper {
   void set_state(const StepperState& s);
   const StepperState& state() const { return state_; }
 
-  /// The time and rest angle the terms reading them count from (fading tone, thixotropy):
+  /// The time and rest angle the candidate terms reading them count from:
   /// default the construction's start, t = 0 and theta = 90 deg; set_state does not move it.
   void set_release(double t_release, double theta_rest);
 
