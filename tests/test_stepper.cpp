@@ -338,3 +338,48 @@ TEST_CASE("feedforward: the inverse model fed forward reproduces a minimum-jerk 
     CHECK(worst < 0.05 * M_PI / 180);
   }
 }
+
+TEST_CASE("stepper: a diagnosed model's terms act in the stepper as in the free fall", "[stepper]") {
+  // Terms reading the time since the release and the rest angle (fading tone, thixotropy)
+  // and a state term (quadratic damping); the stretch reflex reads the delayed state and is
+  // refused.
+  const Subject s = armfit_test::subject(1);
+  const PassiveParams<double> p = armfit_test::table3(1);
+  EffectParams<double> fx;
+  fx["F_fade1"] = 20;
+  fx["k_thix"] = 2;
+  fx["b_q"] = 0.02;
+  for (int e : {1, 3}) {
+    const Experiment ex = *experiment_from_number(e);
+    const ArmModel<double> m = make_model(s, p, ex, 1.0, fx);
+    const double theta0 = nominal_theta0(ex, s.limits.theta_lim1);
+    const std::vector<double> grid = uniform_grid(2.0, 1000.0);
+    Simulator sim(tight());
+    Trajectory ref, plain;
+    REQUIRE(sim.simulate(m, theta0, grid, ref).ok());
+    REQUIRE(sim.simulate(make_model(s, p, ex, 1.0), theta0, grid, plain).ok());
+    StepperOptions o = options_for(ex);
+    o.m_load = 1.0;
+    o.effects = fx;
+    Stepper st(s, p, posture_angle(ex), o);
+    StepperState x;
+    x.theta = theta0;
+    st.set_state(x);
+    st.set_release(0.0, theta0);
+    double worst = 0, effect = 0;
+    for (std::size_t k = 1; k < grid.size(); ++k) {
+      const StepOutput out = st.step(1e-3, MuscleCommand::forces(0, 0));
+      REQUIRE(out.sim.ok());
+      worst = std::max(worst, std::fabs(out.state.theta - ref.theta[k]));
+      effect = std::max(effect, std::fabs(ref.theta[k] - plain.theta[k]));
+    }
+    INFO("experiment " << e << ": max |dtheta| " << worst << " rad; the terms move theta by " << effect);
+    CHECK(effect > 1e-2);
+    CHECK(worst < 1e-6);
+  }
+  EffectParams<double> reflex;
+  reflex["g_r"] = 50;
+  StepperOptions o;
+  o.effects = reflex;
+  CHECK_THROWS_WITH(Stepper(s, p, 0.0, o), Catch::Contains("delayed state"));
+}
