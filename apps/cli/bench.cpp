@@ -19,6 +19,7 @@
 
 #include "armfit/model.hpp"
 #include "bench_diagnose.hpp"
+#include "bench_stepper.hpp"
 #include "bench_fit.hpp"
 #include "commands.hpp"
 #include "exit_codes.hpp"
@@ -103,9 +104,13 @@ void add_bench_options(CLI::App& app, BenchCommandOptions& o) {
   app.add_option("--draw-seed", o.diagnosis.seed, "--diagnose: seed of the draws")->capture_default_str();
   app.add_option("--only", o.diagnosis.only, "--diagnose: one catalogue term (or none) alone");
   app.add_option("--table", o.diagnosis.table_file, "--diagnose: also write the Markdown tables to this file");
+  app.add_flag("--stepper", o.stepper,
+               "Only the stepper benchmarks: a 1-ms control step with stimulation and activation, a 10-s "
+               "closed loop at 1 kHz, and the stepped free fall against the simulator");
 }
 
 int run_bench_command(const BenchCommandOptions& o) {
+  if (o.stepper) return armfit_bench::run_stepper_benchmarks(o.subject_file, o.params_file);
   if (o.diagnose) {
     fmt::print("armfit_bench {} | {} | {} hardware threads\n", today(), cpu_model(), std::thread::hardware_concurrency());
     armfit_bench::run_diagnose_benchmark(o.diagnosis);
