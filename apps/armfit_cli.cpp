@@ -86,8 +86,9 @@ int run_simulate(const SimulateOptions& o) {
       throw armfit::InputError("--sign", 0, "", e.what());
     }
   }
-  const armfit::PassiveParams<double> params = armfit::load_params(o.params);
-  const armfit::ArmModel<double> model = armfit::make_model(loaded.subject, params, *experiment, o.load);
+  const armfit::ModelParams params = armfit::load_model_params(o.params);  // a final model's terms too
+  const armfit::ArmModel<double> model =
+      armfit::make_model(loaded.subject, params.passive, *experiment, o.load, params.effects);
   const double theta0 =
       o.theta0.value_or(armfit::nominal_theta0(*experiment, loaded.subject.limits.theta_lim1));
 

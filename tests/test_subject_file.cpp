@@ -488,7 +488,7 @@ TEST_CASE("params file: format_params_yaml round-trips bit-exactly", "[io]") {
       do {
         const std::uint64_t bits = rng() & ~(std::uint64_t{1} << 63);
         std::memcpy(&x, &bits, sizeof x);
-      } while (!std::isfinite(x) || x > armfit::passive_param_ranges[k].upper);
+      } while (!std::isfinite(x) || x > armfit::passive_parameters[k].upper);
     }
     cases.push_back(PassiveParams<double>::from_array(v));
   }
@@ -525,7 +525,7 @@ TEST_CASE("params file: format_params_yaml round-trips bit-exactly", "[io]") {
     // The range is the fit's bounds: whatever the fit could write, load_params reads back.
     const auto lo = armfit::lower_bounds(), hi = armfit::upper_bounds();
     for (std::size_t k = 0; k < 7; ++k) {
-      const armfit::PassiveParamRange& r = armfit::passive_param_ranges[k];
+      const armfit::ParamSpec& r = armfit::passive_parameters[k];
       CHECK(lo[k] == r.lower);
       CHECK(hi[k] == r.upper);
       std::array<double, 7> v = cases[0].as_array();

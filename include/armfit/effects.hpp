@@ -86,20 +86,10 @@ bool term_on(const T* block) {
   return false;
 }
 
-/// One parameter of a catalogue term, with its position in EffectParams.
-struct EffectParameterInfo {
-  std::string_view name;
-  std::string_view unit;
-  double lower, upper;      ///< bounds of the fit
-  double scale;             ///< a typical magnitude (initial simplex step, finite differences)
-  double phys_low, phys_high;  ///< plausible magnitudes in a human elbow
+/// One parameter of a catalogue term (its ParamSpec, the same description the passive
+/// parameters have), with its position in EffectParams.
+struct EffectParameterInfo : ParamSpec {
   std::size_t index;        ///< position in EffectParams::as_array() (first experiment's slot)
-  ParamKind kind;
-  bool fitted;
-  bool per_experiment;
-  double value;             ///< default (fixed value of a shape parameter)
-  int side;
-  bool two_sided;
 };
 
 /// One term of the catalogue.
@@ -127,9 +117,7 @@ inline const std::vector<EffectInfo>& effect_catalogue() {
                    Term::info.acts, Term::info.needs, Term::info.draw_side, {}, 0, {}, slot.offset, slot.width};
       for (std::size_t k = 0; k < Term::params.size(); ++k) {
         const ParamSpec& p = Term::params[k];
-        const EffectParameterInfo info{p.name,  p.unit,  p.lower,          p.upper,
-                                       p.scale, p.phys_low, p.phys_high, slot.offset + slot_of(Term::params, k),
-                                       p.kind,  p.fitted, p.per_experiment, p.value, p.side, p.two_sided};
+        const EffectParameterInfo info{p, slot.offset + slot_of(Term::params, k)};
         e.all.push_back(info);
         if (p.fitted) e.params.push_back(info);
       }

@@ -1,6 +1,7 @@
 // Plain parameter structs of the Yu & Wilson arm model (journal sec. 3.3, Tables 2 and 3).
 //
-// Every field is in SI units; each doc comment states the unit and the valid range once.
+// Every field is in SI units; the passive parameters' units, bounds, scales and ranges are
+// written once, in passive_parameters (the ParamSpec list that the terms' parameters use too).
 // The structs are templated on the scalar type so that automatic-differentiation types can
 // flow through the dynamics (sensitivities with respect to parameters); `cast<U>()` converts.
 #pragma once
@@ -8,6 +9,8 @@
 #include <array>
 #include <cstddef>
 #include <string_view>
+
+#include "armfit/param_spec.hpp"
 
 namespace armfit {
 
@@ -45,25 +48,63 @@ struct JointLimits {
   JointLimits<U> cast() const { return {U(theta_lim1), U(theta_lim2)}; }
 };
 
-/// The seven passive parameters the fit estimates (journal sec. 5, Table 3).
-/// Valid ranges (passive_param_ranges): springs [0, 1000], dampers [0, 100].
+/// A passive parameter's description: fitted, one value for all experiments.
+constexpr ParamSpec passive_param(std::string_view name, std::string_view unit, double lower, double upper,
+                                  double scale, double phys_low, double phys_high, std::string_view doc) {
+  return {name, unit, lower, upper, scale, phys_low, phys_high, ParamKind::passive, true, false, 0.0, -1,
+          false, doc};
+}
+
+/// The seven passive parameters the fit estimates (journal sec. 5, Table 3), in PassiveParams
+/// order: the one place their name, unit, bounds, scale and physiological range are written.
+/// Bounds: the fit's (journal sec. 5: springs 0-1000, dampers 0-100), and what every reader of
+/// a parameter value accepts (parameters files for `simulate` and fit.earlier_fit, truth
+/// files), so that a value the fit could never reach is refused wherever it is typed.
+/// Scale: a typical magnitude (initial simplex steps, finite differences).
+/// Physiological range: Table 3 of the journal (P1-P4: b_arm 0.11-0.29, k_m 0.4-389,
+/// b_m 0.04-5.9) and the synthetic truths (k_lim 50-90, b_lim 2.8-3.0), each with room to spare.
+inline constexpr std::array<ParamSpec, 7> passive_parameters = {{
+    passive_param("b_arm", "N m s/rad", 0, 100, 0.2, 0, 1, "joint soft-tissue damping"),
+    passive_param("k_m1", "N/m", 0, 1000, 100, 0, 500, "biceps parallel spring"),
+    passive_param("b_m1", "N s/m", 0, 100, 1, 0, 15, "biceps parallel damper"),
+    passive_param("k_m2", "N/m", 0, 1000, 100, 0, 500, "triceps parallel spring"),
+    passive_param("b_m2", "N s/m", 0, 100, 1, 0, 15, "triceps parallel damper"),
+    passive_param("k_lim", "N m/rad", 0, 1000, 10, 0, 300, "joint-limit rotational spring, both limits (eqs. 8-9)"),
+    passive_param("b_lim", "N m s/rad", 0, 100, 1, 0, 15, "joint-limit one-sided damper, both limits (eqs. 8-9)"),
+}};
+
+namespace detail {
+template <std::size_t N>
+constexpr std::array<std::string_view, N> spec_names(const std::array<ParamSpec, N>& s) {
+  std::array<std::string_view, N> out{};
+  for (std::size_t i = 0; i < N; ++i) out[i] = s[i].name;
+  return out;
+}
+template <std::size_t N>
+constexpr std::array<std::string_view, N> spec_units(const std::array<ParamSpec, N>& s) {
+  std::array<std::string_view, N> out{};
+  for (std::size_t i = 0; i < N; ++i) out[i] = s[i].unit;
+  return out;
+}
+}  // namespace detail
+
+/// The seven passive parameters the fit estimates (journal sec. 5, Table 3); their units,
+/// bounds and ranges are those of passive_parameters.
 template <typename T = double>
 struct PassiveParams {
-  T b_arm;  ///< joint soft-tissue damping [N m s/rad], [0, 100]
-  T k_m1;   ///< biceps parallel spring [N/m], [0, 1000]
-  T b_m1;   ///< biceps parallel damper [N s/m], [0, 100]
-  T k_m2;   ///< triceps parallel spring [N/m], [0, 1000]
-  T b_m2;   ///< triceps parallel damper [N s/m], [0, 100]
-  T k_lim;  ///< joint-limit rotational spring, both limits (eqs. 8-9) [N m/rad], [0, 1000]
-  T b_lim;  ///< joint-limit one-sided damper, both limits (eqs. 8-9) [N m s/rad], [0, 100]
+  T b_arm;  ///< joint soft-tissue damping [N m s/rad]
+  T k_m1;   ///< biceps parallel spring [N/m]
+  T b_m1;   ///< biceps parallel damper [N s/m]
+  T k_m2;   ///< triceps parallel spring [N/m]
+  T b_m2;   ///< triceps parallel damper [N s/m]
+  T k_lim;  ///< joint-limit rotational spring, both limits (eqs. 8-9) [N m/rad]
+  T b_lim;  ///< joint-limit one-sided damper, both limits (eqs. 8-9) [N m s/rad]
 
-  static constexpr std::size_t size = 7;
-  /// Field names in the paper's symbols, in the order of as_array().
-  static constexpr std::array<std::string_view, size> names = {
-      "b_arm", "k_m1", "b_m1", "k_m2", "b_m2", "k_lim", "b_lim"};
+  static constexpr std::size_t size = passive_parameters.size();
+  /// Field names in the paper's symbols, in the order of as_array() (passive_parameters).
+  static constexpr std::array<std::string_view, size> names = detail::spec_names(passive_parameters);
   /// Their SI units, in the same order.
-  static constexpr std::array<std::string_view, size> units = {
-      "N m s/rad", "N/m", "N s/m", "N/m", "N s/m", "N m/rad", "N m s/rad"};
+  static constexpr std::array<std::string_view, size> units = detail::spec_units(passive_parameters);
 
   std::array<T, size> as_array() const { return {b_arm, k_m1, b_m1, k_m2, b_m2, k_lim, b_lim}; }
   static PassiveParams from_array(const std::array<T, size>& v) {
@@ -74,26 +115,5 @@ struct PassiveParams {
     return {U(b_arm), U(k_m1), U(b_m1), U(k_m2), U(b_m2), U(k_lim), U(b_lim)};
   }
 };
-
-/// Unit and valid range of one passive parameter.
-struct PassiveParamRange {
-  std::string_view name;  ///< as in PassiveParams::names
-  std::string_view unit;
-  double lower, upper;
-};
-
-/// The one valid range of each passive parameter, in PassiveParams order: the fit's bounds
-/// (journal sec. 5: springs 0-1000, dampers 0-100) and what every reader of a parameter
-/// value accepts (parameters files for `simulate` and fit.earlier_fit, truth files), so that
-/// a value the fit could never reach is refused wherever it is typed.
-inline constexpr std::array<PassiveParamRange, PassiveParams<>::size> passive_param_ranges = {{
-    {"b_arm", "N m s/rad", 0, 100},
-    {"k_m1", "N/m", 0, 1000},
-    {"b_m1", "N s/m", 0, 100},
-    {"k_m2", "N/m", 0, 1000},
-    {"b_m2", "N s/m", 0, 100},
-    {"k_lim", "N m/rad", 0, 1000},
-    {"b_lim", "N m s/rad", 0, 100},
-}};
 
 }  // namespace armfit

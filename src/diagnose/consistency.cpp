@@ -4,6 +4,7 @@
 #include <cmath>
 #include <limits>
 
+#include "armfit/parameters.hpp"
 #include "diagnose/statistics.hpp"
 
 namespace armfit {
@@ -63,19 +64,12 @@ void test_agreement(ConsistencyCheck& check, std::vector<PartitionTest> partitio
 }
 
 bool physiological_range(const std::string& name, double& low, double& high) {
-  // Table 3 of the journal (P1-P4): b_arm 0.11-0.29, k_m 0.4-389, b_m 0.04-5.9; the synthetic
-  // truths: k_lim 50-90, b_lim 2.8-3.0. Each range holds all of them with room to spare; a
-  // fitted value beyond it by its whole interval is not a property of relaxed muscle.
-  struct Range {
-    const char* name;
-    double low, high;
-  };
-  static const Range ranges[] = {{"b_arm", 0, 1},   {"k_m1", 0, 500},  {"b_m1", 0, 15}, {"k_m2", 0, 500},
-                                 {"b_m2", 0, 15},   {"k_lim", 0, 300}, {"b_lim", 0, 15}};
-  for (const Range& r : ranges)
-    if (name == r.name) {
-      low = r.low;
-      high = r.high;
+  // The passive parameters' ranges (armfit/parameters.hpp, passive_parameters): a fitted value
+  // beyond its range by its whole interval is not a property of relaxed muscle.
+  for (const ParamSpec& p : passive_parameters)
+    if (name == p.name) {
+      low = p.phys_low;
+      high = p.phys_high;
       return true;
     }
   return false;

@@ -11,22 +11,19 @@
 
 namespace armfit {
 
-// The parameters' one valid range (armfit/parameters.hpp), which the readers enforce too.
-std::array<double, PassiveParams<>::size> lower_bounds() {
-  std::array<double, PassiveParams<>::size> lo{};
-  for (std::size_t i = 0; i < lo.size(); ++i) lo[i] = passive_param_ranges[i].lower;
-  return lo;
+namespace {
+
+std::vector<double> passive_column(double ParamSpec::*field) {
+  std::vector<double> v;
+  for (const ParamSpec& p : passive_parameters) v.push_back(p.*field);
+  return v;
 }
 
-std::array<double, PassiveParams<>::size> upper_bounds() {
-  std::array<double, PassiveParams<>::size> hi{};
-  for (std::size_t i = 0; i < hi.size(); ++i) hi[i] = passive_param_ranges[i].upper;
-  return hi;
-}
+}  // namespace
 
-std::array<double, PassiveParams<>::size> typical_scale() {
-  return {0.2, 100, 1, 100, 1, 10, 1};
-}
+std::vector<double> lower_bounds() { return passive_column(&ParamSpec::lower); }
+std::vector<double> upper_bounds() { return passive_column(&ParamSpec::upper); }
+std::vector<double> typical_scale() { return passive_column(&ParamSpec::scale); }
 
 namespace {
 
@@ -154,9 +151,7 @@ LocalRunResult minimise(Objective& objective, const PassiveParams<double>& start
     std::copy(x.begin(), x.end(), v.begin());
     return objective(PassiveParams<double>::from_array(v));
   };
-  const VectorRunResult r =
-      minimise_vector(f, {x0.begin(), x0.end()}, {lo.begin(), lo.end()}, {hi.begin(), hi.end()},
-                      {scale.begin(), scale.end()}, options, stop, progress);
+  const VectorRunResult r = minimise_vector(f, {x0.begin(), x0.end()}, lo, hi, scale, options, stop, progress);
   LocalRunResult out;
   out.start = start;
   std::array<double, n> best{};

@@ -1,5 +1,5 @@
 // One local minimisation of the objective with NLopt's derivative-free Subplex or
-// Nelder-Mead, within the journal's bounds (sec. 5: springs 0-1000, dampers 0-100).
+// Nelder-Mead, within the bounds of the parameters' descriptions (armfit/parameters.hpp).
 #pragma once
 
 #include <array>
@@ -15,12 +15,11 @@
 
 namespace armfit {
 
-/// Lower and upper bounds of the seven parameters, in PassiveParams order.
-std::array<double, PassiveParams<>::size> lower_bounds();
-std::array<double, PassiveParams<>::size> upper_bounds();
-
-/// A typical magnitude of each parameter, for initial simplex steps and finite differences.
-std::array<double, PassiveParams<>::size> typical_scale();
+/// Bounds and typical magnitude of each of the seven parameters, in PassiveParams order: the
+/// columns of armfit/parameters.hpp's passive_parameters, in the vectors minimise_vector takes.
+std::vector<double> lower_bounds();
+std::vector<double> upper_bounds();
+std::vector<double> typical_scale();
 
 struct LocalRunOptions {
   FitAlgorithm algorithm = FitAlgorithm::subplex;
@@ -65,8 +64,8 @@ VectorRunResult minimise_vector(const VectorObjective& f, std::vector<double> x0
                                 const std::atomic<bool>* stop = nullptr,
                                 const ProgressFunction& progress = {});
 
-/// Minimises objective(p) from `start` (clamped into the bounds), the initial simplex step of
-/// each parameter being options.initial_step times its value or its typical scale.
+/// minimise_vector on the seven passive parameters, their bounds and scales those of
+/// passive_parameters: minimises objective(p) from `start` (clamped into the bounds).
 /// When `stop` becomes true the run ends at once, returning the best point found. An
 /// exception thrown by the objective stops NLopt and is rethrown here (it never crosses
 /// NLopt's C callback).

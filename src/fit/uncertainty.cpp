@@ -2,6 +2,7 @@
 
 #include <Eigen/Dense>
 
+#include <array>
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -30,6 +31,8 @@ SampleJacobian sample_jacobian(const SampleFunction& simulate, const std::vector
   s.rows = s.base.size();
   s.cols = x.size();
   s.J.assign(s.rows * s.cols, 0.0);
+  s.x = x;
+  s.scale = scale;
   std::vector<double> plus, minus;
   for (std::size_t i = 0; i < s.cols; ++i) {
     const double h = std::max(1e-4 * std::abs(x[i]), 1e-4 * scale[i]);
@@ -44,20 +47,31 @@ SampleJacobian sample_jacobian(const SampleFunction& simulate, const std::vector
   return s;
 }
 
-VectorUncertainty estimate_uncertainty_vector(const std::vector<FitTarget>& targets,
-                                              const SampleFunction& simulate,
-                                              const std::vector<double>& x,
-                                              const std::vector<double>& lo,
-                                              const std::vector<double>& hi,
-                                              const std::vector<double>& scale) {
+ParameterUncertainty ParameterUncertainty::unknown(std::size_t n) {
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  ParameterUncertainty u;
+  u.se.assign(n, nan);
+  u.se_residuals.assign(n, nan);
+  u.se_trials.assign(n, nan);
+  u.determined.assign(n, false);
+  u.correlation.assign(n, std::vector<double>(n, nan));
+  u.residual_sd = u.lag1_correlation = u.effective_fraction = nan;
+  u.samples = 0;
+  return u;
+}
+
+ParameterUncertainty estimate_uncertainty_vector(const std::vector<FitTarget>& targets,
+                                                 const SampleFunction& simulate, const std::vector<double>& x,
+                                                 const std::vector<double>& lo, const std::vector<double>& hi,
+                                                 const std::vector<double>& scale) {
   return uncertainty_from_jacobian(targets, sample_jacobian(simulate, x, lo, hi, scale));
 }
 
-VectorUncertainty uncertainty_from_jacobian(const std::vector<FitTarget>& targets, const SampleJacobian& s) {
+ParameterUncertainty uncertainty_from_jacobian(const std::vector<FitTarget>& targets, const SampleJacobian& s) {
   const std::size_t n = s.cols;
   const double inf = std::numeric_limits<double>::infinity();
   const double nan = std::numeric_limits<double>::quiet_NaN();
-  VectorUncertainty u;
+  ParameterUncertainty u;
   u.se.assign(n, inf);
   u.se_residuals.assign(n, inf);
   u.se_trials.assign(n, nan);
@@ -145,35 +159,23 @@ VectorUncertainty uncertainty_from_jacobian(const std::vector<FitTarget>& target
       u.correlation[i][j] = seen[i] && seen[j] && d > 0 ? inv(ii, jj) / std::sqrt(d) : nan;
     }
   }
+  if (s.x.size() == n && s.scale.size() == n)
+    for (std::size_t i = 0; i < n; ++i)
+      u.determined.push_back(std::isfinite(u.se[i]) && u.se[i] <= 0.25 * std::max(std::abs(s.x[i]), 0.1 * s.scale[i]));
   return u;
 }
 
 ParameterUncertainty estimate_uncertainty(Objective& objective, const PassiveParams<double>& p) {
-  constexpr std::size_t n = ParameterUncertainty::n;
+  constexpr std::size_t n = PassiveParams<>::size;
   std::vector<ConfigurationFit> scratch;
   const SampleFunction simulate = [&](const std::vector<double>& x, std::vector<double>& out) {
     std::array<double, n> v{};
     std::copy(x.begin(), x.end(), v.begin());
     return simulated_samples(objective, PassiveParams<double>::from_array(v), {}, out, scratch);
   };
-  const auto lo = lower_bounds(), hi = upper_bounds(), scale = typical_scale();
   const auto x = p.as_array();
-  const VectorUncertainty v = estimate_uncertainty_vector(
-      objective.targets(), simulate, {x.begin(), x.end()}, {lo.begin(), lo.end()},
-      {hi.begin(), hi.end()}, {scale.begin(), scale.end()});
-  ParameterUncertainty u;
-  for (std::size_t i = 0; i < n; ++i) {
-    u.se[i] = v.se[i];
-    u.se_residuals[i] = v.se_residuals[i];
-    u.se_trials[i] = v.se_trials[i];
-    u.determined[i] = std::isfinite(u.se[i]) && u.se[i] <= 0.25 * std::max(std::abs(x[i]), 0.1 * scale[i]);
-    for (std::size_t j = 0; j < n; ++j) u.correlation[i][j] = v.correlation[i][j];
-  }
-  u.residual_sd = v.residual_sd;
-  u.lag1_correlation = v.lag1_correlation;
-  u.effective_fraction = v.effective_fraction;
-  u.samples = v.samples;
-  return u;
+  return estimate_uncertainty_vector(objective.targets(), simulate, {x.begin(), x.end()}, lower_bounds(),
+                                     upper_bounds(), typical_scale());
 }
 
 }  // namespace armfit

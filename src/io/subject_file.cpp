@@ -26,6 +26,7 @@
 
 #include <fmt/format.h>
 
+#include "armfit/effects.hpp"
 #include "armfit/experiment.hpp"
 #include "armfit/inertia.hpp"
 
@@ -55,7 +56,8 @@ std::size_t edit_distance(std::string_view a, std::string_view b) {
 
 /// "unknown key (did you mean X?)" when a known key is within two edits (all the nearest ones
 /// when several tie, e.g. d23 -> d21 or d22), else the list of known keys.
-std::string unknown_key_reason(std::string_view key, Keys known) {
+template <class Known>
+std::string unknown_key_reason(std::string_view key, const Known& known) {
   // A key that differs only in case (wria for WriA) means that key, not every key two
   // case edits away (WriA and WriB).
   const auto lower = [](std::string_view s) {
@@ -109,7 +111,11 @@ class MapReader {
 
   /// Rejects keys that are not plain names, duplicated keys (yaml-cpp 0.7 keeps both and
   /// lookups silently take the first) and keys not in `known`.
-  void check_keys(Keys known) const {
+  void check_keys(Keys known) const { check_keys_in(known); }
+  void check_keys(const std::vector<std::string_view>& known) const { check_keys_in(known); }
+
+  template <class Known>
+  void check_keys_in(const Known& known) const {
     std::map<std::string, int> seen;
     for (const auto& kv : map_) {
       const YAML::Node& k = kv.first;
@@ -718,9 +724,9 @@ FitSettings read_fit(const MapReader& top, const fs::path& subject_file) {
   return fit;
 }
 
-/// A passive parameter's unit and valid range (armfit/parameters.hpp), by name.
-const PassiveParamRange& param_range(std::string_view name) {
-  for (const PassiveParamRange& r : passive_param_ranges)
+/// A passive parameter's description (armfit/parameters.hpp), by name.
+const ParamSpec& param_range(std::string_view name) {
+  for (const ParamSpec& r : passive_parameters)
     if (r.name == name) return r;
   throw std::logic_error("no passive parameter " + std::string(name));
 }
@@ -771,13 +777,35 @@ LoadedSubject load_subject(const std::filesystem::path& file) {
   return out;
 }
 
-PassiveParams<double> load_params(const std::filesystem::path& file) {
+namespace {
+
+/// Reads a parameters file: the seven passive parameters (required) and, when `terms` is
+/// true, any candidate term's parameters (optional; the term's defaults otherwise).
+ModelParams read_params_file(const std::filesystem::path& file, bool terms) {
   const MapReader top(file.string(), read_yaml_map_file(file), "");
   const auto& names = PassiveParams<double>::names;
-  top.check_keys({"subject", "note", names[0], names[1], names[2], names[3], names[4], names[5],
-                  names[6]});
+  std::vector<std::string_view> keys = {"subject", "note"};
+  keys.insert(keys.end(), names.begin(), names.end());
+  if (terms)
+    for (const EffectInfo& e : effect_catalogue())
+      for (const EffectParameterInfo& p : e.all) keys.push_back(p.name);
+  try {
+    top.check_keys(keys);
+  } catch (const InputError&) {
+    if (terms) throw;
+    // A final model given where only the seven are read: say so, not just "unknown key".
+    for (const EffectInfo& e : effect_catalogue())
+      for (const EffectParameterInfo& p : e.all)
+        if (const YAML::Node n = top.optional(p.name); n.IsDefined())
+          top.fail(n, p.name,
+                   fmt::format("is a parameter of the candidate term {} (a final-model file); this reader "
+                               "takes the seven passive parameters only (load_model_params reads both)",
+                               e.name));
+    throw;
+  }
   top.text("subject", "");
   top.text("note", "");
+  ModelParams m;
   std::array<double, PassiveParams<double>::size> v{};
   for (std::size_t i = 0; i < v.size(); ++i) {
     const YAML::Node n = top.required(names[i]);
@@ -786,29 +814,98 @@ PassiveParams<double> load_params(const std::filesystem::path& file) {
       top.fail(n, names[i], problem);
     }
   }
-  return PassiveParams<double>::from_array(v);
+  m.passive = PassiveParams<double>::from_array(v);
+  if (!terms) return m;
+  auto e = m.effects.as_array();
+  for (const EffectInfo& info : effect_catalogue()) {
+    bool given = false;
+    for (const EffectParameterInfo& p : info.all) {
+      const YAML::Node n = top.optional(p.name);
+      if (!n.IsDefined()) continue;
+      given = true;
+      const auto read_one = [&](const YAML::Node& x, const std::string& field) {
+        const double value = top.number(x, field);
+        if (const std::string problem = param_range_problem(p, value, x.Scalar()); !problem.empty())
+          top.fail(x, field, problem);
+        return value;
+      };
+      if (!p.per_experiment) {
+        e[p.index] = read_one(n, std::string(p.name));
+        continue;
+      }
+      if (!n.IsSequence() || n.size() != experiment_slots)
+        top.fail(n, p.name,
+                 fmt::format("expected a list of {} numbers, one per experiment (1, 2, 3), got {}", experiment_slots,
+                             describe(n)));
+      for (std::size_t j = 0; j < experiment_slots; ++j)
+        e[p.index + j] = read_one(n[j], fmt::format("{}[{}]", p.name, j + 1));
+    }
+    if (given) m.terms.emplace_back(info.name);
+  }
+  m.effects = EffectParams<double>::from_array(e);
+  return m;
 }
 
-std::string passive_param_range_problem(std::size_t index, double value, std::string_view text) {
-  const PassiveParamRange& r = passive_param_ranges.at(index);
+/// "name: value  # unit" with the value in shortest round-trip form ("{}" is the shortest
+/// text that reads back as the same double), the name padded to `width`.
+std::string param_line(std::string_view name, const std::string& value, std::string_view unit, std::size_t width) {
+  return fmt::format("{:<{}}{:<24} # {}\n", fmt::format("{}:", name), width, value, unit);
+}
+
+std::string format_passive_lines(const PassiveParams<double>& p, const std::string& subject,
+                                 const std::string& note) {
+  std::string out;
+  if (!subject.empty()) out += fmt::format("subject: {}\n", yaml_quoted(subject));
+  if (!note.empty()) out += fmt::format("note: {}\n", yaml_quoted(note));
+  const auto values = p.as_array();
+  for (std::size_t i = 0; i < values.size(); ++i)
+    out += param_line(passive_parameters[i].name, fmt::format("{}", values[i]), passive_parameters[i].unit, 7);
+  return out;
+}
+
+}  // namespace
+
+PassiveParams<double> load_params(const std::filesystem::path& file) { return read_params_file(file, false).passive; }
+
+ModelParams load_model_params(const std::filesystem::path& file) { return read_params_file(file, true); }
+
+std::string param_range_problem(const ParamSpec& r, double value, std::string_view text) {
   if (value >= r.lower && value <= r.upper) return "";
   const bool low = value < r.lower;
   return fmt::format("must be {} {} (valid range [{}, {}] {}), got {}", low ? ">=" : "<=", low ? r.lower : r.upper,
                      r.lower, r.upper, r.unit, text);
 }
 
+std::string passive_param_range_problem(std::size_t index, double value, std::string_view text) {
+  return param_range_problem(passive_parameters.at(index), value, text);
+}
+
 std::string format_params_yaml(const PassiveParams<double>& p, const std::string& subject,
                                const std::string& note) {
+  return "# armfit passive parameters (symbols of Yu & Wilson, Table 3; SI units)\n" +
+         format_passive_lines(p, subject, note);
+}
+
+std::string format_model_params_yaml(const ModelParams& m, const std::string& subject, const std::string& note) {
   std::string out =
-      "# armfit passive parameters (symbols of Yu & Wilson, Table 3; SI units)\n";
-  if (!subject.empty()) out += fmt::format("subject: {}\n", yaml_quoted(subject));
-  if (!note.empty()) out += fmt::format("note: {}\n", yaml_quoted(note));
-  const auto values = p.as_array();
-  for (std::size_t i = 0; i < values.size(); ++i) {
-    const std::string_view name = PassiveParams<double>::names[i];
-    // "{}" is the shortest text that reads back as the same double.
-    out += fmt::format("{:<7}{:<24} # {}\n", fmt::format("{}:", name), fmt::format("{}", values[i]),
-                       param_range(name).unit);
+      "# armfit final model: the passive parameters (symbols of Yu & Wilson, Table 3) refitted with the\n"
+      "# candidate terms below, and the terms' parameters (include/armfit/terms/); SI units\n";
+  out += format_passive_lines(m.passive, subject, note);
+  const auto& v = m.effects.as_array();
+  for (std::size_t t = 0; t < effect_count; ++t) {
+    if (!effect_active(m.effects, t)) continue;
+    const EffectInfo& info = effect_catalogue()[t];
+    out += fmt::format("# {}: {}\n", info.name, info.physics);
+    for (const EffectParameterInfo& p : info.all) {
+      std::string value = fmt::format("{}", v[p.index]);
+      if (p.per_experiment) {
+        value = "[";
+        for (std::size_t j = 0; j < experiment_slots; ++j) value += fmt::format("{}{}", j ? ", " : "", v[p.index + j]);
+        value += "]";
+      }
+      const std::string unit = p.fitted ? std::string(p.unit) : fmt::format("{} (held fixed by the fit)", p.unit);
+      out += param_line(p.name, value, unit, 12);
+    }
   }
   return out;
 }

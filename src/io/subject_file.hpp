@@ -53,7 +53,11 @@
 //
 // Parameters file (flat): optional `subject` and `note`, and b_arm, k_m1, b_m1, k_m2, b_m2,
 // k_lim, b_lim, all required, each within its range of armfit/parameters.hpp
-// (passive_param_ranges: springs [0, 1000], dampers [0, 100]).
+// (passive_parameters: springs [0, 1000], dampers [0, 100]). A final-model file (the
+// diagnosis's params.final.yaml, read by load_model_params) may add any candidate term's
+// parameters under their catalogue names (armfit/terms/*.hpp: tau_c, k_thix, ...), each
+// optional (the term's default otherwise) and within its bounds; a per-experiment parameter
+// is a list of three numbers, e.g. phi_exp: [0.01, 0, -0.02].
 //
 // Values must also be plausible in their unit: height <= 2.5 m, body mass <= 300 kg,
 // m_arm <= 10 kg, every arm length <= 1 m, J <= 5 kg m^2, gravity <= 100 m/s^2, a hand load
@@ -70,6 +74,7 @@
 #include <string_view>
 #include <vector>
 
+#include "armfit/effects.hpp"
 #include "armfit/muscle.hpp"
 #include "armfit/parameters.hpp"
 #include "armfit/subject.hpp"
@@ -105,20 +110,43 @@ struct LoadedSubject {
 LoadedSubject load_subject(const std::filesystem::path& file);
 
 /// Reads and checks a parameters file: each of the seven values a finite number within its
-/// valid range (passive_param_ranges, the fit's bounds: a value the fit could never reach is
-/// a typo or a wrong unit). Throws InputError.
+/// valid range (passive_parameters, the fit's bounds: a value the fit could never reach is
+/// a typo or a wrong unit). A candidate term's key is refused (it names the term, and
+/// load_model_params). Throws InputError.
 PassiveParams<double> load_params(const std::filesystem::path& file);
 
+/// The values of a parameters file as the model takes them (make_model(subject, passive,
+/// experiment, load, effects)).
+struct ModelParams {
+  PassiveParams<double> passive{};
+  EffectParams<double> effects{};  ///< the terms' defaults (all off) for terms the file leaves out
+  std::vector<std::string> terms;  ///< the terms the file gives values for, in catalogue order
+};
+
+/// Reads a parameters file or a final-model file: the seven passive parameters as load_params,
+/// and any candidate term's parameters (see the format above). A file without term keys gives
+/// exactly load_params' values and all terms off. Throws InputError naming file, line, key.
+ModelParams load_model_params(const std::filesystem::path& file);
+
 /// Why `value` (written `text` in a file) is not valid for passive parameter `index` (its
-/// range in passive_param_ranges), e.g. "must be <= 1000 (valid range [0, 1000] N/m), got
+/// range in passive_parameters), e.g. "must be <= 1000 (valid range [0, 1000] N/m), got
 /// 5000"; empty when it is valid. Every reader of a parameter value reports through this.
 std::string passive_param_range_problem(std::size_t index, double value, std::string_view text);
+
+/// The same for any parameter's description (a passive one or a term's).
+std::string param_range_problem(const ParamSpec& spec, double value, std::string_view text);
 
 /// A parameters file's text in the format load_params reads: a header comment, `subject` and
 /// `note` (each omitted when empty), and the seven keys with their units as comments. Numbers
 /// are written in shortest round-trip form, so load_params of the text gives p bit-exactly.
 std::string format_params_yaml(const PassiveParams<double>& p, const std::string& subject,
                                const std::string& note);
+
+/// A final-model file's text: format_params_yaml's lines for m.passive, then, for every term
+/// that is on in m.effects (an amplitude non-zero), a comment naming it and all its
+/// parameters (fitted and fixed). load_model_params of the text gives m.passive and
+/// m.effects bit-exactly (terms that are off read back at their defaults).
+std::string format_model_params_yaml(const ModelParams& m, const std::string& subject, const std::string& note);
 
 /// "consistent" or "as_printed"; throws std::invalid_argument naming the accepted values
 /// otherwise.

@@ -56,20 +56,6 @@ void print_recordings(std::ostream& out, const std::string& subject, const Recor
   }
 }
 
-/// The uncertainty of a run interrupted before it was estimated: unknown (NaN, written as
-/// null), never the zeros of a default that would read as certainty.
-ParameterUncertainty unknown_uncertainty() {
-  const double nan = std::nan("");
-  ParameterUncertainty u;
-  u.se.fill(nan);
-  u.se_residuals.fill(nan);
-  u.se_trials.fill(nan);
-  for (auto& row : u.correlation) row.fill(nan);
-  u.residual_sd = u.lag1_correlation = u.effective_fraction = nan;
-  u.samples = 0;
-  return u;
-}
-
 /// Runs a writer into the staging folder; a failure (a full disk, gnuplot) becomes
 /// ResultsNotWritten, saying that the earlier result is kept.
 template <class Write>
@@ -85,14 +71,13 @@ void staged(const ResultsFolder& folder, Write&& write) {
 
 void print_table(std::ostream& out, const FitReport& r) {
   const auto p = r.outcome.params.as_array();
-  static const char* labels[] = {"b_arm (Nms/rad)", "k_m1 (N/m)",      "b_m1 (Ns/m)",      "k_m2 (N/m)",
-                                 "b_m2 (Ns/m)",     "k_lim (Nm/rad)",  "b_lim (Nms/rad)"};
   fmt::print(out, "\n{} fitted parameters{} (like the journal's Table 3)\n", r.subject,
              r.outcome.interrupted ? " - INTERRUPTED, best reached so far" : "");
   fmt::print(out, "  {:<17} {:>11} {:>11}  {}\n", "", "value", "+- SE", "determined by the data");
   for (std::size_t i = 0; i < p.size(); ++i) {
     const double se = r.uncertainty.se[i];
-    fmt::print(out, "  {:<17} {:>11.4g} {:>11} {}\n", labels[i], p[i],
+    const ParamSpec& spec = passive_parameters[i];
+    fmt::print(out, "  {:<17} {:>11.4g} {:>11} {}\n", fmt::format("{} ({})", spec.name, spec.unit), p[i],
                std::isfinite(se) ? fmt::format("{:.2g}", se) : std::string(std::isnan(se) ? "n/a" : "inf"),
                std::isnan(se) ? "  not estimated" : r.uncertainty.determined[i] ? "  yes" : "  NO");
   }
@@ -119,7 +104,20 @@ SubjectRunSummary run_subject_fit(const SubjectRunOptions& o) {
   const FitSettings& fs = loaded.fit;
   if (fs.muscle_torque_sign) loaded.subject.sign = *fs.muscle_torque_sign;
   std::optional<PassiveParams<double>> earlier;
-  if (fs.earlier_fit) earlier = load_params(*fs.earlier_fit);  // checked before any work
+  if (fs.earlier_fit) {  // checked before any work
+    // A final model (params.final.yaml) seeds the fit with its passive part; the fit is the
+    // journal's model, and the diagnosis judges every term afresh.
+    const ModelParams m = load_model_params(*fs.earlier_fit);
+    earlier = m.passive;
+    if (!m.terms.empty()) {
+      std::string names;
+      for (const std::string& t : m.terms) names += (names.empty() ? "" : ", ") + t;
+      loaded.warnings.push_back(fmt::format("earlier_fit {} holds candidate terms ({}); the fit starts from its "
+                                            "passive parameters only, and the diagnosis tests the terms afresh",
+                                            fs.earlier_fit->string(), names));
+      if (log) fmt::print(*log, "warning: {}\n", loaded.warnings.back());
+    }
+  }
 
   SubjectRunSummary summary;
   summary.out_dir = o.out_dir;
@@ -201,7 +199,8 @@ SubjectRunSummary run_subject_fit(const SubjectRunOptions& o) {
   r.fitted = evaluate_group(&objective, r.outcome.params);
   r.validation = evaluate_group(validation ? &*validation : nullptr, r.outcome.params);
   const bool stopped = o.stop && o.stop->load();
-  r.uncertainty = stopped ? unknown_uncertainty() : estimate_uncertainty(objective, r.outcome.params);
+  r.uncertainty = stopped ? ParameterUncertainty::unknown(PassiveParams<>::size)
+                          : estimate_uncertainty(objective, r.outcome.params);
   if (!stopped && o.surfaces) {
     if (log) fmt::print(*log, "  MAE surfaces: 21 pairs of {}x{} points\n", o.surface_points, o.surface_points);
     r.surfaces = mae_surfaces(objective, r.outcome.params, o.surface_points, o.stop);

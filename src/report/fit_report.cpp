@@ -71,7 +71,47 @@ std::string fit_csv(const FitTarget& t, const ConfigurationFit& f) {
   return fmt::to_string(out);
 }
 
-std::string unit_of(std::size_t i) { return std::string(PassiveParams<>::units[i]); }
+/// Whether the diagnosis leaves a final model other than the fit's: terms were accepted.
+bool has_final_model(const FitReport& r) { return r.diagnosis && !r.diagnosis->effects.empty(); }
+
+std::string final_csv_name(const ConfigurationResidual& c) {
+  return "final_" + configuration_stem(c.experiment, c.load_kg) + ".csv";
+}
+
+/// The final model's trajectory of one configuration beside the measured mean.
+std::string final_csv(const ConfigurationResidual& c, const std::vector<double>& simulated) {
+  fmt::memory_buffer out;
+  fmt::format_to(std::back_inserter(out), "t,theta_mean,theta_final\n");
+  for (std::size_t k = 0; k < c.t.size(); ++k) {
+    const double sim = k < simulated.size() ? simulated[k] : std::nan("");
+    fmt::format_to(std::back_inserter(out), "{},{},{}\n", c.t[k], c.measured[k], sim);
+  }
+  return fmt::to_string(out);
+}
+
+/// result.json's diagnosis.final_model: the file and, per configuration, the rest angle the
+/// final trajectories start from (the mean of its trials', as the fit's) and their CSV.
+json final_model_json(const FitReport& r) {
+  if (!has_final_model(r)) return nullptr;
+  const Diagnosis& d = *r.diagnosis;
+  json configs = json::array();
+  for (const ConfigurationResidual& c : d.residuals_after) {
+    json theta0 = nullptr;
+    if (r.recordings)
+      for (const ConfigurationAverage& a : r.recordings->averages)
+        if (a.experiment == c.experiment && a.load_kg == c.load_kg) theta0 = a.theta0_mean;
+    configs.push_back({{"experiment", number(c.experiment)},
+                       {"load_kg", c.load_kg},
+                       {"held_out", c.held_out},
+                       {"theta0", theta0},
+                       {"csv", final_csv_name(c)}});
+  }
+  json terms = json::array();
+  for (const AcceptedEffect& e : d.effects) terms.push_back(e.name);
+  return {{"params", "params.final.yaml"}, {"terms", terms}, {"configs", configs}};
+}
+
+std::string unit_of(std::size_t i) { return std::string(passive_parameters[i].unit); }
 
 }  // namespace
 
@@ -168,6 +208,7 @@ std::string format_result_json(const FitReport& r) {
   if (r.diagnosis) {
     json dj = diagnosis_json(*r.diagnosis);
     dj.erase("seconds");
+    dj["final_model"] = final_model_json(r);
     j["timing"]["diagnosis_wall_s"] = finite_or_null(r.diagnosis->seconds);
     j["diagnosis"] = dj;
   } else {
@@ -223,12 +264,32 @@ void write_fit_report(const std::filesystem::path& dir, FitReport& r, const std:
     write_file_atomically(dir / "diagnosis.md", format_diagnosis_text(*r.diagnosis, r.subject));
     write_diagnosis_figures(dir, *r.diagnosis, r.subject);
   }
+  if (has_final_model(r)) {
+    const Diagnosis& d = *r.diagnosis;
+    for (std::size_t k = 0; k < d.residuals_after.size(); ++k)
+      write_file_atomically(dir / final_csv_name(d.residuals_after[k]),
+                            final_csv(d.residuals_after[k], k < d.simulated_after.size() ? d.simulated_after[k]
+                                                                                         : std::vector<double>{}));
+  }
   if (stop && stop->load()) r.outcome.interrupted = true;
   write_file_atomically(dir / "params.yaml",
                         format_params_yaml(r.outcome.params, r.subject,
                                            fmt::format("fitted by armfit{} to {}, overall MAE {:.6g} rad",
                                                        r.outcome.interrupted ? " (INTERRUPTED)" : "",
                                                        r.subject_file, r.fitted.mae)));
+  if (has_final_model(r)) {
+    std::string terms;
+    for (const AcceptedEffect& e : r.diagnosis->effects) terms += (terms.empty() ? "" : ", ") + e.name;
+    ModelParams m;
+    m.passive = r.diagnosis->passive_after;
+    m.effects = r.diagnosis->effects_after;
+    write_file_atomically(dir / "params.final.yaml",
+                          format_model_params_yaml(
+                              m, r.subject,
+                              fmt::format("final model of armfit's diagnosis{} of {}: the fit with {}, MAE {:.6g} rad",
+                                          r.outcome.interrupted ? " (INTERRUPTED)" : "", r.subject_file, terms,
+                                          r.diagnosis->effects.back().mae_after)));
+  }
   write_file_atomically(dir / "result.json", format_result_json(r));
 }
 

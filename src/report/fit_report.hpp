@@ -64,7 +64,11 @@ std::string format_result_json(const FitReport& r);
 
 /// Writes fit_<config>.csv, fit.png, (when surfaces were computed) mae_surfaces.png, (with a
 /// diagnosis) diagnosis.md, diagnosis_residuals.png, diagnosis_moment.png and
-/// diagnosis_fit.png, then params.yaml and result.json into `dir`, each atomically.
+/// diagnosis_fit.png, (when the diagnosis accepted terms) the final model's params.final.yaml
+/// (io/subject_file.hpp, load_model_params) and final_<config>.csv (t, theta_mean,
+/// theta_final: its trajectories, from each configuration's mean rest angle, as
+/// result.json's diagnosis.final_model lists them), then params.yaml and result.json into
+/// `dir`, each atomically.
 /// result.json is written last, so its presence means the rest is complete. When `stop` is
 /// set by then (an interrupt while the figures were drawn), r.outcome.interrupted is set
 /// first, so that params.yaml and result.json say so.

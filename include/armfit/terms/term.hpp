@@ -18,6 +18,7 @@
 #include <string_view>
 
 #include "armfit/experiment.hpp"
+#include "armfit/param_spec.hpp"
 
 namespace armfit {
 
@@ -44,43 +45,23 @@ enum Needs : unsigned {
   needs_experiment = 8,     ///< a value per experiment (per_experiment parameters)
 };
 
-enum class ParamKind {
-  amplitude,  ///< the term is off when all its amplitudes are zero (the journal's model)
-  shape,      ///< the form of its law (a delay, a threshold, a smoothing width, a fade time)
-};
-
-/// One parameter of a term.
-struct ParamSpec {
-  std::string_view name;   ///< unique over the catalogue (a key in truth files and reports)
-  std::string_view unit;
-  double lower, upper;     ///< bounds of a fit
-  double scale;            ///< typical magnitude (simplex step; 1 % of it: finite-difference step)
-  double phys_low, phys_high;  ///< magnitudes plausible in a human elbow, from hardly detectable to obvious
-  ParamKind kind;
-  bool fitted;             ///< estimated by the diagnosis; otherwise held at `value`
-  bool per_experiment;     ///< one value per experiment (1, 2, 3)
-  double value;            ///< default: 0 for an amplitude, the fixed value of a shape parameter
-  int side;                ///< -1: both; 0 / 1: biceps / triceps (muscle places), extension / flexion (limit)
-  bool two_sided;          ///< plausible with either sign (phys range taken for |value|)
-};
-
 /// A fitted amplitude, zero by default.
 constexpr ParamSpec amplitude(std::string_view name, std::string_view unit, double lower, double upper,
                               double scale, double phys_low, double phys_high, int side = -1) {
   return {name, unit, lower, upper, scale, phys_low, phys_high, ParamKind::amplitude, true, false, 0.0, side,
-          lower < 0};
+          lower < 0, {}};
 }
 
 /// A shape parameter held at `value` (not fitted).
 constexpr ParamSpec fixed_shape(std::string_view name, std::string_view unit, double value, double lower,
                                 double upper, double scale) {
-  return {name, unit, lower, upper, scale, lower, upper, ParamKind::shape, false, false, value, -1, false};
+  return {name, unit, lower, upper, scale, lower, upper, ParamKind::shape, false, false, value, -1, false, {}};
 }
 
 /// An amplitude with one value per experiment, held at zero (not fitted).
 constexpr ParamSpec fixed_per_experiment(std::string_view name, std::string_view unit, double lower,
                                          double upper, double scale, double phys_low, double phys_high) {
-  return {name, unit, lower, upper, scale, phys_low, phys_high, ParamKind::amplitude, false, true, 0.0, -1, lower < 0};
+  return {name, unit, lower, upper, scale, phys_low, phys_high, ParamKind::amplitude, false, true, 0.0, -1, lower < 0, {}};
 }
 
 /// Number of experiments a per-experiment parameter holds values for.
