@@ -724,13 +724,6 @@ FitSettings read_fit(const MapReader& top, const fs::path& subject_file) {
   return fit;
 }
 
-/// A passive parameter's description (armfit/parameters.hpp), by name.
-const ParamSpec& param_range(std::string_view name) {
-  for (const ParamSpec& r : passive_parameters)
-    if (r.name == name) return r;
-  throw std::logic_error("no passive parameter " + std::string(name));
-}
-
 std::string yaml_quoted(const std::string& s) {
   YAML::Emitter e;
   e << YAML::DoubleQuoted << s;
