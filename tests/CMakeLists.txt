@@ -12,7 +12,7 @@ catch_discover_tests(armfit_tests)
 
 # The diagnosis on the demo datasets (data/demo): one test per dataset, label "demo" (each
 # runs a full fit and diagnosis, 10-30 s).
-add_executable(armfit_demo_tests main.cpp demo/test_demo_diagnosis.cpp)
+add_executable(armfit_demo_tests main.cpp demo/test_demo_diagnosis.cpp demo/test_final_model.cpp)
 target_link_libraries(armfit_demo_tests PRIVATE armfit::engine armfit_warnings Catch2::Catch2
   nlohmann_json::nlohmann_json)
 target_compile_definitions(armfit_demo_tests PRIVATE ARMFIT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

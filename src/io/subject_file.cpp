@@ -842,7 +842,8 @@ ModelParams read_params_file(const std::filesystem::path& file, bool terms) {
 /// "name: value  # unit" with the value in shortest round-trip form ("{}" is the shortest
 /// text that reads back as the same double), the name padded to `width`.
 std::string param_line(std::string_view name, const std::string& value, std::string_view unit, std::size_t width) {
-  return fmt::format("{:<{}}{:<24} # {}\n", fmt::format("{}:", name), width, value, unit);
+  // At least one space after the colon: YAML reads "reflex_threshold:0.37" as one scalar.
+  return fmt::format("{:<{}}{:<24} # {}\n", fmt::format("{}:", name), std::max(width, name.size() + 2), value, unit);
 }
 
 std::string format_passive_lines(const PassiveParams<double>& p, const std::string& subject,
@@ -897,7 +898,7 @@ std::string format_model_params_yaml(const ModelParams& m, const std::string& su
         value += "]";
       }
       const std::string unit = p.fitted ? std::string(p.unit) : fmt::format("{} (held fixed by the fit)", p.unit);
-      out += param_line(p.name, value, unit, 12);
+      out += param_line(p.name, value, unit, 18);
     }
   }
   return out;
