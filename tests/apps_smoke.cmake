@@ -13,6 +13,12 @@ add_test(NAME "cli: simulate writes the trajectory CSV"
   COMMAND ${CMAKE_COMMAND} -DCLI=$<TARGET_FILE:armfit_cli> -DSOURCE=${PROJECT_SOURCE_DIR}
           -DOUT=${ARMFIT_SMOKE_DIR}/traj.csv -P ${CMAKE_CURRENT_SOURCE_DIR}/smoke_simulate.cmake)
 
+# A final-model file (the diagnosis's params.final.yaml): the term's parameters are read.
+add_test(NAME "cli: simulate reads a final-model file"
+  COMMAND armfit_cli simulate --subject ${PROJECT_SOURCE_DIR}/data/P1.yaml
+          --params ${CMAKE_CURRENT_SOURCE_DIR}/data/final_model.yaml --experiment 2 --out ${ARMFIT_SMOKE_DIR}/final.csv)
+set_tests_properties("cli: simulate reads a final-model file" PROPERTIES PASS_REGULAR_EXPRESSION "P1: experiment 2")
+
 add_test(NAME "cli: unknown experiment fails with its reason"
   COMMAND armfit_cli simulate --subject ${PROJECT_SOURCE_DIR}/data/P1.yaml
           --params ${PROJECT_SOURCE_DIR}/data/P1.table3.yaml --experiment 4 --out ${ARMFIT_SMOKE_DIR}/x.csv)
