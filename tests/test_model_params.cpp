@@ -16,6 +16,7 @@
 #include "armfit/effects.hpp"
 #include "file_text.hpp"
 #include "io/input_error.hpp"
+#include "fit/optimizer.hpp"
 #include "io/subject_file.hpp"
 
 namespace fs = std::filesystem;
@@ -166,4 +167,32 @@ TEST_CASE("final-model file: bad term keys and values are refused with file, lin
   const std::size_t phi_exp = armfit::effect_catalogue()[armfit::find_effect("orientation_offset")].all[1].index;
   CHECK(m.effects.as_array()[phi_exp + 2] == -0.02);
   CHECK(m.terms == std::vector<std::string>{"joint_coulomb_friction", "orientation_offset"});
+}
+
+TEST_CASE("parameter set: one description of the passive and the terms' parameters", "[io][final_model]") {
+  const std::vector<armfit::ParamSpec>& all = armfit::model_parameters();
+  REQUIRE(all.size() == 7 + [] {
+    std::size_t n = 0;
+    for (const armfit::EffectInfo& e : armfit::effect_catalogue()) n += e.all.size();
+    return n;
+  }());
+  // Unique names over the whole set: a flat parameters file keys each value by its name.
+  for (std::size_t i = 0; i < all.size(); ++i)
+    for (std::size_t j = i + 1; j < all.size(); ++j) CHECK(all[i].name != all[j].name);
+  // The struct's names and units, the optimiser's bounds and scales are the table's columns.
+  const auto lo = armfit::lower_bounds(), hi = armfit::upper_bounds(), sc = armfit::typical_scale();
+  for (std::size_t k = 0; k < 7; ++k) {
+    const armfit::ParamSpec& p = armfit::passive_parameters[k];
+    CHECK(all[k].name == p.name);
+    CHECK(armfit::PassiveParams<>::names[k] == p.name);
+    CHECK(armfit::PassiveParams<>::units[k] == p.unit);
+    CHECK(lo[k] == p.lower);
+    CHECK(hi[k] == p.upper);
+    CHECK(sc[k] == p.scale);
+    CHECK(p.kind == armfit::ParamKind::passive);
+    CHECK(p.lower <= p.phys_low);
+    CHECK(p.phys_low < p.phys_high);
+    CHECK(p.phys_high <= p.upper);
+    CHECK(!p.doc.empty());
+  }
 }

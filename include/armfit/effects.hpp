@@ -22,6 +22,7 @@
 #include <string_view>
 #include <vector>
 
+#include "armfit/parameters.hpp"
 #include "armfit/terms/registry.hpp"
 
 namespace armfit {
@@ -127,6 +128,19 @@ inline const std::vector<EffectInfo>& effect_catalogue() {
     return out;
   }();
   return c;
+}
+
+/// The model's one parameter set: the seven passive parameters (passive_parameters), then
+/// every term's parameters in catalogue order. Names are unique over it, so a flat file (a
+/// final-model parameters file) can key every value by name.
+inline const std::vector<ParamSpec>& model_parameters() {
+  static const std::vector<ParamSpec> all = [] {
+    std::vector<ParamSpec> out(passive_parameters.begin(), passive_parameters.end());
+    for (const EffectInfo& e : effect_catalogue())
+      for (const EffectParameterInfo& p : e.all) out.push_back(p);
+    return out;
+  }();
+  return all;
 }
 
 /// The catalogue index of a term name, or effect_count if unknown.

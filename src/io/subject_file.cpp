@@ -778,10 +778,9 @@ ModelParams read_params_file(const std::filesystem::path& file, bool terms) {
   const MapReader top(file.string(), read_yaml_map_file(file), "");
   const auto& names = PassiveParams<double>::names;
   std::vector<std::string_view> keys = {"subject", "note"};
-  keys.insert(keys.end(), names.begin(), names.end());
-  if (terms)
-    for (const EffectInfo& e : effect_catalogue())
-      for (const EffectParameterInfo& p : e.all) keys.push_back(p.name);
+  for (const ParamSpec& p : terms ? model_parameters() : std::vector<ParamSpec>(passive_parameters.begin(),
+                                                                                 passive_parameters.end()))
+    keys.push_back(p.name);
   try {
     top.check_keys(keys);
   } catch (const InputError&) {
