@@ -17,9 +17,11 @@
 #include <vector>
 
 #include "diagnose/diagnosis.hpp"
+#include "io/subject_file.hpp"
 #include "report/diagnosis_figures.hpp"
 #include "report/diagnosis_report.hpp"
 #include "report/fit_report.hpp"
+#include "report/recordings_report.hpp"
 
 using namespace armfit;
 namespace fs = std::filesystem;
@@ -544,7 +546,16 @@ TEST_CASE("diagnosis report: result.json and the results folder", "[report][diag
 
   const Diagnosis d = make_diagnosis(kTwoConfigs, true);
   r.diagnosis = &d;
-  const json with = json::parse(format_result_json(r));
+  json with = json::parse(format_result_json(r));
+  // A term was accepted: the final model's file and, per configuration, its rest angle
+  // (null here: no recordings in this report) and trajectory CSV.
+  const json final_model = with["diagnosis"]["final_model"];
+  REQUIRE(final_model.is_object());
+  CHECK(final_model["params"] == "params.final.yaml");
+  CHECK(final_model["terms"] == json::array({"joint_coulomb_friction"}));
+  REQUIRE(final_model["configs"].size() == d.residuals_after.size());
+  CHECK(final_model["configs"][0]["theta0"].is_null());
+  with["diagnosis"].erase("final_model");
   json expected = diagnosis_json(d);
   expected.erase("seconds");  // a wall time: in "timing", so the rest is reproducible
   CHECK(with["diagnosis"] == expected);
@@ -579,7 +590,18 @@ TEST_CASE("diagnosis report: result.json and the results folder", "[report][diag
     INFO(f_name);
     CHECK(names.count(f_name) == 1);
   }
-  CHECK(names.size() == 8);
+  // The final model (a term was accepted): its parameters file and one CSV per configuration.
+  CHECK(names.count("params.final.yaml") == 1);
+  for (const ConfigurationResidual& rc : d.residuals_after) {
+    const std::string csv = "final_" + armfit::configuration_stem(rc.experiment, rc.load_kg) + ".csv";
+    INFO(csv);
+    CHECK(names.count(csv) == 1);
+  }
+  CHECK(names.size() == 9 + d.residuals_after.size());
+  const armfit::ModelParams m = armfit::load_model_params(dir.path / "params.final.yaml");
+  CHECK(m.passive.as_array() == d.passive_after.as_array());
+  CHECK(m.effects.as_array() == d.effects_after.as_array());
+  CHECK(m.terms == std::vector<std::string>{"joint_coulomb_friction"});
   CHECK(read_file(dir.path / "diagnosis.md") == format_diagnosis_text(d, "P1"));
   CHECK(json::parse(read_file(dir.path / "result.json"))["diagnosis"]["verdict"] == "unexplained");
 }

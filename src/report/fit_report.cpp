@@ -134,12 +134,14 @@ std::string format_result_json(const FitReport& r) {
   json unc = json::object();
   const auto p = r.outcome.params.as_array();
   for (std::size_t i = 0; i < p.size(); ++i) {
-    const double se = r.uncertainty.se[i];
+    // Not estimated (an interrupted run, a report built without it): NaN, written as null.
+    const double se = i < r.uncertainty.se.size() ? r.uncertainty.se[i] : std::nan("");
     unc[std::string(PassiveParams<>::names[i])] = {
         {"se", finite_or_null(se)},
         {"ci95", std::isfinite(se) ? json::array({p[i] - 1.96 * se, p[i] + 1.96 * se}) : json()},
         // NaN: not estimated (an interrupted run), so unknown, not "not determined"
-        {"determined", std::isnan(se) ? json() : json(r.uncertainty.determined[i])}};
+        {"determined", std::isnan(se) || i >= r.uncertainty.determined.size() ? json()
+                                                                              : json(r.uncertainty.determined[i])}};
   }
   j["uncertainty"] = {{"parameters", unc},
                       {"residual_sd", finite_or_null(r.uncertainty.residual_sd)},

@@ -47,7 +47,7 @@ struct FitReport {
   std::vector<std::string> warnings;
   FitOutcome outcome;
   ConfigurationResults fitted, validation;
-  ParameterUncertainty uncertainty;
+  ParameterUncertainty uncertainty = ParameterUncertainty::unknown(PassiveParams<>::size);  ///< of outcome.params
   std::vector<MaeGrid> surfaces;
   FitTiming timing;
   /// The diagnosis of the fitted model (diagnose/diagnosis.hpp); nullptr: it was not run.
