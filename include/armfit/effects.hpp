@@ -22,6 +22,7 @@
 #include <string_view>
 #include <vector>
 
+#include "armfit/parameters.hpp"
 #include "armfit/terms/registry.hpp"
 
 namespace armfit {
@@ -86,20 +87,10 @@ bool term_on(const T* block) {
   return false;
 }
 
-/// One parameter of a catalogue term, with its position in EffectParams.
-struct EffectParameterInfo {
-  std::string_view name;
-  std::string_view unit;
-  double lower, upper;      ///< bounds of the fit
-  double scale;             ///< a typical magnitude (initial simplex step, finite differences)
-  double phys_low, phys_high;  ///< plausible magnitudes in a human elbow
+/// One parameter of a catalogue term (its ParamSpec, the same description the passive
+/// parameters have), with its position in EffectParams.
+struct EffectParameterInfo : ParamSpec {
   std::size_t index;        ///< position in EffectParams::as_array() (first experiment's slot)
-  ParamKind kind;
-  bool fitted;
-  bool per_experiment;
-  double value;             ///< default (fixed value of a shape parameter)
-  int side;
-  bool two_sided;
 };
 
 /// One term of the catalogue.
@@ -127,9 +118,7 @@ inline const std::vector<EffectInfo>& effect_catalogue() {
                    Term::info.acts, Term::info.needs, Term::info.draw_side, {}, 0, {}, slot.offset, slot.width};
       for (std::size_t k = 0; k < Term::params.size(); ++k) {
         const ParamSpec& p = Term::params[k];
-        const EffectParameterInfo info{p.name,  p.unit,  p.lower,          p.upper,
-                                       p.scale, p.phys_low, p.phys_high, slot.offset + slot_of(Term::params, k),
-                                       p.kind,  p.fitted, p.per_experiment, p.value, p.side, p.two_sided};
+        const EffectParameterInfo info{p, slot.offset + slot_of(Term::params, k)};
         e.all.push_back(info);
         if (p.fitted) e.params.push_back(info);
       }
@@ -139,6 +128,19 @@ inline const std::vector<EffectInfo>& effect_catalogue() {
     return out;
   }();
   return c;
+}
+
+/// The model's one parameter set: the seven passive parameters (passive_parameters), then
+/// every term's parameters in catalogue order. Names are unique over it, so a flat file (a
+/// final-model parameters file) can key every value by name.
+inline const std::vector<ParamSpec>& model_parameters() {
+  static const std::vector<ParamSpec> all = [] {
+    std::vector<ParamSpec> out(passive_parameters.begin(), passive_parameters.end());
+    for (const EffectInfo& e : effect_catalogue())
+      for (const EffectParameterInfo& p : e.all) out.push_back(p);
+    return out;
+  }();
+  return all;
 }
 
 /// The catalogue index of a term name, or effect_count if unknown.

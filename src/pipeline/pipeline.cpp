@@ -5,6 +5,8 @@
 #include <cmath>
 #include <stdexcept>
 
+#include <fmt/format.h>
+
 #include "fit/mae_surfaces.hpp"
 #include "fit/uncertainty.hpp"
 #include "io/input_error.hpp"
@@ -36,7 +38,19 @@ SubjectInput read_subject_input(const std::filesystem::path& subject_file) {
   SubjectInput in{load_subject(subject_file), std::nullopt};
   const FitSettings& fs = in.loaded.fit;
   if (fs.muscle_torque_sign) in.loaded.subject.sign = *fs.muscle_torque_sign;
-  if (fs.earlier_fit) in.earlier = load_params(*fs.earlier_fit);
+  if (fs.earlier_fit) {
+    // A final model (params.final.yaml) seeds the fit with its passive part; the fit is the
+    // journal's model, and the diagnosis judges every term afresh.
+    const ModelParams m = load_model_params(*fs.earlier_fit);
+    in.earlier = m.passive;
+    if (!m.terms.empty()) {
+      std::string names;
+      for (const std::string& t : m.terms) names += (names.empty() ? "" : ", ") + t;
+      in.loaded.warnings.push_back(fmt::format("earlier_fit {} holds candidate terms ({}); the fit starts from its "
+                                               "passive parameters only, and the diagnosis tests the terms afresh",
+                                               fs.earlier_fit->string(), names));
+    }
+  }
   return in;
 }
 
@@ -110,24 +124,13 @@ FitRun run_fit(FitProblem& problem, const std::vector<Seed>& seeds, const FitPro
   return r;
 }
 
-ParameterUncertainty unknown_uncertainty() {
-  const double nan = std::nan("");
-  ParameterUncertainty u;
-  u.se.fill(nan);
-  u.se_residuals.fill(nan);
-  u.se_trials.fill(nan);
-  for (auto& row : u.correlation) row.fill(nan);
-  u.residual_sd = u.lag1_correlation = u.effective_fraction = nan;
-  u.samples = 0;
-  return u;
-}
-
 FitAssessment assess_fit(FitProblem& problem, const PassiveParams<double>& params, const AssessmentOptions& o,
                          const std::atomic<bool>* stop) {
   FitAssessment a;
   a.fitted = evaluate_group(&problem.objective, params);
   a.validation = evaluate_group(problem.validation ? &*problem.validation : nullptr, params);
-  a.uncertainty = o.uncertainty ? estimate_uncertainty(problem.objective, params) : unknown_uncertainty();
+  a.uncertainty = o.uncertainty ? estimate_uncertainty(problem.objective, params)
+                              : ParameterUncertainty::unknown(PassiveParams<>::size);
   if (o.surfaces) a.surfaces = mae_surfaces(problem.objective, params, o.surface_points, stop);
   return a;
 }

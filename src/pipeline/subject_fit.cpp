@@ -54,14 +54,13 @@ void staged(const ResultsFolder& folder, Write&& write) {
 
 void print_table(std::ostream& out, const FitReport& r) {
   const auto p = r.outcome.params.as_array();
-  static const char* labels[] = {"b_arm (Nms/rad)", "k_m1 (N/m)",      "b_m1 (Ns/m)",      "k_m2 (N/m)",
-                                 "b_m2 (Ns/m)",     "k_lim (Nm/rad)",  "b_lim (Nms/rad)"};
   fmt::print(out, "\n{} fitted parameters{} (like the journal's Table 3)\n", r.subject,
              r.outcome.interrupted ? " - INTERRUPTED, best reached so far" : "");
   fmt::print(out, "  {:<17} {:>11} {:>11}  {}\n", "", "value", "+- SE", "determined by the data");
   for (std::size_t i = 0; i < p.size(); ++i) {
     const double se = r.uncertainty.se[i];
-    fmt::print(out, "  {:<17} {:>11.4g} {:>11} {}\n", labels[i], p[i],
+    const ParamSpec& spec = passive_parameters[i];
+    fmt::print(out, "  {:<17} {:>11.4g} {:>11} {}\n", fmt::format("{} ({})", spec.name, spec.unit), p[i],
                std::isfinite(se) ? fmt::format("{:.2g}", se) : std::string(std::isnan(se) ? "n/a" : "inf"),
                std::isnan(se) ? "  not estimated" : r.uncertainty.determined[i] ? "  yes" : "  NO");
   }
