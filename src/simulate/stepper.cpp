@@ -59,7 +59,7 @@ Stepper::Stepper(const Subject& subject, const PassiveParams<double>& params, do
     : sim_(options.solver) {
   const auto v = params.as_array();
   for (std::size_t i = 0; i < v.size(); ++i) {
-    const PassiveParamRange& r = passive_param_ranges[i];
+    const ParamSpec& r = passive_parameters[i];
     require(std::isfinite(v[i]) && v[i] >= r.lower && v[i] <= r.upper,
             "passive parameter " + std::string(r.name) + " = " + std::to_string(v[i]) + " is outside [" +
                 std::to_string(r.lower) + ", " + std::to_string(r.upper) + "] " + std::string(r.unit));
