@@ -56,8 +56,9 @@ TEST_CASE("diagnosis: one trial per configuration gives the verdict cannot_judge
   CHECK(std::string(armfit::to_string(d.verdict)) == "cannot_judge");
   CHECK(d.mismatches.empty());
   CHECK(d.effects.empty());
-  REQUIRE(d.summary.size() == 1);
-  CHECK_THAT(d.summary[0], Catch::StartsWith("Cannot judge: no configuration has two or more usable trials "
+  const std::vector<std::string> summary = armfit::diagnosis_summary(d);
+  REQUIRE(summary.size() == 1);
+  CHECK_THAT(summary[0], Catch::StartsWith("Cannot judge: no configuration has two or more usable trials "
                                              "(experiment 2 at 0 kg, experiment 3 at 0 kg)"));
   const std::string md = armfit::format_diagnosis_text(d, "P1");
   CHECK_THAT(md, Catch::Contains("**Verdict: cannot_judge** - no configuration has two or more trials"));
@@ -80,12 +81,13 @@ TEST_CASE("diagnosis: configurations with a single trial are named as not judged
   o.max_effects = 0;  // only the location is under test here
   const armfit::Diagnosis d = armfit::diagnose(in, pool, o);
   CHECK(d.verdict != armfit::Verdict::cannot_judge);
+  const std::vector<std::string> summary = armfit::diagnosis_summary(d);
   bool named = false;
-  for (const std::string& line : d.summary)
+  for (const std::string& line : summary)
     named = named || line == "Not judged: experiment 3 at 0 kg (fewer than two usable trials, so no noise estimate).";
   CHECK(named);
   if (d.mismatches.empty()) {
-    CHECK_THAT(d.summary[0], Catch::StartsWith("No missing physics found: the residuals of the 1 judged configuration are"));
+    CHECK_THAT(summary[0], Catch::StartsWith("No missing physics found: the residuals of the 1 judged configuration are"));
     CHECK_THAT(armfit::format_diagnosis_text(d, "P1"),
                Catch::Contains("where it could be judged; 1 configuration with fewer than two trials could not be"));
   }

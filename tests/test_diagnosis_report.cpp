@@ -214,8 +214,9 @@ Diagnosis make_diagnosis(const std::vector<std::pair<Experiment, double>>& confi
   best.cv_folds_improved = 7;
   best.cv_mae_base = 0.0061;
   best.cv_mae = 0.0052;
+  best.alpha = 0.05 / 3;
   best.accepted = with_effect;
-  best.reason = with_effect ? "F-test significant, validation improved" : "validation worse | rejected";
+  best.outcome = with_effect ? CandidateOutcome::accepted : CandidateOutcome::cv_not_improved;
   CandidateResult second;
   second.name = "quadratic_damping";
   second.screening_score = 0.11;
@@ -225,11 +226,11 @@ Diagnosis make_diagnosis(const std::vector<std::pair<Experiment, double>>& confi
   second.f_statistic = 1.1;
   second.p_value = std::numeric_limits<double>::infinity();  // non-finite: null
   second.validation_mae = 0.0051;
-  second.reason = "not significant";
+  second.alpha = 0.05 / 3;
+  second.outcome = CandidateOutcome::not_significant;
   CandidateResult third;
   third.name = "inertia_error";
   third.screening_score = 0.02;
-  third.reason = "screening score too small";
   round.candidates = {best, second, third};
   d.rounds.push_back(round);
   if (with_effect) {
@@ -242,11 +243,8 @@ Diagnosis make_diagnosis(const std::vector<std::pair<Experiment, double>>& confi
     u.description = {{"sign(theta')", -0.031, 0.5}, {"theta'^3", 0.004, 0.12}};
     u.explained_fraction = 0.62;
     d.unexplained.push_back(u);
-    d.summary = {"The fitted model misses a systematic torque in exp 2, 1 kg.",
-                 "Adding joint_coulomb_friction lowers the MAE from 8.10 to 6.50 mrad."};
   } else {
     d.verdict = Verdict::none;
-    d.summary = {"No term of the catalogue improves the fit significantly."};
   }
   // Parameters fitted per load disagree (an absorbed effect).
   PartitionTest load;
@@ -298,7 +296,7 @@ TEST_CASE("diagnosis report: the diagnosis object of result.json", "[report][dia
   CHECK(j["verdict"] == "unexplained");
   CHECK(j["seconds"] == 12.5);
   CHECK(j["interrupted"] == false);
-  CHECK(j["summary"] == json(d.summary));
+  CHECK(j["summary"] == json(diagnosis_summary(d)));
 
   REQUIRE(j["mismatches"].size() == 1);
   const json& m = j["mismatches"][0];
@@ -388,7 +386,9 @@ TEST_CASE("diagnosis report: the diagnosis object of result.json", "[report][dia
   CHECK(k["partitions"][0]["groups"][1]["label"] == "2 kg");
   CHECK(k["partitions"][0]["groups"][1]["values"][0] == 420.0);
   CHECK(j["consistency_after"]["done"] == false);
-  CHECK(c[0]["reason"] == "F-test significant, validation improved");
+  CHECK(c[0]["reason"] == "significant (F = 12.5, p = 1.2e-06 < 0.017) and improves the cross-validated "
+                         "prediction (0.0061 -> 0.0052 rad, better in 7 of 9 configurations left out)");
+  CHECK(c[2]["reason"] == "");  // screened only
   CHECK(c[1]["p_value"].is_null());  // infinite
   CHECK(c[2]["refitted"] == false);
   CHECK(c[2]["mae"].is_null());  // not refitted: no numbers
@@ -447,7 +447,9 @@ TEST_CASE("diagnosis report: diagnosis.md", "[report][diagnosis]") {
   CHECK(md.rfind("# P1: diagnosis of the model mismatch\n", 0) == 0);
   CHECK(contains(md, "**Verdict: unexplained**"));
   CHECK(contains(md, "| exp 2, 1 kg | 5 | 100 | 0.715 | 2.0e-09 | 0.55 | 0.107 | 0.32 |\n"));
-  for (const std::string& s : d.summary) CHECK(contains(md, "- " + s + "\n"));
+  const std::vector<std::string> summary = diagnosis_summary(d);
+  REQUIRE_FALSE(summary.empty());
+  for (const std::string& s : summary) CHECK(contains(md, "- " + s + "\n"));
   // The mismatch row: configuration, window, angles, direction, zone, taut, size in mrad and noise units, p.
   CHECK(contains(md, "| exp 2, 1 kg | 0.30-0.60 | 80.0-120.0 | extending | extension limit | biceps | 3.20 | 3.1 "
                      "| 4.10 | 7.5 | 3.0e-12 | not explained |"));
@@ -469,9 +471,10 @@ TEST_CASE("diagnosis report: diagnosis.md", "[report][diagnosis]") {
   CHECK(contains(md, "| k_m1 | 0 kg | 376 +- 4 | 2 kg | 420 +- 5 | -6.9 | 2.5e-05 |"));
   CHECK(contains(md, "- k_m2 = 850 N/m (95 % interval 800 to 900) lies outside its physiological range 0-500."));
   CHECK(contains(md, "With the accepted terms: not tested (too few configurations to split)."));
-  CHECK(contains(md, "| joint_coulomb_friction | 0.62 | 6.50 | 12.5 | 1.2e-06 | 4.20 | 6.10 -> 5.20 mrad | yes | F-test significant, validation improved |"));
-  CHECK(contains(md, "| quadratic_damping | 0.11 | 7.90 | 1.1 | n/a | 5.10 | - | no | not significant |"));
-  CHECK(contains(md, "| inertia_error | 0.02 | - | - | - | - | - | no | screening score too small |"));
+  CHECK(contains(md, "| joint_coulomb_friction | 0.62 | 6.50 | 12.5 | 1.2e-06 | 4.20 | 6.10 -> 5.20 mrad | yes | significant (F = 12.5, p = 1.2e-06 < 0.017) and improves the cross-validated prediction "
+                     "(0.0061 -> 0.0052 rad, better in 7 of 9 configurations left out) |"));
+  CHECK(contains(md, "| quadratic_damping | 0.11 | 7.90 | 1.1 | n/a | 5.10 | - | no | improvement not significant (F = 1.10, p = inf >= 0.017) |"));
+  CHECK(contains(md, "| inertia_error | 0.02 | - | - | - | - | - | no | - |"));
   // The unexplained mismatch as a formula.
   CHECK(contains(md, "dM(t) ~ -0.031 sign(theta') + 0.004 theta'^3 (explains 62 %)"));
   CHECK(contains(md, "Share of each term: sign(theta') 50 %, theta'^3 12 %."));
@@ -482,14 +485,17 @@ TEST_CASE("diagnosis report: diagnosis.md", "[report][diagnosis]") {
   slower.seconds = 99;
   CHECK(format_diagnosis_text(slower, "P1") == md);
 
-  const Diagnosis none = make_diagnosis(kTwoConfigs, false);
+  Diagnosis none = make_diagnosis(kTwoConfigs, false);
+  none.rounds[0].candidates[2].name = "inertia|error";
   const std::string md_none = format_diagnosis_text(none, "P1");
   INFO(md_none);
   CHECK(contains(md_none, "**Verdict: none** - no term of the catalogue improves the fit significantly."));
   CHECK(contains(md_none, "| configuration | trials | n_eff | chi2/n_eff | p | MAE [mrad] |\n"));
   CHECK(contains(md_none, "| exp 2, 1 kg | 5 | 100 | 0.715 | 2.0e-09 | 0.55 |\n"));
   CHECK(contains(md_none, "## Accepted terms\n\nNone."));
-  CHECK(contains(md_none, "validation worse \\| rejected"));  // '|' escaped in a table cell
+  CHECK(contains(md_none, "| inertia\\|error |"));  // '|' escaped in a table cell
+  CHECK(contains(md_none, "| no | significant (p = 1.2e-06) but does not improve the cross-validated prediction "
+                          "(0.0061 -> 0.0052 rad, better in 7 of 9 configurations left out) |"));
   CHECK_FALSE(contains(md_none, "dM(t) ~"));
   UnexplainedMismatch bare;
   CHECK(sparse_formula(bare) == "dM(t): no term of the library describes it");

@@ -1,14 +1,19 @@
 // After the fit: where and how the simulation and the recordings disagree, which physics of
 // the catalogue (armfit/effects.hpp) explains it, and how much the fit improves once that
-// physics is added. The steps live in their own files:
-//   residuals.hpp         locate: residuals against the trials' noise, correlated samples
-//   inverse_dynamics.hpp  the missing torque dM(t) (Wojnicz eq. 11) from the measurements
-//   screening.hpp         name: how well each catalogue term's signature explains dM(t)
-//   statistics.hpp        the distributions of the tests
-//   sparse.hpp            describe what the catalogue cannot: a sparse fit of dM(t)
-//   consistency.hpp       absorbed effects: parameters fitted per load and per experiment
-//                         that disagree, or lie outside their physiological range
-//   diagnosis.cpp         the loop: locate, screen, refit, decide, repeat
+// physics is added. diagnose() sequences the steps, each in its own file:
+//   residuals.hpp          locate: residuals against the trials' noise, mismatch windows
+//   inverse_dynamics.hpp   the missing torque dM(t) (Wojnicz eq. 11) from the measurements
+//   step_consistency.hpp   absorbed effects: parameters fitted per load and per experiment
+//                          that disagree, or lie outside their physiological range
+//   step_screen.hpp        screen: rank the catalogue's terms by how much of dM(t) they explain
+//   step_refit.hpp         refit: the base model plus a candidate term, refitted
+//   step_test.hpp          test: the nested F-test of the refit's improvement
+//   step_validate.hpp      validate: leave-one-configuration-out cross-validation
+//   step_accept.hpp        accept: the decision from the test and the validation; the verdict
+//   step_describe.hpp      describe what the catalogue cannot: a sparse fit of dM(t)
+// Shared: records.hpp (what the steps find), configurations.hpp (the model runs on the
+// configurations), parameter_layout.hpp (a refit's free parameters). The report layer
+// (report/diagnosis_report.hpp) says the findings in sentences.
 #pragma once
 
 #include <atomic>
@@ -16,192 +21,12 @@
 #include <string>
 #include <vector>
 
-#include "armfit/effects.hpp"
-#include "armfit/parameters.hpp"
-#include "diagnose/consistency.hpp"
+#include "diagnose/records.hpp"
 #include "fit/objective.hpp"
-#include "fit/optimizer.hpp"
 #include "fit/thread_pool.hpp"
 #include "simulate/simulator.hpp"
 
 namespace armfit {
-
-/// Residuals of one configuration: the trials against simulations from their own rest angles.
-struct ConfigurationResidual {
-  Experiment experiment = Experiment::flexion_horizontal;
-  double load_kg = 0;
-  bool held_out = false;          ///< not among the configurations fitted
-  std::vector<double> t;          ///< [s] after release
-  std::vector<double> measured;   ///< averaged measured angle [rad]
-  std::vector<double> simulated;  ///< mean of the trials' simulations [rad]
-  std::vector<double> residual;   ///< mean over trials of (trial - its simulation) [rad]
-  std::vector<double> noise;      ///< SD of that mean, from the trials' scatter (smoothed) [rad]
-  std::vector<double> omega;      ///< simulated angular velocity (mean) [rad/s]
-  std::vector<unsigned char> zone;   ///< 0 between limits, 1 extension limit, 2 flexion limit
-  std::vector<unsigned char> taut;   ///< bit 0 biceps, bit 1 triceps taut in the simulation
-  std::vector<std::vector<double>> trial_residuals;  ///< each trial minus its own simulation [rad]
-  std::vector<double> rho;   ///< autocorrelation of the noise at lags 0.. (cut where it fades)
-  double noise_dof = 0;      ///< degrees of freedom of the noise estimate
-  double tau_int = 1;   ///< integrated autocorrelation time of the noise [samples]
-  double n_eff = 0;     ///< effective independent samples = N / tau_int
-  double chi2 = 0;      ///< sum (residual / noise)^2 / tau_int: ~ n_eff F(n_eff, noise_dof) under the null
-  double p_value = 1;   ///< of chi2 / n_eff against F(n_eff, noise_dof)
-  double mae = 0;       ///< mean |measured - simulated| (configuration_mae of the averaged fit) [rad]
-  std::size_t n_trials = 0;
-};
-
-/// A window in which the disagreement is systematic.
-struct Mismatch {
-  Experiment experiment = Experiment::flexion_horizontal;
-  double load_kg = 0;
-  bool held_out = false;
-  double t_start = 0, t_end = 0;        ///< [s] after release
-  double theta_min = 0, theta_max = 0;  ///< measured angle range in the window [rad]
-  std::string direction;   ///< "extending", "flexing" or "both"
-  std::string zone;        ///< "between the limits", "extension limit", "flexion limit", "mixed"
-  std::string taut;        ///< muscles taut in the simulation: "biceps", "triceps", "both", "neither"
-  double size_rad = 0;     ///< mean |residual| over the window [rad]
-  double peak_rad = 0;     ///< largest residual, signed (measured - simulated) [rad]
-  double size_noise = 0;   ///< mean |residual| / noise of the mean
-  double z = 0;            ///< window statistic: mean residual / its SD under the noise (with its correlation)
-  double p_value = 1;      ///< two-sided, Bonferroni-adjusted over the independent blocks of all configurations
-  std::string explained_by;  ///< catalogue term that removed it; empty if none did
-};
-
-/// The moment deviation of one configuration, dM(t) = J theta'' - sum of the model's torques.
-struct MomentDeviation {
-  Experiment experiment = Experiment::flexion_horizontal;
-  double load_kg = 0;
-  bool held_out = false;
-  std::vector<double> t, theta, omega, alpha;  ///< smoothed measured trajectory [s, rad, rad/s, rad/s^2]
-  std::vector<double> dM;        ///< [N m]
-  std::vector<double> dM_noise;  ///< SD of dM from the trials' scatter [N m]
-};
-
-/// One fitted parameter of an accepted term, with its 95 % confidence interval.
-struct EffectParameterEstimate {
-  std::string name, unit;
-  double value = 0, se = 0, ci_low = 0, ci_high = 0;
-};
-
-/// How a candidate fared in one round.
-struct CandidateResult {
-  std::string name;
-  double screening_score = 0;   ///< fraction of the weighted dM variance its signature explains beyond the base model
-  bool refitted = false;
-  double mae = 0;               ///< after the refit, on the fitted configurations [rad]
-  double chi2 = 0;              ///< sum over fitted configurations, after the refit
-  double f_statistic = 0, p_value = 1;
-  double validation_mae = 0;    ///< on the held-out configurations [rad]
-  /// Cross-validation (leave one configuration out, every configuration in turn, held-out
-  /// ones included): mean MAE of the left-out configuration predicted from a fit without it,
-  /// with the term and without (-1: not computed).
-  double cv_mae = -1, cv_mae_base = -1;
-  int cv_folds = 0, cv_folds_improved = 0;
-  bool accepted = false;
-  std::string reason;           ///< why it was accepted or not, plainly
-};
-
-/// The evidence that decided an accepted term.
-struct EffectEvidence {
-  double screening_score = 0;
-  double chi2_before = 0, chi2_after = 0;  ///< residual statistic on the fitted configurations
-  double n_eff = 0;                        ///< effective samples of the fitted configurations
-  int added_parameters = 0;
-  double f_statistic = 0, p_value = 1, alpha = 0.05;  ///< F-test; alpha after the correction for the candidates tried
-  double exp1_mae_before = -1, exp1_mae_after = -1;  ///< held-out experiment 1 (-1: it was fitted)
-  /// Leave-one-configuration-out cross-validation over all configurations: mean MAE of each
-  /// configuration predicted from a fit without it, without and with the term [rad].
-  int cv_folds = 0, cv_folds_improved = 0;
-  double cv_mae_before = -1, cv_mae_after = -1;
-};
-
-struct AcceptedEffect {
-  std::string name;
-  std::string physics;
-  std::vector<EffectParameterEstimate> params;
-  double mae_before = 0, mae_after = 0;                       ///< fitted configurations [rad]
-  /// Unseen data: the cross-validation's mean MAE (each configuration predicted from a fit
-  /// without it), without and with the term [rad].
-  double validation_mae_before = 0, validation_mae_after = 0;
-  EffectEvidence evidence;
-  PassiveParams<double> passive_after{};  ///< the refitted passive parameters
-  bool fitted_with_exp1 = false;          ///< experiment 1 joined the fit to determine it
-};
-
-/// One term of the sparse description of dM(t).
-struct SparseTerm {
-  std::string term;        ///< e.g. "theta'^3", "sign(theta')", "exp((theta - theta_lim1)/0.1)"
-  double coefficient = 0;  ///< [N m per unit of the term]
-  double share = 0;        ///< fraction of the weighted dM variance it explains
-};
-
-struct UnexplainedMismatch {
-  Mismatch where;
-  std::vector<SparseTerm> description;  ///< sparse fit of dM(t) over a generic library (all configurations)
-  double explained_fraction = 0;        ///< of the weighted dM variance of all configurations
-};
-
-/// none: no mismatch, or none that a catalogue term explains significantly; explained: the
-/// accepted terms explain the mismatches; unexplained: a mismatch remains; cannot_judge: no
-/// configuration has two or more trials, so there is no trial-to-trial noise to test any
-/// residual against (the summary says so; nothing is located or refitted).
-enum class Verdict { none, explained, unexplained, cannot_judge };
-const char* to_string(Verdict v);
-
-struct DiagnosisRound {
-  std::vector<Mismatch> mismatches;          ///< located at the start of the round
-  std::vector<CandidateResult> candidates;   ///< screened, best first
-};
-
-struct Diagnosis {
-  Verdict verdict = Verdict::none;
-  std::vector<Mismatch> mismatches;          ///< located with the fitted model (before any term)
-  /// Whether the parameters agree when each load and each experiment is fitted alone, and
-  /// lie in their physiological ranges: with the fitted model, and with the final one.
-  ConsistencyCheck consistency_before, consistency_after;
-  std::vector<AcceptedEffect> effects;       ///< accepted, in order
-  std::vector<UnexplainedMismatch> unexplained;
-  /// The sparse description of the final dM(t) whenever something is left unexplained (a
-  /// mismatch or inconsistent parameters), over all configurations.
-  std::vector<SparseTerm> description;
-  double description_explained_fraction = 0;
-  std::vector<DiagnosisRound> rounds;
-  std::vector<ConfigurationResidual> residuals_before, residuals_after;  ///< all configurations
-  std::vector<MomentDeviation> moment_before, moment_after;
-  PassiveParams<double> passive_after{};
-  EffectParams<double> effects_after{};
-  /// Simulated averaged trajectories (on each configuration's grid) before and after, in
-  /// residuals_before order, for the before/after figure.
-  std::vector<std::vector<double>> simulated_before, simulated_after;
-  std::vector<std::string> summary;          ///< plain sentences for console and report
-  double seconds = 0;
-  bool interrupted = false;
-};
-
-/// The refits' local runs: they start next to the optimum, so a looser tolerance than the
-/// fit's (1e-6) loses nothing measurable and halves their cost.
-inline LocalRunOptions refit_run_options() {
-  LocalRunOptions o;
-  o.ftol_rel = 1e-5;
-  o.xtol_rel = 1e-5;
-  o.max_evaluations = 2500;
-  return o;
-}
-
-struct DiagnosisOptions {
-  int max_effects = 3;          ///< terms accepted at most
-  int refit_candidates = 3;     ///< best screened candidates refitted per round
-  double refit_score_ratio = 0.2;  ///< ... if their screening score is at least this fraction of the best's
-  double alpha = 0.05;          ///< family-wise level of each test
-  double window_s = 2.0;        ///< analysis window after release [s]
-  LocalRunOptions local = refit_run_options();  ///< optimiser runs of the refits
-  int refit_restarts = 1;       ///< restarts after the first run of a refit
-  bool check_consistency = true;  ///< fit each load and experiment alone (absorbed effects)
-  /// Catalogue terms not to consider (names): to rule out physics known to be absent, or to
-  /// see what the diagnosis says of an effect outside the catalogue.
-  std::vector<std::string> excluded_terms;
-};
 
 /// Everything the diagnosis needs: the subject, its averaged configurations (all
 /// experiments), their trials, which experiments the fit used, and the fitted parameters.

@@ -12,7 +12,7 @@
 
 #include <vector>
 
-#include "diagnose/diagnosis.hpp"
+#include "diagnose/records.hpp"
 #include "diagnose/residuals.hpp"
 
 namespace armfit {

@@ -10,7 +10,7 @@
 #include <vector>
 
 #include "armfit/effects.hpp"
-#include "diagnose/diagnosis.hpp"
+#include "diagnose/records.hpp"
 #include "fit/objective.hpp"
 #include "fit/thread_pool.hpp"
 #include "simulate/simulator.hpp"

@@ -6,7 +6,7 @@
 
 #include <vector>
 
-#include "diagnose/diagnosis.hpp"
+#include "diagnose/records.hpp"
 #include "diagnose/screening.hpp"
 
 namespace armfit {

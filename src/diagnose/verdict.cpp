@@ -1,5 +1,5 @@
 // The names of the diagnosis's verdicts, as written to result.json and the reports.
-#include "diagnose/diagnosis.hpp"
+#include "diagnose/records.hpp"
 
 namespace armfit {
 

@@ -19,6 +19,7 @@
 #include "pipeline/results_folder_name.hpp"
 #include "recordings/coverage.hpp"
 #include "recordings/session.hpp"
+#include "report/diagnosis_report.hpp"
 #include "report/fit_report.hpp"
 #include "report/recordings_report.hpp"
 
@@ -241,7 +242,7 @@ SubjectRunSummary run_subject_fit(const SubjectRunOptions& o) {
     print_table(*log, r);
     if (r.diagnosis) {
       fmt::print(*log, "\ndiagnosis ({}, {:.1f} s):\n", to_string(r.diagnosis->verdict), r.diagnosis->seconds);
-      for (const std::string& line : r.diagnosis->summary) fmt::print(*log, "  {}\n", line);
+      for (const std::string& line : diagnosis_summary(*r.diagnosis)) fmt::print(*log, "  {}\n", line);
     }
     fmt::print(*log, "results in {}/\n", summary.out_dir.string());
   }

@@ -2,8 +2,11 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <cmath>
 #include <iterator>
+#include <string>
+#include <vector>
 
 namespace armfit {
 
@@ -97,7 +100,7 @@ json candidate_json(const CandidateResult& c) {
           {"cv_folds", c.cv_folds},
           {"cv_folds_improved", c.cv_folds_improved},
           {"accepted", c.accepted},
-          {"reason", c.reason}};
+          {"reason", candidate_reason(c)}};
 }
 
 json consistency_json(const ConsistencyCheck& c) {
@@ -258,6 +261,54 @@ std::string verdict_sentence(const Diagnosis& d) {
   return "";
 }
 
+// --- sentences of the summary (console and reports) ---------------------------------------
+
+std::string config_name(Experiment e, double load) {
+  return fmt::format("experiment {} at {:g} kg", number(e), load);
+}
+
+double deg(double rad) { return rad * 180 / M_PI; }
+
+std::string describe_mismatch(const Mismatch& m) {
+  return fmt::format(
+      "{}{} disagrees from {:.2f} to {:.2f} s after release ({:.0f}-{:.0f} deg, {}, {}, {} taut): "
+      "{:.1f} mrad on average, {:.1f} times the noise (p = {:.1e})",
+      config_name(m.experiment, m.load_kg), m.held_out ? " (held out)" : "", m.t_start, m.t_end,
+      deg(m.theta_min), deg(m.theta_max), m.direction, m.zone, m.taut, 1e3 * m.size_rad, m.size_noise,
+      m.p_value);
+}
+
+/// "k_m1 differs between 0 kg (850 +- 40) and 2 kg (420 +- 30) N/m, ..." and "k_m2 = 900 N/m
+/// (95 % CI 850 to 950) lies outside its physiological range 0-500".
+std::string consistency_text(const ConsistencyCheck& c) {
+  std::vector<std::string> parts;
+  const std::size_t shown = std::min<std::size_t>(c.disagreements.size(), 3);
+  for (std::size_t i = 0; i < shown; ++i) {
+    const ParameterDisagreement& g = c.disagreements[i];
+    parts.push_back(fmt::format("{} differs between {} ({:.3g} +- {:.2g}) and {} ({:.3g} +- {:.2g}; z = {:.1f}, "
+                                "p = {:.1e} over {} comparisons)",
+                                g.parameter, g.group_a, g.value_a, g.se_a, g.group_b, g.value_b, g.se_b, g.z,
+                                g.p_value, c.comparisons));
+  }
+  if (c.disagreements.size() > shown) parts.push_back(fmt::format("{} more differences", c.disagreements.size() - shown));
+  for (const ImplausibleParameter& p : c.implausible)
+    parts.push_back(fmt::format("{} = {:.3g} {} (95 % CI {:.3g} to {:.3g}) lies outside its physiological range "
+                                "{:g}-{:g}",
+                                p.parameter, p.value, p.unit, p.ci_low, p.ci_high, p.range_low, p.range_high));
+  std::string out = c.disagreements.empty() ? "" : "the parameters fitted to each load and experiment alone disagree: ";
+  for (std::size_t i = 0; i < parts.size(); ++i) out += (i ? "; " : "") + parts[i];
+  return out;
+}
+
+/// The configurations without a noise estimate: "experiment 2 at 0 kg, experiment 3 at 1 kg (held out)".
+std::string unjudged_list(const std::vector<ConfigurationResidual>& residuals) {
+  std::string s;
+  for (const ConfigurationResidual& r : residuals)
+    if (!has_noise_estimate(r))
+      s += (s.empty() ? "" : ", ") + config_name(r.experiment, r.load_kg) + (r.held_out ? " (held out)" : "");
+  return s;
+}
+
 }  // namespace
 
 std::string configuration_label(Experiment e, double load_kg) {
@@ -276,6 +327,111 @@ std::string sparse_formula(const UnexplainedMismatch& u) {
       f += fmt::format(" {} {} {}", std::signbit(c) ? '-' : '+', g3(std::fabs(c)), t.term);
   }
   return f + fmt::format(" (explains {})", percent(u.explained_fraction));
+}
+
+std::vector<std::string> diagnosis_summary(const Diagnosis& d) {
+  std::vector<std::string> s;
+  if (d.verdict == Verdict::cannot_judge) {
+    s.push_back(fmt::format(
+        "Cannot judge: no configuration has two or more usable trials ({}), so there is no trial-to-trial "
+        "noise to test the residuals against; record at least two trials per configuration.",
+        unjudged_list(d.residuals_before)));
+    return s;
+  }
+  if (d.residuals_before.empty()) return s;  // not a diagnosis run: nothing to say
+  if (d.held_out_absorbed)
+    s.push_back(
+        "Fitted together with the held-out configurations, the journal's model follows all of them: "
+        "the held-out mismatch came from poorly determined parameters, not from missing physics.");
+  const std::size_t unjudged = static_cast<std::size_t>(
+      std::count_if(d.residuals_before.begin(), d.residuals_before.end(),
+                    [](const ConfigurationResidual& r) { return !has_noise_estimate(r); }));
+  if (d.mismatches.empty() && d.consistency_before.consistent()) {
+    double worst = 1;
+    for (const auto& r : d.residuals_before) worst = std::min(worst, r.p_value);
+    const std::size_t judged = d.residuals_before.size() - unjudged;
+    s.push_back(fmt::format(
+        "No missing physics found: the residuals of {} are consistent with the "
+        "trial-to-trial noise (smallest chi-square p = {:.2g}, before correction for {} tests).",
+        unjudged == 0 ? fmt::format("all {} configurations", judged)
+                         : fmt::format("the {} judged configuration{}", judged, judged == 1 ? "" : "s"),
+        worst, judged));
+  } else if (d.mismatches.empty()) {
+    s.push_back(fmt::format(
+        "Every configuration is followed within the trials' scatter, but {}: the model absorbs physics it "
+        "leaves out.",
+        consistency_text(d.consistency_before)));
+  } else {
+    const std::size_t shown = std::min<std::size_t>(d.mismatches.size(), 4);
+    for (std::size_t i = 0; i < shown; ++i) s.push_back(describe_mismatch(d.mismatches[i]) + ".");
+    if (d.mismatches.size() > shown)
+      s.push_back(fmt::format("... and {} more mismatch windows (result.json, diagnosis.md).", d.mismatches.size() - shown));
+  }
+  for (const AcceptedEffect& a : d.effects) {
+    std::string values;
+    for (const auto& p : a.params)
+      values += fmt::format("{}{} = {:.4g} (95 % CI {:.4g} to {:.4g}) {}", values.empty() ? "" : ", ", p.name,
+                            p.value, p.ci_low, p.ci_high, p.unit);
+    s.push_back(fmt::format("Missing physics: {}. Added {} with {}{}.", a.physics, a.name, values,
+                            a.fitted_with_exp1 ? ", fitted on all three experiments" : ""));
+    s.push_back(fmt::format(
+        "MAE on the fitted configurations {:.4f} -> {:.4f} rad; on unseen data {:.4f} -> {:.4f} rad "
+        "(F = {:.1f}, p = {:.2g}).",
+        a.mae_before, a.mae_after, a.validation_mae_before, a.validation_mae_after, a.evidence.f_statistic,
+        a.evidence.p_value));
+  }
+  for (std::size_t i = 0; i < d.unexplained.size(); ++i) {
+    const UnexplainedMismatch& u = d.unexplained[i];
+    if (i == 3) {
+      s.push_back(fmt::format("... and {} more unexplained windows (result.json, diagnosis.md).", d.unexplained.size() - 3));
+      break;
+    }
+    std::string formula;
+    for (const SparseTerm& t : u.description)
+      formula += fmt::format("{}{:+.3g} {}", formula.empty() ? "" : " ", t.coefficient, t.term);
+    s.push_back(fmt::format(
+        "Unexplained: {} remains and no catalogue term explains it{}.", describe_mismatch(u.where),
+        formula.empty() ? ""
+                        : fmt::format("; over all configurations dM(t) ~ {} (explains {:.0f} % of its variance)", formula,
+                                      100 * u.explained_fraction)));
+  }
+  if (unjudged > 0)
+    s.push_back(fmt::format("Not judged: {} (fewer than two usable trials, so no noise estimate).", unjudged_list(d.residuals_before)));
+  if (!d.consistency_after.consistent() && d.unexplained.empty()) {
+    std::string formula;
+    for (const SparseTerm& t : d.description)
+      formula += fmt::format("{}{:+.3g} {}", formula.empty() ? "" : " ", t.coefficient, t.term);
+    s.push_back(fmt::format("Unexplained: {}{}; no catalogue term removes it{}.",
+                            d.effects.empty() ? "" : "with the accepted terms, ", consistency_text(d.consistency_after),
+                            formula.empty() ? ""
+                                            : fmt::format(" (over all configurations dM(t) ~ {}, {:.0f} % of its variance)",
+                                                          formula, 100 * d.description_explained_fraction)));
+  }
+  if (d.interrupted) s.push_back("The diagnosis was interrupted; what it reached is reported.");
+  return s;
+}
+
+std::string candidate_reason(const CandidateResult& c) {
+  switch (c.outcome) {
+    case CandidateOutcome::not_refitted:
+    case CandidateOutcome::significant: return "";
+    case CandidateOutcome::too_few_samples: return "too few effective samples to test";
+    case CandidateOutcome::not_significant:
+      return fmt::format("improvement not significant (F = {:.2f}, p = {:.2g} >= {:.2g})", c.f_statistic, c.p_value,
+                         c.alpha);
+    case CandidateOutcome::not_cross_validated:
+      return fmt::format("significant (p = {:.2g}) but not cross-validated: a simulation failed", c.p_value);
+    case CandidateOutcome::cv_not_improved:
+      return fmt::format("significant (p = {:.2g}) but does not improve the cross-validated prediction "
+                         "({:.4f} -> {:.4f} rad, better in {} of {} configurations left out)",
+                         c.p_value, c.cv_mae_base, c.cv_mae, c.cv_folds_improved, c.cv_folds);
+    case CandidateOutcome::accepted:
+      return fmt::format("significant (F = {:.1f}, p = {:.2g} < {:.2g}) and improves the cross-validated "
+                         "prediction ({:.4f} -> {:.4f} rad, better in {} of {} configurations left out)",
+                         c.f_statistic, c.p_value, c.alpha, c.cv_mae_base, c.cv_mae, c.cv_folds_improved,
+                         c.cv_folds);
+  }
+  return "";
 }
 
 json diagnosis_json(const Diagnosis& d) {
@@ -332,7 +488,7 @@ json diagnosis_json(const Diagnosis& d) {
                               {"mae_after", a ? num(a->mae) : json()}});
   }
   j["configurations"] = configurations;
-  j["summary"] = d.summary;
+  j["summary"] = diagnosis_summary(d);
   j["seconds"] = num(d.seconds);
   j["interrupted"] = d.interrupted;
   return j;
@@ -347,9 +503,9 @@ std::string format_diagnosis_text(const Diagnosis& d, const std::string& subject
   put(fmt::format("**Verdict: {}** - {}.{}\n\n", to_string(d.verdict), verdict_sentence(d),
                   d.interrupted ? " The diagnosis was INTERRUPTED: what follows is what it reached." : ""));
 
-  if (!d.summary.empty()) {
+  if (const std::vector<std::string> summary = diagnosis_summary(d); !summary.empty()) {
     put("## Summary\n\n");
-    for (const std::string& s : d.summary) put("- " + s + "\n");
+    for (const std::string& s : summary) put("- " + s + "\n");
     put("\n");
   }
 
@@ -461,7 +617,7 @@ std::string format_diagnosis_text(const Diagnosis& d, const std::string& subject
                         c.refitted ? g3(c.f_statistic) : "-", c.refitted ? p_text(c.p_value) : "-",
                         c.refitted ? mrad(c.validation_mae) : "-",
                         c.cv_folds > 0 ? mae_change(c.cv_mae_base, c.cv_mae) : "-", c.accepted ? "yes" : "no",
-                        cell(c.reason)));
+                        cell(candidate_reason(c))));
       put("\n");
     }
   }

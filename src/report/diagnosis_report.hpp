@@ -4,6 +4,7 @@
 #pragma once
 
 #include <string>
+#include <vector>
 
 #include <nlohmann/json.hpp>
 
@@ -24,6 +25,15 @@ nlohmann::json diagnosis_json(const Diagnosis& d);
 /// with its sparse description as a formula ("dM(t) ~ -0.031 sign(theta') + ..."). Markdown,
 /// ending in a newline.
 std::string format_diagnosis_text(const Diagnosis& d, const std::string& subject);
+
+/// The summary in plain sentences, for the console, result.json and diagnosis.md: what was
+/// located, each accepted term with its values and evidence, what remains unexplained, the
+/// configurations not judged, an interruption. Empty for a Diagnosis without configurations.
+std::vector<std::string> diagnosis_summary(const Diagnosis& d);
+
+/// Why a candidate was accepted or not, from its outcome and numbers ("improvement not
+/// significant (F = 1.20, p = 0.31 >= 0.017)"); empty for one not refitted or not decided.
+std::string candidate_reason(const CandidateResult& c);
 
 /// "exp 2, 1 kg" (the name of a configuration in the reports and figures).
 std::string configuration_label(Experiment e, double load_kg);

@@ -1,0 +1,64 @@
+#include "diagnose/configurations.hpp"
+
+#include "diagnose/inverse_dynamics.hpp"
+#include "diagnose/parameter_layout.hpp"
+#include "fit/uncertainty.hpp"
+
+namespace armfit {
+
+ConfigurationSet::ConfigurationSet(const Subject& subject, std::vector<FitTarget> all, std::vector<bool> held_out,
+                                   ThreadPool& pool, SolverOptions solver, const std::atomic<bool>* stop)
+    : subject_(subject), all_(std::move(all)), held_out_(std::move(held_out)), pool_(pool), solver_(solver),
+      stop_(stop), trials_(subject, pool, solver) {}
+
+Analysis ConfigurationSet::analyse(const ModelPoint& point, bool moments) {
+  Analysis a;
+  a.sims = trials_.run(all_, point);
+  for (std::size_t i = 0; i < all_.size(); ++i) {
+    a.residuals.push_back(configuration_residual(subject_, all_[i], a.sims[i], point, held_out_[i]));
+    if (moments) a.moments.push_back(moment_deviation(subject_, all_[i], a.sims[i], point, held_out_[i]));
+  }
+  moderate_noise(a.residuals);
+  return a;
+}
+
+void ConfigurationSet::add_moments(Analysis& a, const ModelPoint& point) const {
+  a.moments.clear();
+  for (std::size_t i = 0; i < all_.size(); ++i)
+    a.moments.push_back(moment_deviation(subject_, all_[i], a.sims[i], point, held_out_[i]));
+}
+
+std::vector<FitTarget> ConfigurationSet::subset(const std::vector<std::size_t>& idx) const {
+  std::vector<FitTarget> out;
+  for (std::size_t i : idx) out.push_back(all_[i]);
+  return out;
+}
+
+LinearisedFit ConfigurationSet::linearise(const ModelPoint& point, const std::vector<std::size_t>& free_effects,
+                                          const std::vector<std::size_t>& configs) const {
+  Objective objective(subject_, subset(configs), pool_, solver_);
+  const ParameterLayout layout(free_effects);
+  std::vector<ConfigurationFit> scratch;
+  const SampleFunction simulate = [&](const std::vector<double>& x, std::vector<double>& out) {
+    const ModelPoint m = layout.unpack(x, point);
+    return simulated_samples(objective, m.passive, m.effects, out, scratch);
+  };
+  const std::vector<double> x = layout.pack(point);
+  return LinearisedFit(objective.targets(), sample_jacobian(simulate, x, layout.lo, layout.hi, layout.scale), x,
+                       layout.lo, layout.hi);
+}
+
+ResidualTotals totals_on(const std::vector<ConfigurationResidual>& r, const std::vector<std::size_t>& idx) {
+  std::vector<ConfigurationResidual> sub;
+  for (std::size_t i : idx) sub.push_back(r[i]);
+  return residual_totals(sub);
+}
+
+double mean_mae_on(const std::vector<ConfigurationResidual>& r, const std::vector<std::size_t>& idx) {
+  if (idx.empty()) return -1;
+  double s = 0;
+  for (std::size_t i : idx) s += r[i].mae;
+  return s / static_cast<double>(idx.size());
+}
+
+}  // namespace armfit

@@ -1,0 +1,73 @@
+// The configurations the diagnosis works on (the fitted ones and the held-out ones, in that
+// order) and the model runs every step shares: the residuals and moment deviations of a
+// model point, the mean MAE on some configurations, and the model linearised over them.
+#pragma once
+
+#include <atomic>
+#include <cstddef>
+#include <vector>
+
+#include "diagnose/linearised.hpp"
+#include "diagnose/records.hpp"
+#include "diagnose/residuals.hpp"
+#include "fit/objective.hpp"
+#include "fit/thread_pool.hpp"
+#include "simulate/simulator.hpp"
+
+namespace armfit {
+
+/// A model point's simulations with the residuals and (optionally) moment deviations of
+/// every configuration.
+struct Analysis {
+  std::vector<TargetSimulations> sims;
+  std::vector<ConfigurationResidual> residuals;
+  std::vector<MomentDeviation> moments;
+};
+
+class ConfigurationSet {
+ public:
+  /// `held_out[i]`: configuration i was not among those fitted.
+  ConfigurationSet(const Subject& subject, std::vector<FitTarget> all, std::vector<bool> held_out, ThreadPool& pool,
+                   SolverOptions solver, const std::atomic<bool>* stop);
+
+  const Subject& subject() const { return subject_; }
+  const std::vector<FitTarget>& all() const { return all_; }
+  std::size_t size() const { return all_.size(); }
+  bool held_out(std::size_t i) const { return held_out_[i]; }
+  bool stopped() const { return stop_ && stop_->load(); }
+  ThreadPool& pool() const { return pool_; }
+  const SolverOptions& solver() const { return solver_; }
+  const std::atomic<bool>* stop() const { return stop_; }
+
+  /// Simulates every configuration at `point`: residuals (noise moderated over all of
+  /// them) and, with `moments`, the moment deviations.
+  Analysis analyse(const ModelPoint& point, bool moments = true);
+
+  /// The moment deviations of an analysis made without them (from its simulations).
+  void add_moments(Analysis& a, const ModelPoint& point) const;
+
+  /// The configurations `idx`, in that order.
+  std::vector<FitTarget> subset(const std::vector<std::size_t>& idx) const;
+
+  /// The model at `point` (`free_effects` free, ParameterLayout) linearised over the
+  /// configurations `configs` (linearised.hpp).
+  LinearisedFit linearise(const ModelPoint& point, const std::vector<std::size_t>& free_effects,
+                          const std::vector<std::size_t>& configs) const;
+
+ private:
+  const Subject& subject_;
+  std::vector<FitTarget> all_;
+  std::vector<bool> held_out_;
+  ThreadPool& pool_;
+  SolverOptions solver_;
+  const std::atomic<bool>* stop_;
+  TrialSimulator trials_;
+};
+
+/// Residual totals (residual_totals) of the configurations `idx`.
+ResidualTotals totals_on(const std::vector<ConfigurationResidual>& r, const std::vector<std::size_t>& idx);
+
+/// Mean MAE of the configurations `idx`; -1 for none.
+double mean_mae_on(const std::vector<ConfigurationResidual>& r, const std::vector<std::size_t>& idx);
+
+}  // namespace armfit

@@ -1,0 +1,53 @@
+// Step "accept": the decision on the candidates of a round, combining the F-test
+// (step_test.hpp) and the cross-validation (step_validate.hpp): the significant candidates
+// are examined most significant first, and the first whose cross-validated prediction is
+// better is accepted. A tiny p never overrides a worse prediction. The consistency check
+// (step_consistency.hpp) enters through the search's condition and the final verdict: a
+// round runs while a mismatch remains or the parameters disagree, and disagreeing parameters
+// left at the end make the verdict "unexplained".
+#pragma once
+
+#include <cstddef>
+#include <string>
+#include <vector>
+
+#include "diagnose/configurations.hpp"
+#include "diagnose/records.hpp"
+#include "diagnose/step_test.hpp"
+
+namespace armfit {
+
+/// What the F-test alone says of a refitted candidate tested at `alpha`: too_few_samples,
+/// not_significant, or significant (still to be cross-validated).
+CandidateOutcome test_outcome(const NestedFTest& test, double alpha);
+
+/// The decision on a significant candidate from its cross-validation (cv_folds, cv_mae_base,
+/// cv_mae): not_cross_validated without folds, cv_not_improved unless the mean fold MAE with
+/// the term is lower than without it, accepted otherwise.
+CandidateOutcome accept_decision(const CandidateResult& c);
+
+/// The candidates (positions in `candidates`) with p_value < their alpha, most significant
+/// first (ties in their order).
+std::vector<std::size_t> significance_order(const std::vector<CandidateResult>& candidates);
+
+/// Whether another round runs: fewer than `options.max_effects` terms accepted, a mismatch
+/// located or the parameters inconsistent, and not stopped.
+bool keep_searching(std::size_t accepted, const DiagnosisOptions& options, const std::vector<Mismatch>& located,
+                    const ConsistencyCheck& consistency, bool stopped);
+
+/// The verdict at the end: unexplained while a mismatch remains or the parameters disagree,
+/// explained if terms were accepted, none otherwise.
+Verdict final_verdict(bool mismatch_remains, bool consistent, bool effects_accepted);
+
+/// Marks the mismatches of `first` (not yet explained) that no window of `now` overlaps
+/// (same configuration, overlapping times) as explained by `term`.
+void mark_explained(std::vector<Mismatch>& first, const std::vector<Mismatch>& now, const std::string& term);
+
+/// The estimates of the parameters of the catalogue term `effect` at `point` (`free_effects`
+/// free), with standard errors and 95 % intervals from the sensitivity of the configurations
+/// `targets` (fit/uncertainty.hpp).
+std::vector<EffectParameterEstimate> term_estimates(const ConfigurationSet& set, const ModelPoint& point,
+                                                    const std::vector<std::size_t>& free_effects,
+                                                    const std::vector<std::size_t>& targets, std::size_t effect);
+
+}  // namespace armfit

@@ -1,0 +1,28 @@
+// Step "refit": the model (base terms plus, for a candidate, its term) refitted to some
+// configurations from a start next to the optimum, by local runs of the optimiser.
+#pragma once
+
+#include <cstddef>
+#include <vector>
+
+#include "diagnose/configurations.hpp"
+#include "fit/optimizer.hpp"
+
+namespace armfit {
+
+struct RefitResult {
+  ModelPoint point;
+  double mae = 0;               ///< mean configuration MAE on the configurations refitted [rad]
+  std::size_t evaluations = 0;
+  bool interrupted = false;
+};
+
+/// Refits the passive parameters and those of `free_effects` (ParameterLayout) to the
+/// configurations `targets` of `set`, from `start`: a subplex run, then up to `restarts`
+/// runs alternating Nelder-Mead and subplex from the best point, stopping when one gains
+/// less than a relative 1e-5. `local` sets the runs' tolerances (its algorithm is ignored).
+RefitResult refit_step(const ConfigurationSet& set, const ModelPoint& start,
+                       const std::vector<std::size_t>& free_effects, const std::vector<std::size_t>& targets,
+                       const LocalRunOptions& local, int restarts);
+
+}  // namespace armfit
