@@ -142,9 +142,9 @@ Mismatch mismatch_of(const ConfigurationResidual& c) {
   m.t_end = 0.6;
   m.theta_min = 80 * kDeg;
   m.theta_max = 120 * kDeg;
-  m.direction = "extending";
-  m.zone = "extension limit";
-  m.taut = "biceps";
+  m.direction = MotionDirection::extending;
+  m.zone = LimitPosition::extension_limit;
+  m.taut = TautMuscles::biceps;
   m.size_rad = 0.0032;
   m.peak_rad = 0.0041;
   m.size_noise = 3.1;

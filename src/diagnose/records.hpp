@@ -45,6 +45,17 @@ inline bool has_noise_estimate(const ConfigurationResidual& r) {
   return r.n_trials >= 2 && r.n_eff > 0 && r.noise_dof > 0;
 }
 
+/// Which way the arm moves over a mismatch window: extending or flexing in at least 80 % of
+/// its samples, both otherwise.
+enum class MotionDirection { extending, flexing, both };
+
+/// Where a mismatch window lies: wholly between the joint limits, wholly beyond one, or
+/// partly beyond the extension (mixed_extension) or only the flexion limit (mixed_flexion).
+enum class LimitPosition { between_limits, extension_limit, flexion_limit, mixed_extension, mixed_flexion };
+
+/// The muscles taut in the simulation over more than half of a mismatch window.
+enum class TautMuscles { neither, biceps, triceps, both };
+
 /// A window in which the disagreement is systematic.
 struct Mismatch {
   Experiment experiment = Experiment::flexion_horizontal;
@@ -52,9 +63,9 @@ struct Mismatch {
   bool held_out = false;
   double t_start = 0, t_end = 0;        ///< [s] after release
   double theta_min = 0, theta_max = 0;  ///< measured angle range in the window [rad]
-  std::string direction;   ///< "extending", "flexing" or "both"
-  std::string zone;        ///< "between the limits", "extension limit", "flexion limit", "mixed"
-  std::string taut;        ///< muscles taut in the simulation: "biceps", "triceps", "both", "neither"
+  MotionDirection direction = MotionDirection::both;
+  LimitPosition zone = LimitPosition::between_limits;
+  TautMuscles taut = TautMuscles::neither;  ///< taut in the simulation
   double size_rad = 0;     ///< mean |residual| over the window [rad]
   double peak_rad = 0;     ///< largest residual, signed (measured - simulated) [rad]
   double size_noise = 0;   ///< mean |residual| / noise of the mean

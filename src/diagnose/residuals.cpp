@@ -230,16 +230,18 @@ Mismatch describe(const ConfigurationResidual& c, const Run& r, double z, double
     if (std::fabs(c.residual[k]) > std::fabs(m.peak_rad)) m.peak_rad = c.residual[k];
   }
   const double L = static_cast<double>(r.b - r.a + 1);
-  m.direction = static_cast<double>(ext) >= 0.8 * L    ? "extending"
-                : static_cast<double>(flex) >= 0.8 * L ? "flexing"
-                                                       : "both";
-  m.zone = between == r.b - r.a + 1   ? "between the limits"
-           : in_ext == r.b - r.a + 1  ? "extension limit"
-           : in_flex == r.b - r.a + 1 ? "flexion limit"
-                                      : (in_ext > 0 ? "mixed (partly in the extension limit)"
-                                                    : "mixed (partly in the flexion limit)");
+  m.direction = static_cast<double>(ext) >= 0.8 * L    ? MotionDirection::extending
+                : static_cast<double>(flex) >= 0.8 * L ? MotionDirection::flexing
+                                                       : MotionDirection::both;
+  m.zone = between == r.b - r.a + 1   ? LimitPosition::between_limits
+           : in_ext == r.b - r.a + 1  ? LimitPosition::extension_limit
+           : in_flex == r.b - r.a + 1 ? LimitPosition::flexion_limit
+                                      : (in_ext > 0 ? LimitPosition::mixed_extension : LimitPosition::mixed_flexion);
   const bool b = static_cast<double>(taut_count[0]) > L / 2, t = static_cast<double>(taut_count[1]) > L / 2;
-  m.taut = b && t ? "both" : b ? "biceps" : t ? "triceps" : "neither";
+  m.taut = b && t ? TautMuscles::both
+           : b    ? TautMuscles::biceps
+           : t    ? TautMuscles::triceps
+                  : TautMuscles::neither;
   m.size_rad = sum_abs / L;
   m.size_noise = sum_abs / sum_noise;
   m.z = z;

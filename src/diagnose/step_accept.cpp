@@ -50,7 +50,8 @@ bool overlaps(const Mismatch& a, const Mismatch& b) {
 
 void mark_explained(std::vector<Mismatch>& first, const std::vector<Mismatch>& now, const std::string& term) {
   for (Mismatch& m : first)
-    if (m.explained_by.empty() && std::none_of(now.begin(), now.end(), [&](const Mismatch& n) { return overlaps(m, n); }))
+    if (m.explained_by.empty() &&
+        std::none_of(now.begin(), now.end(), [&](const Mismatch& n) { return overlaps(m, n); }))
       m.explained_by = term;
 }
 

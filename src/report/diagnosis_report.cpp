@@ -30,6 +30,37 @@ json passive_json(const PassiveParams<double>& p) {
   return j;
 }
 
+// The words for a mismatch window's facts (result.json's values and the reports' cells).
+const char* words(MotionDirection d) {
+  switch (d) {
+    case MotionDirection::extending: return "extending";
+    case MotionDirection::flexing: return "flexing";
+    case MotionDirection::both: return "both";
+  }
+  return "unknown";
+}
+
+const char* words(LimitPosition z) {
+  switch (z) {
+    case LimitPosition::between_limits: return "between the limits";
+    case LimitPosition::extension_limit: return "extension limit";
+    case LimitPosition::flexion_limit: return "flexion limit";
+    case LimitPosition::mixed_extension: return "mixed (partly in the extension limit)";
+    case LimitPosition::mixed_flexion: return "mixed (partly in the flexion limit)";
+  }
+  return "unknown";
+}
+
+const char* words(TautMuscles t) {
+  switch (t) {
+    case TautMuscles::neither: return "neither";
+    case TautMuscles::biceps: return "biceps";
+    case TautMuscles::triceps: return "triceps";
+    case TautMuscles::both: return "both";
+  }
+  return "unknown";
+}
+
 json mismatch_json(const Mismatch& m) {
   return {{"experiment", number(m.experiment)},
           {"load_kg", num(m.load_kg)},
@@ -40,9 +71,9 @@ json mismatch_json(const Mismatch& m) {
           {"theta_max", num(m.theta_max)},
           {"theta_min_deg", num(m.theta_min * kDeg)},
           {"theta_max_deg", num(m.theta_max * kDeg)},
-          {"direction", m.direction},
-          {"zone", m.zone},
-          {"taut", m.taut},
+          {"direction", words(m.direction)},
+          {"zone", words(m.zone)},
+          {"taut", words(m.taut)},
           {"size_rad", num(m.size_rad)},
           {"peak_rad", num(m.peak_rad)},
           {"size_noise", num(m.size_noise)},
@@ -196,7 +227,7 @@ std::string mae_change(double before, double after) {
 std::string where_text(const Mismatch& m) {
   return fmt::format("{}{}, {}-{} s, {}-{} deg, {}, {}", configuration_label(m.experiment, m.load_kg),
                      m.held_out ? " (held out)" : "", fixed(m.t_start, 2), fixed(m.t_end, 2),
-                     fixed(m.theta_min * kDeg, 1), fixed(m.theta_max * kDeg, 1), m.direction, m.zone);
+                     fixed(m.theta_min * kDeg, 1), fixed(m.theta_max * kDeg, 1), words(m.direction), words(m.zone));
 }
 
 std::string consistency_table(const ConsistencyCheck& c, const std::string& when) {
@@ -274,8 +305,8 @@ std::string describe_mismatch(const Mismatch& m) {
       "{}{} disagrees from {:.2f} to {:.2f} s after release ({:.0f}-{:.0f} deg, {}, {}, {} taut): "
       "{:.1f} mrad on average, {:.1f} times the noise (p = {:.1e})",
       config_name(m.experiment, m.load_kg), m.held_out ? " (held out)" : "", m.t_start, m.t_end,
-      deg(m.theta_min), deg(m.theta_max), m.direction, m.zone, m.taut, 1e3 * m.size_rad, m.size_noise,
-      m.p_value);
+      deg(m.theta_min), deg(m.theta_max), words(m.direction), words(m.zone), words(m.taut), 1e3 * m.size_rad,
+      m.size_noise, m.p_value);
 }
 
 /// "k_m1 differs between 0 kg (850 +- 40) and 2 kg (420 +- 30) N/m, ..." and "k_m2 = 900 N/m
@@ -531,7 +562,7 @@ std::string format_diagnosis_text(const Diagnosis& d, const std::string& subject
       put(fmt::format("| {}{} | {}-{} | {}-{} | {} | {} | {} | {} | {} | {} | {} | {} | {} |\n",
                       configuration_label(m.experiment, m.load_kg), m.held_out ? " (held out)" : "",
                       fixed(m.t_start, 2), fixed(m.t_end, 2), fixed(m.theta_min * kDeg, 1),
-                      fixed(m.theta_max * kDeg, 1), cell(m.direction), cell(m.zone), cell(m.taut),
+                      fixed(m.theta_max * kDeg, 1), cell(words(m.direction)), cell(words(m.zone)), cell(words(m.taut)),
                       mrad(m.size_rad), fixed(m.size_noise, 1), mrad(m.peak_rad), fixed(m.z, 1),
                       p_text(m.p_value), m.explained_by.empty() ? "not explained" : cell(m.explained_by)));
     put("\n");
