@@ -117,23 +117,7 @@ bool run_round(ConfigurationSet& set, Search& s, DiagnosisRound& round, Diagnosi
     a.mae_after = c.mae;
     a.validation_mae_before = c.cv_mae_base;
     a.validation_mae_after = c.cv_mae;
-    EffectEvidence& ev = a.evidence;
-    ev.screening_score = t.score.score;
-    ev.chi2_before = base_tot.chi2;
-    ev.chi2_after = c.chi2;
-    ev.n_eff = base_tot.n_eff;
-    ev.added_parameters = static_cast<int>(info.n_params);
-    ev.f_statistic = c.f_statistic;
-    ev.p_value = c.p_value;
-    ev.alpha = alpha_each;
-    if (!s.hold_set.empty()) {
-      ev.exp1_mae_before = base_val;
-      ev.exp1_mae_after = t.val;
-    }
-    ev.cv_folds = c.cv_folds;
-    ev.cv_folds_improved = c.cv_folds_improved;
-    ev.cv_mae_before = c.cv_mae_base;
-    ev.cv_mae_after = c.cv_mae;
+    a.evidence = evidence_of(c, base_tot, info.n_params, base_val, t.val);
     a.passive_after = t.fit.point.passive;
     a.fitted_with_exp1 = s.exp1_in_fit;
     d.effects.push_back(a);

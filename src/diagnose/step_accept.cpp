@@ -55,6 +55,26 @@ void mark_explained(std::vector<Mismatch>& first, const std::vector<Mismatch>& n
       m.explained_by = term;
 }
 
+EffectEvidence evidence_of(const CandidateResult& c, const ResidualTotals& base, std::size_t added_parameters,
+                           double exp1_before, double exp1_after) {
+  EffectEvidence ev;
+  ev.screening_score = c.screening_score;
+  ev.chi2_before = base.chi2;
+  ev.chi2_after = c.chi2;
+  ev.n_eff = base.n_eff;
+  ev.added_parameters = static_cast<int>(added_parameters);
+  ev.f_statistic = c.f_statistic;
+  ev.p_value = c.p_value;
+  ev.alpha = c.alpha;
+  ev.exp1_mae_before = exp1_before;
+  ev.exp1_mae_after = exp1_after;
+  ev.cv_folds = c.cv_folds;
+  ev.cv_folds_improved = c.cv_folds_improved;
+  ev.cv_mae_before = c.cv_mae_base;
+  ev.cv_mae_after = c.cv_mae;
+  return ev;
+}
+
 std::vector<EffectParameterEstimate> term_estimates(const ConfigurationSet& set, const ModelPoint& point,
                                                     const std::vector<std::size_t>& free_effects,
                                                     const std::vector<std::size_t>& targets, std::size_t effect) {

@@ -43,6 +43,12 @@ Verdict final_verdict(bool mismatch_remains, bool consistent, bool effects_accep
 /// (same configuration, overlapping times) as explained by `term`.
 void mark_explained(std::vector<Mismatch>& first, const std::vector<Mismatch>& now, const std::string& term);
 
+/// The evidence of an accepted candidate `c` (refitted, tested, cross-validated) against the
+/// base model's residual totals on the fitted configurations; `exp1_before`, `exp1_after`
+/// the mean MAE on the held-out configurations without and with the term (-1: none held out).
+EffectEvidence evidence_of(const CandidateResult& c, const ResidualTotals& base, std::size_t added_parameters,
+                           double exp1_before, double exp1_after);
+
 /// The estimates of the parameters of the catalogue term `effect` at `point` (`free_effects`
 /// free), with standard errors and 95 % intervals from the sensitivity of the configurations
 /// `targets` (fit/uncertainty.hpp).
