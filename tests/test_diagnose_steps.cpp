@@ -343,3 +343,37 @@ TEST_CASE("report: a candidate's reason from its outcome and numbers", "[diagnos
   c.outcome = CandidateOutcome::not_refitted;
   CHECK(candidate_reason(c).empty());
 }
+
+TEST_CASE("report: the summary says what the search recorded, in order", "[diagnose][steps][report]") {
+  Diagnosis d;
+  ConfigurationResidual r;
+  r.experiment = Experiment::flexion_horizontal;
+  r.load_kg = 1;
+  r.n_trials = 4;
+  r.n_eff = 50;
+  r.noise_dof = 30;
+  r.p_value = 0.2;
+  d.residuals_before = {r};
+  CHECK(diagnosis_summary(d) ==
+        std::vector<std::string>{"No missing physics found: the residuals of all 1 configurations are consistent "
+                                 "with the trial-to-trial noise (smallest chi-square p = 0.2, before correction for "
+                                 "1 tests)."});
+  // The held-out experiment absorbed by the refit comes first; an interruption last.
+  d.held_out_absorbed = true;
+  d.interrupted = true;
+  const std::vector<std::string> s = diagnosis_summary(d);
+  REQUIRE(s.size() == 3);
+  CHECK_THAT(s[0], Catch::StartsWith("Fitted together with the held-out configurations, the journal's model follows"));
+  CHECK(s[2] == "The diagnosis was interrupted; what it reached is reported.");
+  // A configuration without a noise estimate is named; with none judged, only that is said.
+  r.n_trials = 1;
+  d.residuals_before.push_back(r);
+  CHECK(diagnosis_summary(d)[2] ==
+        "Not judged: experiment 2 at 1 kg (fewer than two usable trials, so no noise estimate).");
+  d.residuals_before = {r};
+  d.verdict = Verdict::cannot_judge;
+  REQUIRE(diagnosis_summary(d).size() == 1);
+  CHECK_THAT(diagnosis_summary(d)[0],
+             Catch::StartsWith("Cannot judge: no configuration has two or more usable trials (experiment 2 at 1 kg)"));
+  CHECK(diagnosis_summary(Diagnosis{}).empty());
+}
