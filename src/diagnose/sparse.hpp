@@ -6,7 +6,7 @@
 
 #include <vector>
 
-#include "diagnosis.hpp"
+#include "records.hpp"
 #include "screening.hpp"
 
 namespace armfit {
