@@ -69,9 +69,12 @@ bool run_round(ConfigurationSet& set, Search& s, DiagnosisRound& round, Diagnosi
     round.candidates.push_back(c);
   }
 
-  std::vector<Tried> tried;
-  for (std::size_t k = 0; k < screen.n_refit && !set.stopped(); ++k) {
-    Tried t;
+  std::vector<Tried> tried(screen.ranked.size());
+  std::vector<double> base_cv_lazy = base_cv;
+  // Refit candidate k, test it at `alpha`; cross-validate it always (the screen's choices) or
+  // only when significant (the second pass: the folds cost a refit each).
+  const auto try_candidate = [&](std::size_t k, double alpha, bool always_validate) {
+    Tried& t = tried[k];
     t.score = screen.ranked[k];
     const EffectInfo& info = effect_catalogue()[t.score.effect];
     say(fmt::format("diagnosis: refitting with {}", info.name));
@@ -83,7 +86,6 @@ bool run_round(ConfigurationSet& set, Search& s, DiagnosisRound& round, Diagnosi
     const ResidualTotals tot = totals_on(t.analysis.residuals, s.fit_set);
     t.val = mean_mae_on(t.analysis.residuals, s.hold_set);
     const NestedFTest test = nested_f_test(base_tot.chi2, tot.chi2, base_tot.n_eff, p_free, info.n_params);
-    const CrossValidation cv = compare_folds(base_cv, cross_validate(set, t.fit.point, free, s.every));
     CandidateResult& c = round.candidates[k];
     c.refitted = true;
     c.mae = mean_mae_on(t.analysis.residuals, s.fit_set);
@@ -91,43 +93,61 @@ bool run_round(ConfigurationSet& set, Search& s, DiagnosisRound& round, Diagnosi
     c.validation_mae = t.val;
     c.f_statistic = test.F;
     c.p_value = test.p;
-    c.alpha = alpha_each;
-    c.cv_folds = cv.folds;
-    c.cv_folds_improved = cv.folds_improved;
-    c.cv_mae_base = cv.mae_base;
-    c.cv_mae = cv.mae_term;
-    c.outcome = test_outcome(test, alpha_each);
-    tried.push_back(std::move(t));
+    c.alpha = alpha;
+    c.outcome = test_outcome(test, alpha);
+    if (always_validate || c.outcome == CandidateOutcome::significant) {
+      if (base_cv_lazy.empty()) base_cv_lazy = cross_validate(set, s.current, base_active, s.every);
+      const CrossValidation cv = compare_folds(base_cv_lazy, cross_validate(set, t.fit.point, free, s.every));
+      c.cv_folds = cv.folds;
+      c.cv_folds_improved = cv.folds_improved;
+      c.cv_mae_base = cv.mae_base;
+      c.cv_mae = cv.mae_term;
+    }
+  };
+  for (std::size_t k = 0; k < screen.n_refit && !set.stopped(); ++k) try_candidate(k, alpha_each, true);
+  // The accept step over the candidates refitted so far from position `first` on; true when one was accepted.
+  const auto accept_from = [&](std::size_t first) {
+    for (std::size_t k : significance_order(round.candidates)) {
+      if (k < first) continue;
+      if (set.stopped()) break;
+      CandidateResult& c = round.candidates[k];
+      c.outcome = accept_decision(c);
+      if (c.outcome != CandidateOutcome::accepted) continue;
+      c.accepted = true;
+      Tried& t = tried[k];
+      const EffectInfo& info = effect_catalogue()[t.score.effect];
+      const auto free = with_effect(base_active, t.score.effect);
+      AcceptedEffect a;
+      a.name = std::string(info.name);
+      a.physics = std::string(info.physics);
+      a.params = term_estimates(set, t.fit.point, free, s.fit_set, t.score.effect);
+      a.mae_before = base_mae;
+      a.mae_after = c.mae;
+      a.validation_mae_before = c.cv_mae_base;
+      a.validation_mae_after = c.cv_mae;
+      a.evidence = evidence_of(c, base_tot, info.n_params, base_val, t.val);
+      a.passive_after = t.fit.point.passive;
+      a.fitted_with_exp1 = s.exp1_in_fit;
+      d.effects.push_back(a);
+      say(fmt::format("diagnosis: accepted {}", a.name));
+      s.current = t.fit.point;
+      s.analysis = std::move(t.analysis);  // the accepted refit's simulations: not run again
+      set.add_moments(s.analysis, s.current);
+      return true;
+    }
+    return false;
+  };
+  if (accept_from(0)) return true;
+  if (!opt.refit_beyond_screen || screen.n_refit >= screen.ranked.size() || set.stopped()) return false;
+  // Second pass: none of the screen's choices was accepted; refit the rest of the
+  // catalogue, each at alpha over every candidate of the round.
+  const double alpha_all = per_candidate_alpha(opt.alpha, screen.ranked.size());
+  say("diagnosis: none of the screened terms accepted; refitting the other candidates");
+  for (std::size_t k = screen.n_refit; k < screen.ranked.size() && !set.stopped(); ++k) {
+    try_candidate(k, alpha_all, false);
+    round.candidates[k].beyond_screen = true;
   }
-
-  for (std::size_t k : significance_order(round.candidates)) {
-    if (set.stopped()) break;
-    CandidateResult& c = round.candidates[k];
-    c.outcome = accept_decision(c);
-    if (c.outcome != CandidateOutcome::accepted) continue;
-    c.accepted = true;
-    Tried& t = tried[k];
-    const EffectInfo& info = effect_catalogue()[t.score.effect];
-    const auto free = with_effect(base_active, t.score.effect);
-    AcceptedEffect a;
-    a.name = std::string(info.name);
-    a.physics = std::string(info.physics);
-    a.params = term_estimates(set, t.fit.point, free, s.fit_set, t.score.effect);
-    a.mae_before = base_mae;
-    a.mae_after = c.mae;
-    a.validation_mae_before = c.cv_mae_base;
-    a.validation_mae_after = c.cv_mae;
-    a.evidence = evidence_of(c, base_tot, info.n_params, base_val, t.val);
-    a.passive_after = t.fit.point.passive;
-    a.fitted_with_exp1 = s.exp1_in_fit;
-    d.effects.push_back(a);
-    say(fmt::format("diagnosis: accepted {}", a.name));
-    s.current = t.fit.point;
-    s.analysis = std::move(t.analysis);  // the accepted refit's simulations: not run again
-    set.add_moments(s.analysis, s.current);
-    return true;
-  }
-  return false;
+  return accept_from(screen.n_refit);
 }
 
 // A mismatch in what the fit did not see: bring the held-out configurations into the fit

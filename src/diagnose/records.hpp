@@ -117,6 +117,9 @@ struct CandidateResult {
   double cv_mae = -1, cv_mae_base = -1;
   int cv_folds = 0, cv_folds_improved = 0;
   double alpha = 0;             ///< the level it was tested at (alpha over the candidates refitted)
+  /// Refitted in the round's second pass: none of the screen's choices was accepted, so the
+  /// rest of the catalogue was refitted too (DiagnosisOptions::refit_beyond_screen).
+  bool beyond_screen = false;
   bool accepted = false;
   CandidateOutcome outcome = CandidateOutcome::not_refitted;  ///< why it was accepted or not
 };
@@ -214,6 +217,12 @@ struct DiagnosisOptions {
   int max_effects = 3;          ///< terms accepted at most
   int refit_candidates = 3;     ///< best screened candidates refitted per round
   double refit_score_ratio = 0.2;  ///< ... if their screening score is at least this fraction of the best's
+  /// When none of the screen's choices is accepted, refit every other candidate too, each
+  /// tested at alpha over the number of candidates of the round. The screen is linear in
+  /// the missing torque about the base fit; a large effect that the base fit's parameters
+  /// bent to absorb (a 4-deg angle offset, a limit reached earlier) can rank low there and
+  /// still be the one term whose refit explains the recordings.
+  bool refit_beyond_screen = true;
   double alpha = 0.05;          ///< family-wise level of each test
   double window_s = 2.0;        ///< analysis window after release [s]
   LocalRunOptions local = refit_run_options();  ///< optimiser runs of the refits

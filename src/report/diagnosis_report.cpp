@@ -130,6 +130,7 @@ json candidate_json(const CandidateResult& c) {
           {"cv_mae_base", sentinel(c.cv_mae_base)},
           {"cv_folds", c.cv_folds},
           {"cv_folds_improved", c.cv_folds_improved},
+          {"beyond_screen", c.beyond_screen},
           {"accepted", c.accepted},
           {"reason", candidate_reason(c)}};
 }
@@ -648,7 +649,7 @@ std::string format_diagnosis_text(const Diagnosis& d, const std::string& subject
                         c.refitted ? g3(c.f_statistic) : "-", c.refitted ? p_text(c.p_value) : "-",
                         c.refitted ? mrad(c.validation_mae) : "-",
                         c.cv_folds > 0 ? mae_change(c.cv_mae_base, c.cv_mae) : "-", c.accepted ? "yes" : "no",
-                        cell(candidate_reason(c))));
+                        cell(candidate_reason(c) + (c.beyond_screen ? " (refitted beyond the screen)" : ""))));
       put("\n");
     }
   }
