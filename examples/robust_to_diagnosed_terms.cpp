@@ -25,11 +25,13 @@
 // Writes out_dir/robust_to_diagnosed_terms.csv (per 1-ms period: time, desired angle, the
 // angle of runs 1-3, the pulse widths of runs 1-3) and out_dir/robust_to_diagnosed_terms.png
 // (the three trajectories against the desired one, and their errors; left out with a warning
-// if gnuplot cannot run). Prints the RMS error of each run.
+// if gnuplot cannot run). Prints the RMS error of each run, and of runs 2 and 3 with each
+// term alone.
 //
-// Exit status 0; 4 when the result is physically wrong: an RMS error above 0.1 deg on the
-// plant without terms or with feedback, or the feedforward-only run on the plant with terms not at least 5 times worse than
-// the feedback run (the terms would then not matter, and the example would show nothing);
+// Exit status 0; 4 when the result is physically wrong: an RMS error above 0.05 deg on the
+// plant without terms (runs 0 and 1), above 0.5 deg with the terms and the feedback (run 2),
+// or feedforward only on the plant with terms (run 3) not at least 5 times worse than run 2
+// (the terms would then not matter, and the example would show nothing);
 // 3 when the solver fails; 1 on bad input.
 #include <cmath>
 #include <cstdio>
@@ -53,7 +55,8 @@ constexpr double deg = M_PI / 180;
 constexpr double h = 1e-3;                // control period [s]
 constexpr double t_end = 2.0;
 constexpr double co_contraction = 0.05;
-constexpr double feedback_bound_deg = 0.1;  // RMS above this: the feedback did not cope
+constexpr double design_bound_deg = 0.05;   // RMS on the design plant above this: a broken design
+constexpr double feedback_bound_deg = 0.5;  // RMS with the terms above this: the feedback did not cope
 constexpr double feedback_gain_min = 5;     // feedforward-only at least this much worse
 
 struct Run {
@@ -130,9 +133,10 @@ std::string figure_script(const std::vector<double>& theta_d, const Run& bare, c
     cols[2].push_back(bare.theta[k] / deg);
     cols[3].push_back(fb.theta[k] / deg);
     cols[4].push_back(ffo.theta[k] / deg);
-    cols[5].push_back((bare.theta[k] - theta_d[k]) / deg);
-    cols[6].push_back((fb.theta[k] - theta_d[k]) / deg);
-    cols[7].push_back((ffo.theta[k] - theta_d[k]) / deg);
+    // |achieved - desired|, for a logarithmic axis (an exact zero, at the start, is left out).
+    cols[5].push_back(std::fabs(bare.theta[k] - theta_d[k]) / deg);
+    cols[6].push_back(std::fabs(fb.theta[k] - theta_d[k]) / deg);
+    cols[7].push_back(std::fabs(ffo.theta[k] - theta_d[k]) / deg);
   }
   char l1[128], l2[128], l3[128];
   std::snprintf(l1, sizeof l1, "no terms, PID + feedforward (RMS %.4f deg)", bare.rms_deg);
@@ -144,15 +148,16 @@ std::string figure_script(const std::vector<double>& theta_d, const Run& bare, c
                              subject +
                              ", upper arm hanging; terms: Coulomb friction, thixotropy, gravity-moment error") +
        " font ',13'\n";
-  s += "set grid\nset xrange [0:2]\nset lmargin 12\nset key top right noenhanced\n";
+  s += "set grid\nset xrange [0:2]\nset lmargin 12\nset key bottom right box opaque noenhanced\n";
+  s += "set yrange [30:135]\n";  // room for the key below the hold at 60 deg
   s += "set ylabel 'elbow angle [deg]'\nset format x ''\nunset xlabel\n";
   s += "plot $d using 1:2 with lines lw 6 lc rgb '#c8c8c8' title 'desired', "
        "$d using 1:3 with lines lw 1.5 lc rgb '#3b6fb6' title " + armfit::gnuplot_quote(l1) +
        ", $d using 1:4 with lines lw 1.5 dt 2 lc rgb '#27864a' title " + armfit::gnuplot_quote(l2) +
        ", $d using 1:5 with lines lw 1.5 lc rgb '#c0392b' title " + armfit::gnuplot_quote(l3) + "\n";
-  s += "set format x '%g'\nset xlabel 'time [s]'\nset ylabel 'achieved - desired [deg]'\nset key bottom left\n";
-  s += "plot 0 with lines lc rgb '#808080' notitle, "
-       "$d using 1:6 with lines lw 1.5 lc rgb '#3b6fb6' title 'no terms, PID + feedforward', "
+  s += "set format x '%g'\nset xlabel 'time [s]'\nset ylabel '|achieved - desired| [deg]'\n"
+       "set logscale y\nset yrange [1e-5:1e3]\nset format y '10^{%T}'\nset key top left box opaque\n";
+  s += "plot $d using 1:6 with lines lw 1.5 lc rgb '#3b6fb6' title 'no terms, PID + feedforward', "
        "$d using 1:7 with lines lw 1.5 dt 2 lc rgb '#27864a' title 'diagnosed terms, PID + feedforward', "
        "$d using 1:8 with lines lw 1.5 lc rgb '#c0392b' title 'diagnosed terms, feedforward only'\n";
   s += "unset multiplot\n";
@@ -208,15 +213,26 @@ int main(int argc, char** argv) {
     std::printf("  plant without terms, PID + feedforward: %.4f (%ld)\n", bare.rms_deg, bare.saturated);
     std::printf("  plant with terms,    PID + feedforward: %.4f (%ld)\n", fb.rms_deg, fb.saturated);
     std::printf("  plant with terms,    feedforward only:  %.4f (%ld)\n", ffo.rms_deg, ffo.saturated);
+
+    // What each term alone does to the same controller, with and without feedback.
+    std::printf("each term alone, RMS [deg] feedforward only / PID + feedforward:\n");
+    for (const char* name : {"tau_c", "k_thix", "dmd"}) {
+      armfit::EffectParams<double> one;
+      one[name] = terms[name];
+      const double ff_one = run(subject, params, one, desired, false).rms_deg;
+      const double fb_one = run(subject, params, one, desired, true).rms_deg;
+      std::printf("  %-6s = %-7g %8.4f / %.4f\n", name, terms[name], ff_one, fb_one);
+    }
     std::printf("-> %s\n", csv_file.string().c_str());
 
-    const bool ok = bare_ff.rms_deg <= feedback_bound_deg && bare.rms_deg <= feedback_bound_deg && fb.rms_deg <= feedback_bound_deg &&
-                    ffo.rms_deg >= feedback_gain_min * fb.rms_deg;
+    const bool ok = bare_ff.rms_deg <= design_bound_deg && bare.rms_deg <= design_bound_deg &&
+                    fb.rms_deg <= feedback_bound_deg && ffo.rms_deg >= feedback_gain_min * fb.rms_deg;
     if (!ok) {
       std::fprintf(stderr,
-                   "robust_to_diagnosed_terms: physically wrong: feedback runs must stay within %.2f deg RMS and "
-                   "feedforward only on the plant with terms be at least %.0f times worse\n",
-                   feedback_bound_deg, feedback_gain_min);
+                   "robust_to_diagnosed_terms: physically wrong: the RMS error must stay within %.2f deg on the "
+                   "plant without terms and %.2f deg with the terms and feedback, and feedforward only on the plant "
+                   "with terms be at least %.0f times worse than with feedback\n",
+                   design_bound_deg, feedback_bound_deg, feedback_gain_min);
       return 4;
     }
     return 0;

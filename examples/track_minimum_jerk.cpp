@@ -11,7 +11,7 @@
 // achieved angle, the stimulation below; drawn by gnuplot, left out with a warning if gnuplot
 // cannot run). Prints the RMS tracking error.
 //
-// Exit status 0; 4 when the tracking is physically wrong: RMS error above 0.1 deg, or the
+// Exit status 0; 4 when the tracking is physically wrong: RMS error above 0.05 deg, or the
 // hold at 60 deg off by more than 0.05 deg; 3 when the solver fails; 1 on bad input.
 #include <cmath>
 #include <cstdio>
@@ -34,7 +34,7 @@ namespace {
 constexpr double deg = M_PI / 180;
 constexpr double h = 1e-3;             // control period [s]: 1 kHz
 constexpr double t_end = 2.0;          // 1 s of movement, 1 s of hold
-constexpr double rms_bound_deg = 0.1;  // a tracking error above this is a broken controller
+constexpr double rms_bound_deg = 0.05;  // a tracking error above this is a broken controller
 constexpr double hold_bound_deg = 0.05;
 
 struct Row {
