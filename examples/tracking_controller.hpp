@@ -20,6 +20,7 @@
 #include <algorithm>
 #include <array>
 #include <stdexcept>
+#include <utility>
 
 #include <armfit/activation.hpp>
 #include <armfit/inverse.hpp>

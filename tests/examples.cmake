@@ -28,30 +28,30 @@ find_program(ARMFIT_GNUPLOT gnuplot)
 # track_minimum_jerk: PID + feedforward tracking of a 60-deg minimum-jerk movement with
 # stimulation at 1 kHz; the example exits non-zero when the RMS error exceeds its bound. The
 # CSV: header + 2000 periods over 2 s.
-set(out ${ARMFIT_EXAMPLES_WORK}/track_minimum_jerk)
-set(png "")
+set(example_out ${ARMFIT_EXAMPLES_WORK}/track_minimum_jerk)
+set(example_png "")
 if(ARMFIT_GNUPLOT)
-  set(png ${out}/track_minimum_jerk.png)
+  set(example_png ${example_out}/track_minimum_jerk.png)
 endif()
 add_test(NAME example_track_minimum_jerk
   COMMAND ${CMAKE_COMMAND} -DEXE=${ARMFIT_EXAMPLES_WORK}/build/track_minimum_jerk
-    "-DARGS=${PROJECT_SOURCE_DIR}/data/P1.yaml;${PROJECT_SOURCE_DIR}/data/P1.table3.yaml;${out}"
-    "-DEXPECT_FILES=${out}/track_minimum_jerk.csv" -DEXPECT_LINES=2001 "-DEXPECT_PNG=${png}"
+    "-DARGS=${PROJECT_SOURCE_DIR}/data/P1.yaml;${PROJECT_SOURCE_DIR}/data/P1.table3.yaml;${example_out}"
+    "-DEXPECT_FILES=${example_out}/track_minimum_jerk.csv" -DEXPECT_LINES=2001 "-DEXPECT_PNG=${example_png}"
     -P ${CMAKE_CURRENT_SOURCE_DIR}/run_example.cmake)
 set_tests_properties(example_track_minimum_jerk PROPERTIES FIXTURES_REQUIRED armfit_examples LABELS "examples;no_asan")
 
 # robust_to_diagnosed_terms: the same controller on a plant with diagnosed terms; the example
 # exits non-zero unless the feedback keeps the error within its bound and feedforward alone
 # does markedly worse.
-set(out ${ARMFIT_EXAMPLES_WORK}/robust_to_diagnosed_terms)
-set(png "")
+set(example_out ${ARMFIT_EXAMPLES_WORK}/robust_to_diagnosed_terms)
+set(example_png "")
 if(ARMFIT_GNUPLOT)
-  set(png ${out}/robust_to_diagnosed_terms.png)
+  set(example_png ${example_out}/robust_to_diagnosed_terms.png)
 endif()
 add_test(NAME example_robust_to_diagnosed_terms
   COMMAND ${CMAKE_COMMAND} -DEXE=${ARMFIT_EXAMPLES_WORK}/build/robust_to_diagnosed_terms
-    "-DARGS=${PROJECT_SOURCE_DIR}/data/P1.yaml;${PROJECT_SOURCE_DIR}/data/P1.table3.yaml;${out}"
-    "-DEXPECT_FILES=${out}/robust_to_diagnosed_terms.csv" -DEXPECT_LINES=2001 "-DEXPECT_PNG=${png}"
+    "-DARGS=${PROJECT_SOURCE_DIR}/data/P1.yaml;${PROJECT_SOURCE_DIR}/data/P1.table3.yaml;${example_out}"
+    "-DEXPECT_FILES=${example_out}/robust_to_diagnosed_terms.csv" -DEXPECT_LINES=2001 "-DEXPECT_PNG=${example_png}"
     -P ${CMAKE_CURRENT_SOURCE_DIR}/run_example.cmake)
 set_tests_properties(example_robust_to_diagnosed_terms PROPERTIES FIXTURES_REQUIRED armfit_examples
   LABELS "examples;no_asan")
