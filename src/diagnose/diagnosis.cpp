@@ -60,7 +60,8 @@ bool run_round(ConfigurationSet& set, Search& s, DiagnosisRound& round, Diagnosi
       screening_problem_of(set.subject(), set.all(), s.analysis.moments, s.current), s.current, opt);
   const double alpha_each = per_candidate_alpha(opt.alpha, screen.n_refit);
   // The base model's cross-validation once per round, each candidate's after its refit.
-  const std::vector<double> base_cv =
+  // (Computed on first need in a second pass when the screen chose none.)
+  std::vector<double> base_cv =
       screen.n_refit > 0 ? cross_validate(set, s.current, base_active, s.every) : std::vector<double>{};
   for (const CandidateScore& sc : screen.ranked) {
     CandidateResult c;
@@ -70,7 +71,6 @@ bool run_round(ConfigurationSet& set, Search& s, DiagnosisRound& round, Diagnosi
   }
 
   std::vector<Tried> tried(screen.ranked.size());
-  std::vector<double> base_cv_lazy = base_cv;
   // Refit candidate k, test it at `alpha`; cross-validate it always (the screen's choices) or
   // only when significant (the second pass: the folds cost a refit each).
   const auto try_candidate = [&](std::size_t k, double alpha, bool always_validate) {
@@ -96,8 +96,8 @@ bool run_round(ConfigurationSet& set, Search& s, DiagnosisRound& round, Diagnosi
     c.alpha = alpha;
     c.outcome = test_outcome(test, alpha);
     if (always_validate || c.outcome == CandidateOutcome::significant) {
-      if (base_cv_lazy.empty()) base_cv_lazy = cross_validate(set, s.current, base_active, s.every);
-      const CrossValidation cv = compare_folds(base_cv_lazy, cross_validate(set, t.fit.point, free, s.every));
+      if (base_cv.empty()) base_cv = cross_validate(set, s.current, base_active, s.every);
+      const CrossValidation cv = compare_folds(base_cv, cross_validate(set, t.fit.point, free, s.every));
       c.cv_folds = cv.folds;
       c.cv_folds_improved = cv.folds_improved;
       c.cv_mae_base = cv.mae_base;
