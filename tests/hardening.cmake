@@ -51,8 +51,10 @@ set_tests_properties("hardening: a full disk leaves the earlier result intact" P
 add_test(NAME "hardening: identical results across runs and thread counts"
   COMMAND ${CMAKE_COMMAND} -DCLI=$<TARGET_FILE:armfit_cli> -DSUBJECT=${PROJECT_SOURCE_DIR}/data/P1.yaml
           -DWORK=${ARMFIT_HARDENING_DIR}/determinism -P ${CMAKE_CURRENT_SOURCE_DIR}/determinism.cmake)
+# Both determinism tests repeat runs that the rest of the suite already makes once; they are
+# left out of the sanitizer run (label no_asan), whose time is CI's largest part.
 set_tests_properties("hardening: identical results across runs and thread counts" PROPERTIES
-  LABELS hardening TIMEOUT 900)
+  LABELS "hardening;no_asan" TIMEOUT 900)
 
 # ... and with the diagnosis, on a demo dataset where it accepts a term (refits, screening,
 # confidence intervals, figures): three runs of about 10 s.
@@ -61,7 +63,7 @@ add_test(NAME "hardening: identical diagnosis across runs and thread counts"
           -DSUBJECT=${PROJECT_SOURCE_DIR}/data/demo/thixotropy.yaml -DDIAGNOSE=ON
           -DWORK=${ARMFIT_HARDENING_DIR}/determinism_diagnosis -P ${CMAKE_CURRENT_SOURCE_DIR}/determinism.cmake)
 set_tests_properties("hardening: identical diagnosis across runs and thread counts" PROPERTIES
-  LABELS "hardening;demo" TIMEOUT 900)
+  LABELS "hardening;demo;no_asan" TIMEOUT 900)
 
 # valgrind memcheck on a small fit: no error, no definite or indirect leak. Slow (minutes),
 # so only with -DARMFIT_VALGRIND_TESTS=ON (CI: .ci/run); not in a sanitizer build.

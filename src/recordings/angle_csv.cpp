@@ -145,6 +145,11 @@ AngleRecording parse_angle_csv(std::string_view raw, const std::string& file) {
     fail(rec.line.back(), "t", fmt::format("no sample at or after t = 0 (the release); the last is t = {}", rec.t.back()));
   }
   rec.rate_hz = spacings / (rec.t.back() - rec.t.front());
+  if (!(rec.rate_hz >= csv_detail::min_rate_hz && rec.rate_hz <= csv_detail::max_rate_hz)) {
+    fail(rec.line[1], "t",
+         fmt::format("samples {:.9g} s apart are a rate of {:.9g} Hz, outside {} to {} Hz (is t in seconds?)", step,
+                     rec.rate_hz, csv_detail::min_rate_hz, csv_detail::max_rate_hz));
+  }
   return rec;
 }
 

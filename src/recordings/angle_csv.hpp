@@ -34,8 +34,9 @@ struct AngleRecording {
 /// of m steps; rate_hz inferred; a step of m > 1 is a hole of m - 1 missing samples, which the
 /// trial's quality control judges like deleted rows), with at least 2 samples and at least one at or after t = 0. Blank lines, CRLF,
 /// a UTF-8 byte order mark, trailing empty cells and '#' comment lines before the header are
-/// tolerated. |theta| > 2 pi is rejected as not an angle in radians (degrees?). Throws
-/// InputError (file, line, field "t" / "theta", reason).
+/// tolerated. |theta| > 2 pi is rejected as not an angle in radians (degrees?), a rate outside
+/// [csv_detail::min_rate_hz, max_rate_hz] as a wrong time base. Throws InputError (file, line,
+/// field "t" / "theta", reason).
 AngleRecording read_angle_csv(const std::filesystem::path& file);
 
 /// Parses text already in memory (`file` is used for messages only). The same rules.

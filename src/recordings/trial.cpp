@@ -6,6 +6,7 @@
 
 #include <fmt/format.h>
 
+#include "io/input_error.hpp"
 #include "recordings/median.hpp"
 
 namespace armfit {
@@ -26,6 +27,8 @@ double slope_first(double x0, double y0, double x1, double y1, double x2, double
   const double d0 = (y1 - y0) / h0, d1 = (y2 - y1) / h1;
   return d0 - h0 * (d1 - d0) / (h0 + h1);
 }
+
+constexpr double max_grid_samples = 1e8;
 
 /// Everything after the angle trace and the release time: theta0, resampling, gaps, swing.
 /// missing(k) lists the markers missing at sample k (only called where theta is NaN).
@@ -69,6 +72,13 @@ void finish_trial(ProcessedTrial& p, const std::vector<double>& tt, const std::v
       kx.push_back(s);
       ky.push_back(th[k]);
     }
+  }
+  // The readers bound the rate; a caller's own rate or window could still ask for a grid
+  // beyond memory (or beyond long).
+  if (!(p.window_s * p.rate_hz >= 0 && p.window_s * p.rate_hz <= max_grid_samples)) {
+    throw InputError(p.file, 0, "rate",
+                     fmt::format("a {:.9g}-s window at {:.9g} Hz is more than {:.0f} samples", p.window_s, p.rate_hz,
+                                 max_grid_samples));
   }
   const long K = std::lround(p.window_s * p.rate_hz);
   p.t.resize(static_cast<std::size_t>(K + 1));

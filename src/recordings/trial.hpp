@@ -153,6 +153,7 @@ struct ProcessedTrial {
 /// One trial from its markers: angle trace, release, theta0, resampled trajectory, gaps,
 /// initial swing. Throws InputError when a needed arm marker is not in the file; a missing
 /// or unmoved trigger block is not an error (release_found = false, release.reason says why).
+/// Throws InputError (field "rate") when window_s times the rate is more than 1e8 samples.
 ProcessedTrial process_trial(const MarkerData& data, const MarkerNameMap& names,
                              Experiment experiment, double load_kg, double window_s);
 
@@ -167,7 +168,8 @@ ProcessedTrial process_trial(const MarkerData& data, const MarkerNameMap& names,
 /// from the first (a time step of m sample spacings leaves m - 1 numbers without a sample,
 /// reported as missing frames); gaps (NaN) are reported by that number. A recording whose
 /// first sample is after t = 0 misses its rest window (rest_complete false), one whose first
-/// sample is at t = 0 exactly starts at the release, theta0 being that sample.
+/// sample is at t = 0 exactly starts at the release, theta0 being that sample. Throws
+/// InputError (field "rate") when window_s times the rate is more than 1e8 samples.
 ProcessedTrial process_angle_trial(const std::vector<double>& t, const std::vector<double>& theta,
                                    Experiment experiment, double load_kg, double window_s,
                                    double rate_hz = 0, const std::string& file = "");

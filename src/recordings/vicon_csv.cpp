@@ -240,6 +240,11 @@ class Parser {
       if (cells.size() > 1) {
         fail(line_no_, "frame rate", fmt::format("expected only the rate on its line, got {}", quote(unpadded(line))));
       }
+      if (!(rate >= csv_detail::min_rate_hz && rate <= csv_detail::max_rate_hz)) {
+        fail(line_no_, "frame rate",
+             fmt::format("{} frames per second is outside {} to {} (a frame rate typed wrong?)", quote(cell),
+                         csv_detail::min_rate_hz, csv_detail::max_rate_hz));
+      }
       m.rate_hz = rate;
     }
 

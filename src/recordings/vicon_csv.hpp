@@ -58,6 +58,12 @@ std::string format_vicon_csv(const MarkerData& m);
 /// Not a stable interface.
 namespace csv_detail {
 
+/// Sampling rates a recording may have [Hz]: motion capture, goniometers and IMUs sample at
+/// 10 Hz to a few kHz; outside [1, 100000] the file's time base is wrong (ms read as s, a
+/// frame rate typed wrong), and the analysis grid would be empty or unbounded.
+inline constexpr double min_rate_hz = 1.0;
+inline constexpr double max_rate_hz = 1e5;
+
 /// The whole file (io/text_file.hpp's read_text_file, bounded by max_recording_file_bytes):
 /// InputError "file not found", "is a directory, not a file", "is not a regular file (a
 /// FIFO)", "cannot read: REASON", "file too large: ...", "file is empty" (zero bytes).

@@ -15,7 +15,7 @@ mkdir -p "$findings"
 export ASAN_OPTIONS=${ASAN_OPTIONS:-detect_leaks=1:halt_on_error=1:print_stacktrace=1}
 export UBSAN_OPTIONS=${UBSAN_OPTIONS:-halt_on_error=1:print_stacktrace=1}
 status=0
-for t in subject params vicon gnuplot; do
+for t in ${FUZZ_TARGETS:-subject params vicon gnuplot}; do
   time_limit=$seconds
   case $t in
     subject) seeds=("$here/corpus/subject" "$data/good" "$data/bad"); dict=$here/yaml.dict ;;
@@ -38,7 +38,17 @@ for t in subject params vicon gnuplot; do
   if [ "$rc" -ne 0 ]; then
     status=1
     echo "fuzz_$t FOUND A PROBLEM (log: $build/fuzz-$t.log):"
-    grep -E 'ERROR|SUMMARY|runtime error|Test unit written' "$build/fuzz-$t.log" | head -20
+    grep -E 'ERROR|SUMMARY|runtime error|terminate called|what\(\)|Test unit written' "$build/fuzz-$t.log" | head -20
+    # The stack (frames in armfit's code) and the input itself, so that a finding on a
+    # machine whose build folder is gone can still be reproduced from this output.
+    grep -E '^ *#[0-9]+ .* in (armfit|LLVMFuzzerTestOneInput)' "$build/fuzz-$t.log" | head -15
+    for f in "$findings/$t-"*; do
+      [ -f "$f" ] || continue
+      if [ "$(stat -c %s "$f")" -le 4096 ]; then
+        echo "input $(basename "$f"), base64:"
+        base64 -w 100 "$f"
+      fi
+    done
   fi
 done
 exit $status
