@@ -23,6 +23,8 @@ import math
 import numpy as np
 from scipy.integrate import solve_ivp
 
+from .compiled import Trial
+
 
 REST_TORQUE = 1e-6  # N m: 2e-8 rad off equilibrium at a limit stiffness of 50 N m/rad
 
@@ -81,42 +83,67 @@ class FreeFall:
         self.tone = tone
         self.J = phys.J(load)
         self.reflex = phys.g_r > 0.0
+        self.c = Trial(phys, experiment, load, theta_rest, tone, self.reflex)  # phys is read here, once
         self.traj = None
 
     # ---------------------------------------------------------------- forces
+    # All through compiled.Trial (model.py's arithmetic with the trial's constants folded
+    # in; bit-identical results) on Python floats: the integrator calls these ~10^5 times.
     def delayed_lengthening(self, t):
         th, om = self.traj.state(t - self.p.reflex_delay)
-        return self.p.dl1(th) * om, self.p.dl2(th) * om
+        return self.c.dl1(th) * om, self.c.dl2 * om
 
     def active(self, y):
         """Contractile force per muscle: residual tone plus the reflex."""
         if not self.reflex:
             return self.tone
-        return (self.tone[0] + self.p.g_r * y[2], self.tone[1] + self.p.g_r * y[3])
+        return self.c.active(float(y[2]), float(y[3]))
 
     def drives(self, y):
-        act = self.active(y)
-        return (self.p.muscle_drive(0, y[0], y[1], act[0]), self.p.muscle_drive(1, y[0], y[1], act[1]))
+        th, om = float(y[0]), float(y[1])
+        a1, a2 = self.active(y)
+        return self.c.drives(th, om, a1, a2)[:2]
 
     def torque_without_dry(self, t, y, mode):
-        dr = self.drives(y)
-        forces = (dr[0] if mode["taut1"] else 0.0, dr[1] if mode["taut2"] else 0.0)
-        tau = self.p.smooth_torque(y[0], y[1], t, self.e, self.load, forces, self.theta_rest)
-        return tau + self.p.limit_torque(y[0], y[1], mode["zone"], mode["s"])
+        v = y.tolist()
+        y2, y3 = (v[2], v[3]) if self.reflex else (0.0, 0.0)
+        return self.c.torque(t, v[0], v[1], y2, y3, mode["taut1"], mode["taut2"], mode["zone"], mode["s"])
 
     def rhs(self, t, y, mode):
-        out = np.zeros(len(y))
-        if self.reflex:
-            v = self.delayed_lengthening(t)
-            th = self.p.reflex_threshold
-            out[2] = (max(0.0, v[0] - th) - y[2]) / self.p.reflex_tau
-            out[3] = (max(0.0, v[1] - th) - y[3]) / self.p.reflex_tau
-        if mode["s"] == 0:  # stuck
-            return out
-        tau = self.torque_without_dry(t, y, mode) - mode["s"] * self.p.dry_friction_level(y[0])
-        out[0] = y[1]
-        out[1] = tau / self.J
-        return out
+        return self.rhs_for(mode)(t, y)
+
+    def rhs_for(self, mode):
+        """rhs(t, y) with the mode's flags bound (fixed within one solve_ivp call)."""
+        c, J, zeros = self.c, self.J, np.zeros
+        torque, dry = c.torque, c.dry
+        # .get: resync calls this with a partial mode while stuck (s == 0), when the flags
+        # are not read
+        s = mode["s"]
+        taut1, taut2, zone = mode.get("taut1"), mode.get("taut2"), mode.get("zone")
+        if not self.reflex:
+            if s == 0:  # stuck
+                return lambda t, y: zeros(2)
+
+            def f(t, y):
+                th, om = y.tolist()
+                tau = torque(t, th, om, 0.0, 0.0, taut1, taut2, zone, s) - s * dry(th)
+                return np.array((om, tau / J))
+            return f
+
+        p = self.p
+        delay, thr, rtau, dl1, dl2 = p.reflex_delay, p.reflex_threshold, p.reflex_tau, c.dl1, c.dl2
+        state = self.traj.state
+
+        def f(t, y):
+            th, om, y2, y3 = y.tolist()
+            thd, omd = state(t - delay)
+            out2 = (max(0.0, dl1(thd) * omd - thr) - y2) / rtau
+            out3 = (max(0.0, dl2 * omd - thr) - y3) / rtau
+            if s == 0:  # stuck
+                return np.array((0.0, 0.0, out2, out3))
+            tau = torque(t, th, om, y2, y3, taut1, taut2, zone, s) - s * dry(th)
+            return np.array((om, tau / J, out2, out3))
+        return f
 
     # ---------------------------------------------------------------- modes and events
     def mode_from_state(self, t, y):
@@ -126,7 +153,7 @@ class FreeFall:
         """Torque the arm at rest withstands: static friction, at least the kinetic level,
         and at least REST_TORQUE (an arm that stops within 1e-6 N m of equilibrium has come
         to rest; integrating on would only chatter about the equilibrium)."""
-        return max(self.p.tau_s, self.p.dry_friction_level(y[0]), REST_TORQUE)
+        return self.c.static(float(y[0]), REST_TORQUE)
 
     def start_motion(self, t, y, mode):
         """At theta' = 0: stick, or move the way the torque pushes."""
@@ -146,14 +173,25 @@ class FreeFall:
 
     def switches(self):
         """(flag, g(t, y)) of the state-defined switching surfaces: the flag is g > 0."""
-        p = self.p
-        out = [("ext", lambda t, y: y[0] - p.theta_lim1), ("flex", lambda t, y: p.theta_lim2 - y[0])]
+        p, c = self.p, self.c
+        lim1, lim2, drives, active, stretch = p.theta_lim1, p.theta_lim2, c.drives, c.active, c.stretch
+        out = [("ext", lambda t, y: y[0] - lim1), ("flex", lambda t, y: lim2 - y[0])]
         for i, key in ((0, "taut1"), (1, "taut2")):
             if self.has_muscle(i):
-                out.append((key, lambda t, y, i=i: self.drives(y)[i]))
+                if self.reflex:
+                    def g(t, y, i=i):
+                        th, om, y2, y3 = y.tolist()
+                        return drives(th, om, *active(y2, y3))[i]
+                else:
+                    a1, a2 = self.tone
+
+                    def g(t, y, i=i):
+                        th, om = y.tolist()
+                        return drives(th, om, a1, a2)[i]
+                out.append((key, g))
         for i, key in ((0, "str1"), (1, "str2")):
             if p.k_e[i]:
-                out.append((key, lambda t, y, i=i: p.stretch(y[0])[i]))
+                out.append((key, lambda t, y, i=i: stretch(y.item(0))[i]))
         return out
 
     def resync(self, t, y, mode, fired=None):
@@ -182,7 +220,10 @@ class FreeFall:
         return mode
 
     def events(self, mode):
+        """The event functions of mode (not changed while they are in use: apply_event,
+        resync and start_motion work on copies)."""
         p = self.p
+        lim1, lim2 = p.theta_lim1, p.theta_lim2
         ev = []
 
         def make(fn, name, direction):
@@ -192,20 +233,28 @@ class FreeFall:
             ev.append(fn)
 
         if mode["zone"] == 0:
-            make(lambda t, y: y[0] - p.theta_lim1, "enter_ext", 1)
-            make(lambda t, y: y[0] - p.theta_lim2, "enter_flex", -1)
+            make(lambda t, y: y[0] - lim1, "enter_ext", 1)
+            make(lambda t, y: y[0] - lim2, "enter_flex", -1)
         elif mode["zone"] > 0:
-            make(lambda t, y: y[0] - p.theta_lim1, "leave_ext", -1)
+            make(lambda t, y: y[0] - lim1, "leave_ext", -1)
         else:
-            make(lambda t, y: y[0] - p.theta_lim2, "leave_flex", 1)
+            make(lambda t, y: y[0] - lim2, "leave_flex", 1)
         for key, g in self.switches():
             if key not in ("ext", "flex"):
                 make(g, key, -1 if mode[key] else 1)
         if mode["s"] != 0:
             make(lambda t, y: y[1], "stop", -mode["s"])
         else:
-            make(lambda t, y: self.torque_without_dry(t, y, mode) - self.static_level(y), "unstick+", 1)
-            make(lambda t, y: -self.torque_without_dry(t, y, mode) - self.static_level(y), "unstick-", 1)
+            torque, static, reflex = self.c.torque, self.c.static, self.reflex
+            taut1, taut2, zone = mode["taut1"], mode["taut2"], mode["zone"]
+
+            def unstick(t, y, sign):
+                v = y.tolist()
+                y2, y3 = (v[2], v[3]) if reflex else (0.0, 0.0)
+                tau = torque(t, v[0], v[1], y2, y3, taut1, taut2, zone, 0)
+                return (tau if sign > 0 else -tau) - static(v[0], REST_TORQUE)
+            make(lambda t, y: unstick(t, y, 1), "unstick+", 1)
+            make(lambda t, y: unstick(t, y, -1), "unstick-", 1)
         return ev
 
     def apply_event(self, name, t, y, mode):
@@ -248,7 +297,7 @@ class FreeFall:
             # equilibrium can defeat its step control) the implicit Radau method takes over.
             for method in ("DOP853", "Radau"):
                 with np.errstate(invalid="ignore", divide="ignore"):  # 0/0 error norm while stuck
-                    sol = solve_ivp(lambda tt, yy: self.rhs(tt, yy, mode), (t, t1), y, method=method,
+                    sol = solve_ivp(self.rhs_for(mode), (t, t1), y, method=method,
                                     rtol=rtol, atol=atol, dense_output=True, events=self.events(mode))
                 if sol.status >= 0:
                     break
@@ -284,7 +333,7 @@ class FreeFall:
         y[0] = self.theta_rest
         mode = self.mode_from_state(0.0, y)
         tau = self.torque_without_dry(0.0, y, mode)
-        dry = self.p.dry_friction_level(y[0])
+        dry = self.c.dry(float(y[0]))
         return math.copysign(max(0.0, abs(tau) - dry), tau) / self.J
 
     def time_dependent(self):
