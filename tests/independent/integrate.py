@@ -22,11 +22,62 @@ import math
 
 import numpy as np
 from scipy.integrate import solve_ivp
+try:  # SciPy's private dense-output class: without it _dense_state calls every piece as it is
+    from scipy.integrate._ivp.rk import Dop853DenseOutput as _DOP853_DENSE
+except ImportError:
+    _DOP853_DENSE = ()
 
 from .compiled import Trial
 
 
 REST_TORQUE = 1e-6  # N m: 2e-8 rad off equilibrium at a limit stiffness of 50 N m/rad
+
+
+def _dense_state(sol, t):
+    """(theta, omega) of solve_ivp's OdeSolution sol at the scalar t: sol(t)[:2], computed
+    as SciPy computes it (its segment choice, and Dop853DenseOutput's Horner-like sum, one
+    IEEE operation at a time as NumPy's element-wise ufuncs do them: bit-identical) on
+    Python floats, without NumPy's per-call overhead. The stretch reflex evaluates this in
+    every right-hand side. Other interpolants (Radau's) are called as they are."""
+    fast = getattr(sol, "_armfit_fast", None)
+    if fast is None:
+        ts = sol.ts_sorted.tolist()
+        if not sol.ascending:
+            fast = False
+        else:
+            fast = sol._armfit_fast = (ts, bisect.bisect_left if sol.side == "left" else bisect.bisect_right,
+                                       [None] * sol.n_segments)
+    if fast is False:
+        y = sol(t)
+        return float(y[0]), float(y[1])
+    ts, search, cache = fast
+    seg = min(max(search(ts, t) - 1, 0), len(cache) - 1)
+    c = cache[seg]
+    if c is None:
+        d = sol.interpolants[seg]
+        if isinstance(d, _DOP853_DENSE):
+            F = d.F[::-1]
+            c = cache[seg] = (float(d.t_old), float(d.h), F[:, 0].tolist(), F[:, 1].tolist(),
+                              float(d.y_old[0]), float(d.y_old[1]))
+        else:
+            c = cache[seg] = d
+    if not isinstance(c, tuple):
+        y = c(t)
+        return float(y[0]), float(y[1])
+    t_old, h, f0, f1, y0, y1 = c
+    x = (t - t_old) / h
+    x1 = 1 - x
+    a = b = 0.0
+    for i in range(len(f0)):
+        a += f0[i]
+        b += f1[i]
+        if i % 2 == 0:
+            a *= x
+            b *= x
+        else:
+            a *= x1
+            b *= x1
+    return a + y0, b + y1
 
 
 class Trajectory:
@@ -52,8 +103,9 @@ class Trajectory:
         i = bisect.bisect_right(self.starts, t) - 1
         i = max(0, min(i, len(self.pieces) - 1))
         p = self.pieces[i]
-        y = p if isinstance(p, np.ndarray) else p(min(t, self.ends[i]))
-        return float(y[0]), float(y[1])
+        if isinstance(p, np.ndarray):
+            return float(p[0]), float(p[1])
+        return _dense_state(p, min(t, self.ends[i]))
 
     def sample(self, times):
         """theta and omega at an array of times (>= 0)."""

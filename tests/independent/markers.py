@@ -15,6 +15,8 @@ noise only). The elbow-angle computation (eqs. 13-18) is reimplemented here only
 the generator's own noise floor and measurement bias for the truth file.
 """
 
+import functools
+
 import numpy as np
 from scipy.signal import butter, sosfilt
 
@@ -100,11 +102,20 @@ def elbow_angle(m):
     return np.arctan2(cross, np.sum(a * b, axis=-1))
 
 
+@functools.lru_cache(maxsize=16)
+def _lowpass(cutoff_hz, rate_hz):
+    """The drift filter's second-order sections: the same for every marker of a protocol,
+    so designed once (read-only; callers copy)."""
+    sos = butter(2, cutoff_hz, fs=rate_hz, output="sos")
+    sos.flags.writeable = False
+    return sos
+
+
 def drift(rng, n_frames, rate_hz, rms, cutoff_hz):
     """Soft-tissue drift of one marker: white noise low-passed (2nd-order Butterworth at
     cutoff_hz), per axis, scaled to the given RMS [m]; (n_frames, 3)."""
     burn = int(3 * rate_hz / cutoff_hz)
-    sos = butter(2, cutoff_hz, fs=rate_hz, output="sos")
+    sos = _lowpass(cutoff_hz, rate_hz).copy()  # sosfilt wants a writable array
     x = sosfilt(sos, rng.standard_normal((burn + n_frames, 3)), axis=0)[burn:]
     x -= x.mean(axis=0)
     return x * (rms / np.sqrt(np.mean(x ** 2, axis=0)))

@@ -184,3 +184,81 @@ def test_protocol_files_are_deterministic(tmp_path):
     for f in ["x.yaml", "rec/exp1_0kg_t01.csv", "rec/exp3_2kg_t13.csv"]:
         assert (tmp_path / "a" / f).read_bytes() == (tmp_path / "b" / f).read_bytes()
     assert (tmp_path / "ta.json").read_bytes() == (tmp_path / "tb.json").read_bytes()
+
+
+# ----------------------------------------------------------------- speed-ups, bit for bit
+# compiled.py, integrate._dense_state and vicon.py's line formats are speed-ups that must not
+# change a single bit of the generator's output: each is checked against the plain form.
+
+def _torque_from_model(p, e, load, theta_rest, tone, reflex, t, y, taut1, taut2, zone, s):
+    """FreeFall.torque_without_dry written with model.Physics's methods only."""
+    act = (tone[0] + p.g_r * y[2], tone[1] + p.g_r * y[3]) if reflex else tone
+    dr = (p.muscle_drive(0, y[0], y[1], act[0]), p.muscle_drive(1, y[0], y[1], act[1]))
+    forces = (dr[0] if taut1 else 0.0, dr[1] if taut2 else 0.0)
+    tau = p.smooth_torque(y[0], y[1], t, e, load, forces, theta_rest)
+    return tau + p.limit_torque(y[0], y[1], zone, s), dr
+
+
+@pytest.mark.parametrize("effects_on", [False, True])
+def test_compiled_torque_is_model_torque_bit_for_bit(effects_on):
+    from independent.compiled import Trial
+    kw = dict(b_arm=0.1, b_m1=1.3, b_m2=0.7, b_lim=2.5)
+    if effects_on:
+        kw.update(k_e=(80.0, 60.0), s0=(0.015, 0.02), k_stiff=(20.0, 15.0), theta_s=0.1, b_q=0.02,
+                  k_thix=2.0, tau_thix=0.3, tau_band=0.1, b_transient=0.5, tau_k=0.03, tau_s=0.05,
+                  g_r=200.0, md_extra=0.01, phi={1: 0.02, 2: -0.03, 3: 0.01})
+    p = physics("P3", **kw)
+    rng = np.random.default_rng(4)
+    reflex = p.g_r > 0
+    for e in (1, 2, 3):
+        for load in (0, 1, 2):
+            tone = (1.5, 0.7) if effects_on else (0.0, 0.0)
+            c = Trial(p, e, load, 1.9, tone, reflex)
+            for _ in range(300):
+                y = np.array([rng.uniform(0.3, 3.0), rng.normal(0, 5), rng.uniform(0, 0.3), rng.uniform(0, 0.3)])
+                t = float(rng.uniform(0, 3))
+                flags = (bool(rng.integers(2)), bool(rng.integers(2)), int(rng.integers(-1, 2)), int(rng.integers(-1, 2)))
+                ref, dr = _torque_from_model(p, e, load, 1.9, tone, reflex, t, y, *flags)
+                th, om, y2, y3 = y.tolist()
+                assert c.torque(t, th, om, y2, y3, *flags) == ref
+                assert c.drives(th, om, *c.active(y2, y3))[:2] == dr
+                assert c.stretch(th) == p.stretch(y[0])
+                assert c.dl1(th) == p.dl1(y[0]) and c.dl2 == p.dl2(y[0])
+                assert c.dry(th) == p.dry_friction_level(y[0])
+
+
+def test_fast_dense_state_is_scipy_dense_output_bit_for_bit():
+    from independent.integrate import _dense_state
+    p = physics(b_arm=0.1, b_m1=1.0, b_m2=1.0, b_lim=2.0, tau_k=0.02, tau_s=0.03)
+    tr = FreeFall(p, 2, 1, math.pi / 2 + 0.3).run(0.0, 2.0)
+    n = 0
+    for q in tr.pieces:
+        if isinstance(q, np.ndarray):
+            continue
+        # Interior points, the segment boundaries themselves (SciPy's segment choice), the ends.
+        for t in list(np.linspace(q.ts[0], q.ts[-1], 97)) + list(q.ts):
+            y = q(float(t))
+            assert _dense_state(q, float(t)) == (float(y[0]), float(y[1]))
+            n += 1
+    assert n > 100
+
+
+def test_csv_writer_matches_cell_by_cell_formatting(tmp_path):
+    from independent import vicon
+    rng = np.random.default_rng(2)
+    names = ["A", "B", "C"]
+    m = {k: np.round(rng.normal(0, 0.3, (40, 3)), 4) for k in names}
+    m["A"][3] = [-0.00004, 0.00005, -0.0]        # -0.0 mm, rounding halves
+    m["C"][20:] = np.nan                          # a marker that leaves the view
+    m["B"][7, 1] = np.nan                         # one unseen cell
+    path = tmp_path / "x.csv"
+    vicon.write_trajectories(str(path), "P1", 200.0, m, names)
+    mm = np.concatenate([np.round(m[k] * 1000.0, 1) for k in names], axis=1)
+    cells = np.char.mod("%.1f", mm)
+    cells[np.isnan(mm)] = ""
+    lines = path.read_bytes().decode().split("\r\n")
+    assert lines[:5] == ["Trajectories", "200", ",,P1:A,,,P1:B,,,P1:C,,", "Frame,Sub Frame,X,Y,Z,X,Y,Z,X,Y,Z",
+                         ",,mm,mm,mm,mm,mm,mm,mm,mm,mm"]
+    assert lines[5:-1] == [f"{k + 1},0," + ",".join(cells[k]) for k in range(40)]
+    assert lines[-1] == ""
+    assert "-0.0" in lines[8] and lines[12].count(",,") == 1 and lines[25].endswith(",,,")
