@@ -123,5 +123,59 @@ class Trial:
             """integrate.FreeFall.static_level."""
             return max(tau_s, dry(th), floor)
 
+        def moving_rhs(taut1, taut2, zone, s, J, array):
+            """integrate.FreeFall's right-hand side without the reflex while moving (s = +-1):
+            torque, drives and dry friction above, inlined (the calls cost as much as the
+            arithmetic), returning array((theta', theta''))."""
+            def f(t, y):
+                th, om = y.tolist()
+                l1 = sqrt(A1 - B1 * cos(th))
+                s1 = l1 - x1t - x10
+                s2 = L20 + d21 * (pi - th) - x2t - x20
+                d1 = C1 * sin(th) / l1
+                if taut1:
+                    e1 = 0.0 if (ke1 == 0.0 or s1 <= 0.0) else ks1 * (exp(s1 / s01) - 1.0)
+                    F1 = tone1 + b1 * (d1 * om) + k1 * s1 + e1
+                else:
+                    F1 = 0.0
+                if taut2:
+                    e2 = 0.0 if (ke2 == 0.0 or s2 <= 0.0) else ks2 * (exp(s2 / s02) - 1.0)
+                    F2 = tone2 + b2 * (dl2 * om) + k2 * s2 + e2
+                else:
+                    F2 = 0.0
+                tau = MG * sin(th + psi + phi)
+                tau += -F1 * d1 - F2 * dl2
+                b = b_arm
+                if b_tr:
+                    b += b_tr * exp(-t / tau_tr)
+                tau -= b * om
+                if b_q:
+                    tau -= b_q * om * abs(om)
+                if k_thix:
+                    tau -= k_thix * (th - theta_rest) * exp(-t / tau_thix)
+                if zone > 0:
+                    d = th - lim1
+                    lt = -k_lim * d
+                    if s > 0:
+                        lt -= b_lim * om
+                    if kst1:
+                        lt -= kts1 * (exp(max(d, 0.0) / theta_s) - 1.0)
+                elif zone < 0:
+                    d = lim2 - th
+                    lt = k_lim * d
+                    if s < 0:
+                        lt -= b_lim * om
+                    if kst2:
+                        lt += kts2 * (exp(max(d, 0.0) / theta_s) - 1.0)
+                else:
+                    lt = 0.0
+                band = 0.0
+                if tau_band:
+                    u = (th - band_c) / band_w
+                    band = tau_band * exp(-u * u)
+                return array((om, (tau + lt - s * (tau_k + band)) / J))
+            return f
+
+        self.moving_rhs = None if reflex else moving_rhs
         self.stretch, self.dl1, self.dl2, self.drives = stretch, dl1, dl2, drives
         self.active, self.torque, self.dry, self.static = active, torque, dry, static

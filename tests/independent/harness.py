@@ -10,6 +10,7 @@ each, and reports what the diagnosis made of them.
 and `--clean` protocols hiding nothing. Each protocol is generated into WORK/<name>/, its
 truth into WORK/truth/ (outside the protocol's folder: armfit never sees it), armfit_cli runs
 with --no-surfaces --threads 2, and the recordings are deleted afterwards unless --keep.
+--overlap generates the next protocol in a background process while armfit runs.
 
 Reported: the confusion matrix (hidden mechanism against the first term armfit accepted, or
 its verdict), detection against magnitude expressed as the baseline fit's MAE over the
@@ -109,17 +110,28 @@ def parse_result(result, truth):
     }
 
 
-def run_one(armfit, work, name, mech, subj, seed, u, keep=False, timeout=900):
+def generate_one(work, name, mech, subj, seed, u):
+    """Generates one protocol into WORK/<name>/ (truth into WORK/truth/). Returns (truth,
+    seconds), or (failure record, None) when the generator fails (reported, not fatal)."""
     pdir = os.path.join(work, name)
     tpath = os.path.join(work, "truth", name + ".truth.json")
     t0 = time.time()
     try:
         truth = protocol.generate(seed, mech, subj, pdir, tpath, u=u, name=name)
-    except Exception as ex:  # a generator failure is reported, not fatal to the run
+    except Exception as ex:
         return {"name": name, "mechanism": mech, "expected": effects.MECHANISMS.get(mech, (None,))[0],
                 "subject": subj, "seed": seed, "u": u, "magnitude": float("nan"), "exit": "generator",
-                "stderr": repr(ex)}
-    gen_s = time.time() - t0
+                "stderr": repr(ex)}, None
+    return truth, time.time() - t0
+
+
+def run_one(armfit, work, name, mech, subj, seed, u, keep=False, timeout=900, generated=None):
+    """Generates the protocol (unless generated, generate_one's result, is given) and runs
+    armfit_cli on it."""
+    truth, gen_s = generated if generated is not None else generate_one(work, name, mech, subj, seed, u)
+    if gen_s is None:
+        return truth
+    pdir = os.path.join(work, name)
     out = os.path.join(pdir, "out")
     t0 = time.time()
     proc = subprocess.run([armfit, "--subject", os.path.join(pdir, name + ".yaml"), "--out", out,
@@ -288,6 +300,9 @@ def main(argv=None):
     ap.add_argument("--records", help="write one JSON record per protocol here (JSON lines)")
     ap.add_argument("--keep", action="store_true", help="keep the recordings")
     ap.add_argument("--resume", action="store_true", help="reuse the records of --records already there (same plan)")
+    ap.add_argument("--overlap", action="store_true",
+                    help="generate the next protocol (one background process) while armfit runs on this one; "
+                         "faster when a core is free, but armfit's timings then include the contention")
     ap.add_argument("--smoke", action="store_true", help="one clean protocol: check the harness parses armfit's result")
     a = ap.parse_args(argv)
     os.makedirs(a.work, exist_ok=True)
@@ -302,18 +317,35 @@ def main(argv=None):
             for line in fh:
                 r = json.loads(line)
                 done[r["name"]] = r
-    for i, (name, mech, subj, seed, u) in enumerate(todo, 1):
-        if name in done:
-            records.append(done[name])
-            continue
-        rec = run_one(a.armfit, a.work, name, mech, subj, seed, u, keep=a.keep)
-        records.append(rec)
-        if a.records:
-            with open(a.records, "a") as fh:
-                fh.write(json.dumps(rec, default=float) + "\n")
-        print(f"[{i}/{len(todo)}] {name}: " + (f"verdict {rec['verdict']}, named {rec['first_named']}, "
-              f"ratio {rec['ratio']:.2f}, diagnosis {rec['diagnosis_s']:.1f} s" if rec["exit"] == 0
-              else f"armfit exit {rec['exit']}"), flush=True)
+    pending = [t for t in todo if t[0] not in done]
+    ahead, futures, nxt = None, {}, 0
+    if a.overlap and pending:
+        import concurrent.futures
+        import multiprocessing
+        ahead = concurrent.futures.ProcessPoolExecutor(1, mp_context=multiprocessing.get_context("spawn"))
+        futures[0] = ahead.submit(generate_one, a.work, *pending[0])
+    try:
+        for i, (name, mech, subj, seed, u) in enumerate(todo, 1):
+            if name in done:
+                records.append(done[name])
+                continue
+            generated = None
+            if ahead is not None:
+                generated = futures.pop(nxt).result()
+                if nxt + 1 < len(pending):  # the next protocol is generated while armfit runs on this one
+                    futures[nxt + 1] = ahead.submit(generate_one, a.work, *pending[nxt + 1])
+            nxt += 1
+            rec = run_one(a.armfit, a.work, name, mech, subj, seed, u, keep=a.keep, generated=generated)
+            records.append(rec)
+            if a.records:
+                with open(a.records, "a") as fh:
+                    fh.write(json.dumps(rec, default=float) + "\n")
+            print(f"[{i}/{len(todo)}] {name}: " + (f"verdict {rec['verdict']}, named {rec['first_named']}, "
+                  f"ratio {rec['ratio']:.2f}, diagnosis {rec['diagnosis_s']:.1f} s" if rec["exit"] == 0
+                  else f"armfit exit {rec['exit']}"), flush=True)
+    finally:
+        if ahead is not None:
+            ahead.shutdown(cancel_futures=True)
     meta = {"date": date.today().isoformat(), "machine": machine(), "armfit": a.armfit, "seed": a.seed}
     text = report(records, meta)
     if a.report:

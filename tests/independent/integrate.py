@@ -175,12 +175,7 @@ class FreeFall:
         if not self.reflex:
             if s == 0:  # stuck
                 return lambda t, y: zeros(2)
-
-            def f(t, y):
-                th, om = y.tolist()
-                tau = torque(t, th, om, 0.0, 0.0, taut1, taut2, zone, s) - s * dry(th)
-                return np.array((om, tau / J))
-            return f
+            return c.moving_rhs(taut1, taut2, zone, s, J, np.array)
 
         p = self.p
         delay, thr, rtau, dl1, dl2 = p.reflex_delay, p.reflex_threshold, p.reflex_tau, c.dl1, c.dl2

@@ -199,14 +199,14 @@ def _torque_from_model(p, e, load, theta_rest, tone, reflex, t, y, taut1, taut2,
     return tau + p.limit_torque(y[0], y[1], zone, s), dr
 
 
-@pytest.mark.parametrize("effects_on", [False, True])
-def test_compiled_torque_is_model_torque_bit_for_bit(effects_on):
+@pytest.mark.parametrize("effects_on,g_r", [(False, 0.0), (True, 0.0), (True, 200.0)])
+def test_compiled_torque_is_model_torque_bit_for_bit(effects_on, g_r):
     from independent.compiled import Trial
-    kw = dict(b_arm=0.1, b_m1=1.3, b_m2=0.7, b_lim=2.5)
+    kw = dict(b_arm=0.1, b_m1=1.3, b_m2=0.7, b_lim=2.5, g_r=g_r)
     if effects_on:
         kw.update(k_e=(80.0, 60.0), s0=(0.015, 0.02), k_stiff=(20.0, 15.0), theta_s=0.1, b_q=0.02,
                   k_thix=2.0, tau_thix=0.3, tau_band=0.1, b_transient=0.5, tau_k=0.03, tau_s=0.05,
-                  g_r=200.0, md_extra=0.01, phi={1: 0.02, 2: -0.03, 3: 0.01})
+                  md_extra=0.01, phi={1: 0.02, 2: -0.03, 3: 0.01})
     p = physics("P3", **kw)
     rng = np.random.default_rng(4)
     reflex = p.g_r > 0
@@ -225,6 +225,11 @@ def test_compiled_torque_is_model_torque_bit_for_bit(effects_on):
                 assert c.stretch(th) == p.stretch(y[0])
                 assert c.dl1(th) == p.dl1(y[0]) and c.dl2 == p.dl2(y[0])
                 assert c.dry(th) == p.dry_friction_level(y[0])
+                if not reflex and flags[3] != 0:  # the fused right-hand side while moving
+                    J = p.J(load)
+                    f = c.moving_rhs(*flags, J, np.array)(t, y[:2].copy())
+                    expected = (ref - flags[3] * p.dry_friction_level(y[0])) / J
+                    assert f.tolist() == [float(y[1]), expected]
 
 
 def test_fast_dense_state_is_scipy_dense_output_bit_for_bit():
