@@ -141,21 +141,6 @@ class FreeFall:
     # ---------------------------------------------------------------- forces
     # All through compiled.Trial (model.py's arithmetic with the trial's constants folded
     # in; bit-identical results) on Python floats: the integrator calls these ~10^5 times.
-    def delayed_lengthening(self, t):
-        th, om = self.traj.state(t - self.p.reflex_delay)
-        return self.c.dl1(th) * om, self.c.dl2 * om
-
-    def active(self, y):
-        """Contractile force per muscle: residual tone plus the reflex."""
-        if not self.reflex:
-            return self.tone
-        return self.c.active(float(y[2]), float(y[3]))
-
-    def drives(self, y):
-        th, om = float(y[0]), float(y[1])
-        a1, a2 = self.active(y)
-        return self.c.drives(th, om, a1, a2)[:2]
-
     def torque_without_dry(self, t, y, mode):
         v = y.tolist()
         y2, y3 = (v[2], v[3]) if self.reflex else (0.0, 0.0)
