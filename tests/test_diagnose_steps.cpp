@@ -7,6 +7,7 @@
 #include <Eigen/Dense>
 
 #include <cmath>
+#include <memory>
 #include <random>
 #include <string>
 #include <vector>
@@ -14,6 +15,7 @@
 #include "diagnose/configurations.hpp"
 #include "diagnose/parameter_layout.hpp"
 #include "diagnose/step_accept.hpp"
+#include "diagnose/step_consistency.hpp"
 #include "diagnose/step_refit.hpp"
 #include "diagnose/step_screen.hpp"
 #include "diagnose/step_test.hpp"
@@ -245,6 +247,87 @@ TEST_CASE("step refit: from a wrong start back to the parameters that made the r
   CHECK(r.point.passive.b_arm == Approx(truth.b_arm).epsilon(0.05));
   // No term was free: none is switched on.
   CHECK(active_effects(r.point.effects).empty());
+}
+
+// --- consistency: the range refit behind "implausible" ----------------------------------------
+
+namespace {
+
+/// Six configurations of P1 made with `made` (three trials each, 2 mrad wiggles: a noise estimate).
+ConfigurationSet* six_configurations(const Subject& s, ThreadPool& pool, const PassiveParams<double>& made,
+                                     std::vector<FitTarget>& all) {
+  all.clear();
+  for (Experiment e : {Experiment::flexion_horizontal, Experiment::extension_leaned})
+    for (double load : {0.0, 1.0, 2.0}) {
+      FitTarget t = simulated_target(s, e, load, 3, 0.002);
+      Simulator sim;
+      Trajectory tr;
+      REQUIRE(sim.simulate(make_model(s, made, e, load), t.theta0, t.t, tr).ok());
+      // Re-centre the trials on `made`'s trajectory (simulated_target uses `truth`).
+      for (std::size_t j = 0; j < t.trials.size(); ++j)
+        for (std::size_t k = 0; k < t.t.size(); ++k) t.trials[j][k] += tr.theta[k] - t.mean[k];
+      for (std::size_t k = 0; k < t.t.size(); ++k) {
+        double m = 0;
+        for (const auto& th : t.trials) m += th[k] / static_cast<double>(t.trials.size());
+        t.mean[k] = m;
+      }
+      all.push_back(t);
+    }
+  return new ConfigurationSet(s, all, std::vector<bool>(all.size(), false), pool, {}, nullptr);
+}
+
+}  // namespace
+
+TEST_CASE("step consistency: a spring beyond its range that the recordings require stays implausible",
+          "[diagnose][steps][consistency]") {
+  const Subject s = armfit_test::subject(1);
+  ThreadPool pool(1);
+  PassiveParams<double> made = truth;
+  made.k_m1 = 900;  // physiological range 0-500
+  std::vector<FitTarget> all;
+  std::unique_ptr<ConfigurationSet> set(six_configurations(s, pool, made, all));
+  LocalRunOptions local = refit_run_options();
+  local.max_evaluations = 1500;
+  const ConsistencyCheck c = consistency_step(*set, {made, {}}, {}, {0, 1, 2, 3, 4, 5}, 0.05, local, 1);
+  REQUIRE(c.range_refit.done);
+  CHECK(c.range_refit.parameters == std::vector<std::string>{"k_m1"});
+  CHECK(c.range_refit.chi2_in_range > c.range_refit.chi2_free);
+  CHECK(c.range_refit.p_value < c.range_refit.alpha);
+  REQUIRE(c.implausible.size() == 1);
+  CHECK(c.implausible[0].parameter == "k_m1");
+  CHECK(c.outside_range_compatible.empty());
+  CHECK_FALSE(c.consistent());
+}
+
+TEST_CASE("step consistency: held inside a range that holds the optimum the fit loses nothing, held out of it "
+          "it loses significantly", "[diagnose][steps][consistency]") {
+  // The range refit behind "implausible" on its own: recordings made with `truth`, judged at
+  // `truth`. A range around b_m1's value costs nothing (p = 1: compatible); a range for k_m1
+  // that excludes the 150 N/m that made the recordings costs a significant loss.
+  const Subject s = armfit_test::subject(1);
+  ThreadPool pool(1);
+  std::vector<FitTarget> all;
+  std::unique_ptr<ConfigurationSet> set(six_configurations(s, pool, truth, all));
+  LocalRunOptions local = refit_run_options();
+  local.max_evaluations = 1500;
+  const ParameterLayout layout({});
+  ImplausibleParameter b_m1;
+  b_m1.parameter = "b_m1";
+  b_m1.range_low = 0;
+  b_m1.range_high = 15;
+  const RangeRefit inside = range_refit(*set, {truth, {}}, layout, {0, 1, 2, 3, 4, 5}, {b_m1}, 0.025, local, 1);
+  REQUIRE(inside.done);
+  CHECK(inside.chi2_in_range <= inside.chi2_free * (1 + 1e-6));
+  CHECK(inside.p_value > 0.5);
+  ImplausibleParameter k_m1;
+  k_m1.parameter = "k_m1";
+  k_m1.range_low = 300;
+  k_m1.range_high = 500;
+  const RangeRefit outside = range_refit(*set, {truth, {}}, layout, {0, 1, 2, 3, 4, 5}, {k_m1}, 0.025, local, 1);
+  REQUIRE(outside.done);
+  CHECK(outside.parameters == std::vector<std::string>{"k_m1"});
+  CHECK(outside.chi2_in_range > outside.chi2_free);
+  CHECK(outside.p_value < 0.025);
 }
 
 TEST_CASE("step refit: the free parameters' layout packs and unpacks a model point", "[diagnose][steps]") {

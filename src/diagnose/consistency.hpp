@@ -45,12 +45,32 @@ struct ImplausibleParameter {
   double range_low = 0, range_high = 0;
 };
 
+/// The test behind an implausible verdict: the model refitted with the parameters whose
+/// linearised interval lies outside their physiological range held inside it (bounded by the
+/// range), and the loss of fit tested by the nested F-test of the q parameters so held.
+/// Intervals from a linearisation are too narrow where the MAE surface is a curved flat valley
+/// (muscle springs and dampers trading against each other): there a parameter far outside its
+/// range can have a physiological value with an equally good fit, which the refit finds.
+struct RangeRefit {
+  bool done = false;
+  std::vector<std::string> parameters;   ///< those held inside their ranges
+  double chi2_free = 0, chi2_in_range = 0;  ///< residual statistic (residuals.hpp) on the fitted configurations
+  double mae_free = 0, mae_in_range = 0;    ///< mean configuration MAE [rad]
+  double n_eff = 0;                      ///< effective samples of the test
+  double F = 0, p_value = 1;             ///< nested F-test, q = parameters.size()
+  double alpha = 0;                      ///< its level
+};
+
 struct ConsistencyCheck {
   bool done = false;                  ///< false when there were too few configurations to split
   std::vector<PartitionTest> partitions;
   std::vector<ParameterDisagreement> disagreements;  ///< significant ones, most significant first
   std::size_t comparisons = 0;        ///< pairwise comparisons tested (the Bonferroni count)
-  std::vector<ImplausibleParameter> implausible;
+  std::vector<ImplausibleParameter> implausible;  ///< outside the range, and the data exclude the range
+  /// Outside the range by the linearised interval, but the refit inside the range fits as well
+  /// (range_refit not rejected): reported, not counted against the model.
+  std::vector<ImplausibleParameter> outside_range_compatible;
+  RangeRefit range_refit;
   double min_p = 1;                   ///< smallest adjusted p of all comparisons
   bool consistent() const { return disagreements.empty() && implausible.empty(); }
 };

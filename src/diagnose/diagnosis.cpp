@@ -216,7 +216,8 @@ Diagnosis diagnose(const DiagnosisInput& input, ThreadPool& pool, const Diagnosi
   if (opt.check_consistency && !set.stopped()) {
     say("diagnosis: fitting each load and each experiment alone");
     d.consistency_before =
-        consistency_step(set, s.current, active_effects(s.current.effects), s.fit_set, opt.alpha);
+        consistency_step(set, s.current, active_effects(s.current.effects), s.fit_set, opt.alpha, opt.local,
+                                         opt.refit_restarts);
     if (!d.consistency_before.consistent())
       say(fmt::format("diagnosis: parameters inconsistent ({} disagreement(s), {} implausible)",
                       d.consistency_before.disagreements.size(), d.consistency_before.implausible.size()));
@@ -239,7 +240,8 @@ Diagnosis diagnose(const DiagnosisInput& input, ThreadPool& pool, const Diagnosi
     if (!accepted) break;
     s.located = locate_mismatches(s.analysis.residuals, opt.alpha);
     if (opt.check_consistency && !set.stopped())
-      s.consistency = consistency_step(set, s.current, active_effects(s.current.effects), s.fit_set, opt.alpha);
+      s.consistency = consistency_step(set, s.current, active_effects(s.current.effects), s.fit_set, opt.alpha, opt.local,
+                                         opt.refit_restarts);
     mark_explained(d.mismatches, s.located, d.effects.back().name);
   }
   d.interrupted = set.stopped();

@@ -6,12 +6,46 @@
 #include <fmt/format.h>
 
 #include "diagnose/parameter_layout.hpp"
+#include "diagnose/step_refit.hpp"
+#include "diagnose/step_test.hpp"
 
 namespace armfit {
 
-ConsistencyCheck consistency_step(const ConfigurationSet& set, const ModelPoint& point,
+RangeRefit range_refit(ConfigurationSet& set, const ModelPoint& point, const ParameterLayout& layout,
+                       const std::vector<std::size_t>& fit_set, const std::vector<ImplausibleParameter>& outside,
+                       double alpha, const LocalRunOptions& local, int restarts) {
+  RangeRefit r;
+  r.alpha = alpha;
+  ParameterLayout held = layout;
+  for (const ImplausibleParameter& p : outside)
+    for (std::size_t k = 0; k < held.names.size(); ++k)
+      if (held.names[k] == p.parameter) {
+        held.lo[k] = std::max(held.lo[k], p.range_low);
+        held.hi[k] = std::min(held.hi[k], p.range_high);
+        r.parameters.push_back(p.parameter);
+      }
+  const RefitResult fit = refit_step(set, point, held, fit_set, local, restarts);
+  if (fit.interrupted) return r;
+  const Analysis at_point = set.analyse(point, false);
+  const ResidualTotals free_tot = totals_on(at_point.residuals, fit_set);
+  r.mae_free = mean_mae_on(at_point.residuals, fit_set);
+  const Analysis in_range = set.analyse(fit.point, false);
+  const ResidualTotals held_tot = totals_on(in_range.residuals, fit_set);
+  r.chi2_free = free_tot.chi2;
+  r.chi2_in_range = held_tot.chi2;
+  r.mae_in_range = mean_mae_on(in_range.residuals, fit_set);
+  r.n_eff = free_tot.n_eff;
+  const std::size_t q = r.parameters.size();
+  const NestedFTest test = nested_f_test(held_tot.chi2, free_tot.chi2, free_tot.n_eff, layout.names.size() - q, q);
+  r.F = test.F;
+  r.p_value = test.p;
+  r.done = test.testable();
+  return r;
+}
+
+ConsistencyCheck consistency_step(ConfigurationSet& set, const ModelPoint& point,
                                   const std::vector<std::size_t>& free_effects, const std::vector<std::size_t>& fit_set,
-                                  double alpha) {
+                                  double alpha, const LocalRunOptions& local, int restarts) {
   ConsistencyCheck check;
   const ParameterLayout layout(free_effects);
   const LinearisedFit lin = set.linearise(point, free_effects, fit_set);
@@ -52,7 +86,15 @@ ConsistencyCheck consistency_step(const ConfigurationSet& set, const ModelPoint&
     lo.push_back(e.ci_low);
     hi.push_back(e.ci_high);
   }
-  check.implausible = implausible_parameters(layout.names, layout.units, lin.x(), lo, hi);
+  const std::vector<ImplausibleParameter> outside = implausible_parameters(layout.names, layout.units, lin.x(), lo, hi);
+  if (outside.empty() || set.stopped()) {
+    check.implausible = outside;
+    return check;
+  }
+  check.range_refit = range_refit(set, point, layout, fit_set, outside, alpha / 2, local, restarts);
+  (check.range_refit.p_value < check.range_refit.alpha || !check.range_refit.done ? check.implausible
+                                                                                  : check.outside_range_compatible) =
+      outside;
   return check;
 }
 

@@ -1,5 +1,7 @@
 #include "diagnose/step_refit.hpp"
 
+#include <algorithm>
+
 #include "diagnose/parameter_layout.hpp"
 
 namespace armfit {
@@ -7,16 +9,21 @@ namespace armfit {
 RefitResult refit_step(const ConfigurationSet& set, const ModelPoint& start,
                        const std::vector<std::size_t>& free_effects, const std::vector<std::size_t>& targets,
                        const LocalRunOptions& local_options, int restarts) {
+  return refit_step(set, start, ParameterLayout(free_effects), targets, local_options, restarts);
+}
+
+RefitResult refit_step(const ConfigurationSet& set, const ModelPoint& start, const ParameterLayout& layout,
+                       const std::vector<std::size_t>& targets, const LocalRunOptions& local_options, int restarts) {
   Objective objective(set.subject(), set.subset(targets), set.pool(), set.solver());
-  const ParameterLayout layout(free_effects);
   const VectorObjective f = [&](const std::vector<double>& x) {
     const ModelPoint m = layout.unpack(x, start);
     return objective(m.passive, m.effects);
   };
+  std::vector<double> x0 = layout.pack(start);
+  for (std::size_t k = 0; k < x0.size(); ++k) x0[k] = std::min(std::max(x0[k], layout.lo[k]), layout.hi[k]);
   LocalRunOptions local = local_options;
   local.algorithm = FitAlgorithm::subplex;
-  VectorRunResult best =
-      minimise_vector(f, layout.pack(start), layout.lo, layout.hi, layout.scale, local, set.stop());
+  VectorRunResult best = minimise_vector(f, x0, layout.lo, layout.hi, layout.scale, local, set.stop());
   RefitResult r;
   r.evaluations = best.evaluations;
   for (int k = 0; k < restarts && !best.interrupted; ++k) {

@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "configurations.hpp"
+#include "parameter_layout.hpp"
 #include "../fit/optimizer.hpp"
 
 namespace armfit {
@@ -24,5 +25,10 @@ struct RefitResult {
 RefitResult refit_step(const ConfigurationSet& set, const ModelPoint& start,
                        const std::vector<std::size_t>& free_effects, const std::vector<std::size_t>& targets,
                        const LocalRunOptions& local, int restarts);
+
+/// The same over the parameters of `layout`, within its bounds (which may be narrower than
+/// the fit's, e.g. a physiological range); `start` is clamped into them.
+RefitResult refit_step(const ConfigurationSet& set, const ModelPoint& start, const ParameterLayout& layout,
+                       const std::vector<std::size_t>& targets, const LocalRunOptions& local, int restarts);
 
 }  // namespace armfit

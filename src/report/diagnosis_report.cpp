@@ -159,20 +159,38 @@ json consistency_json(const ConsistencyCheck& c) {
                              {"z", num(g.z)},
                              {"dof", num(g.dof)},
                              {"p_value", num(g.p_value)}});
-  json implausible = json::array();
-  for (const ImplausibleParameter& p : c.implausible)
-    implausible.push_back({{"parameter", p.parameter},
-                           {"unit", p.unit},
-                           {"value", num(p.value)},
-                           {"ci95", json::array({num(p.ci_low), num(p.ci_high)})},
-                           {"physiological_range", json::array({num(p.range_low), num(p.range_high)})}});
-  return {{"done", c.done},
-          {"consistent", c.consistent()},
-          {"comparisons", c.comparisons},
-          {"min_p", num(c.min_p)},
-          {"disagreements", disagreements},
-          {"implausible", implausible},
-          {"partitions", partitions}};
+  const auto outside_json = [&](const std::vector<ImplausibleParameter>& v) {
+    json a = json::array();
+    for (const ImplausibleParameter& p : v)
+      a.push_back({{"parameter", p.parameter},
+                   {"unit", p.unit},
+                   {"value", num(p.value)},
+                   {"ci95", json::array({num(p.ci_low), num(p.ci_high)})},
+                   {"physiological_range", json::array({num(p.range_low), num(p.range_high)})}});
+    return a;
+  };
+  json out = {{"done", c.done},
+              {"consistent", c.consistent()},
+              {"comparisons", c.comparisons},
+              {"min_p", num(c.min_p)},
+              {"disagreements", disagreements},
+              {"implausible", outside_json(c.implausible)},
+              {"outside_range_compatible", outside_json(c.outside_range_compatible)},
+              {"partitions", partitions}};
+  if (!c.range_refit.parameters.empty()) {
+    const RangeRefit& r = c.range_refit;
+    out["range_refit"] = {{"done", r.done},
+                          {"parameters", r.parameters},
+                          {"chi2_free", num(r.chi2_free)},
+                          {"chi2_in_range", num(r.chi2_in_range)},
+                          {"mae_free", num(r.mae_free)},
+                          {"mae_in_range", num(r.mae_in_range)},
+                          {"n_eff", num(r.n_eff)},
+                          {"f_statistic", num(r.F)},
+                          {"p_value", num(r.p_value)},
+                          {"alpha", num(r.alpha)}};
+  }
+  return out;
 }
 
 const ConfigurationResidual* find_configuration(const std::vector<ConfigurationResidual>& v,
@@ -250,7 +268,24 @@ std::string consistency_table(const ConsistencyCheck& c, const std::string& when
     out += fmt::format("- {} = {} {} (95 % interval {} to {}) lies outside its physiological range {}-{}.\n",
                        cell(p.parameter), g3(p.value), cell(p.unit), g3(p.ci_low), g3(p.ci_high), g3(p.range_low),
                        g3(p.range_high));
-  if (!c.implausible.empty()) out += "\n";
+  for (const ImplausibleParameter& p : c.outside_range_compatible)
+    out += fmt::format("- {} = {} {} (linearised 95 % interval {} to {}) lies outside its physiological range {}-{}, "
+                       "but the data do not exclude the range (below).\n",
+                       cell(p.parameter), g3(p.value), cell(p.unit), g3(p.ci_low), g3(p.ci_high), g3(p.range_low),
+                       g3(p.range_high));
+  if (const RangeRefit& r = c.range_refit; !r.parameters.empty()) {
+    std::string names;
+    for (const std::string& n : r.parameters) names += (names.empty() ? "" : ", ") + cell(n);
+    out += r.done ? fmt::format("- Refitted with {} held inside {}: MAE {} -> {} rad, F = {}, p = {} (level {}): {}.\n",
+                                names, r.parameters.size() == 1 ? "its range" : "their ranges", g3(r.mae_free),
+                                g3(r.mae_in_range), g3(r.F), p_text(r.p_value), g3(r.alpha),
+                                r.p_value < r.alpha ? "the data exclude physiological values"
+                                                    : "not significantly worse, so the values outside are not evidence")
+                  : fmt::format("- The refit with {} held inside the range could not be tested (interrupted or too "
+                                "few samples).\n",
+                                names);
+  }
+  if (!c.implausible.empty() || !c.range_refit.parameters.empty()) out += "\n";
   return out;
 }
 
@@ -327,6 +362,9 @@ std::string consistency_text(const ConsistencyCheck& c) {
     parts.push_back(fmt::format("{} = {:.3g} {} (95 % CI {:.3g} to {:.3g}) lies outside its physiological range "
                                 "{:g}-{:g}",
                                 p.parameter, p.value, p.unit, p.ci_low, p.ci_high, p.range_low, p.range_high));
+  if (!c.implausible.empty() && c.range_refit.done)
+    parts.back() += fmt::format(" (held inside, the fit loses significantly: MAE {:.3g} -> {:.3g} rad, p = {:.1e})",
+                                c.range_refit.mae_free, c.range_refit.mae_in_range, c.range_refit.p_value);
   std::string out = c.disagreements.empty() ? "" : "the parameters fitted to each load and experiment alone disagree: ";
   for (std::size_t i = 0; i < parts.size(); ++i) out += (i ? "; " : "") + parts[i];
   return out;
@@ -398,6 +436,17 @@ std::vector<std::string> diagnosis_summary(const Diagnosis& d) {
     for (std::size_t i = 0; i < shown; ++i) s.push_back(describe_mismatch(d.mismatches[i]) + ".");
     if (d.mismatches.size() > shown)
       s.push_back(fmt::format("... and {} more mismatch windows (result.json, diagnosis.md).", d.mismatches.size() - shown));
+  }
+  if (const ConsistencyCheck& c = d.consistency_before; !c.outside_range_compatible.empty()) {
+    std::string names;
+    for (const ImplausibleParameter& p : c.outside_range_compatible)
+      names += fmt::format("{}{} = {:.3g} {} (range {:g}-{:g})", names.empty() ? "" : ", ", p.parameter, p.value,
+                           p.unit, p.range_low, p.range_high);
+    s.push_back(fmt::format(
+        "Outside the physiological range but not excluded from it: {}; refitted inside the range the fit is not "
+        "significantly worse (MAE {:.4f} -> {:.4f} rad, F-test p = {:.2g}), so these values are poorly determined, "
+        "not evidence of missing physics.",
+        names, c.range_refit.mae_free, c.range_refit.mae_in_range, c.range_refit.p_value));
   }
   for (const AcceptedEffect& a : d.effects) {
     std::string values;

@@ -134,8 +134,13 @@ def run_one(armfit, work, name, mech, subj, seed, u, keep=False, timeout=900, ge
     pdir = os.path.join(work, name)
     out = os.path.join(pdir, "out")
     t0 = time.time()
-    proc = subprocess.run([armfit, "--subject", os.path.join(pdir, name + ".yaml"), "--out", out,
-                           "--no-surfaces", "--threads", "2"], capture_output=True, text=True, timeout=timeout)
+    cmd = [armfit, "--subject", os.path.join(pdir, name + ".yaml"), "--out", out, "--no-surfaces", "--threads", "2"]
+    try:
+        proc = subprocess.run(cmd, capture_output=True, text=True, timeout=timeout)
+    except subprocess.TimeoutExpired as e:
+        # Recorded as a failed run (exit -1), not the end of the whole evaluation.
+        err = e.stderr.decode(errors="replace") if isinstance(e.stderr, bytes) else (e.stderr or "")
+        proc = subprocess.CompletedProcess(cmd, -1, "", err + "\n[harness] armfit_cli killed after %d s" % timeout)
     wall = time.time() - t0
     rec = {"name": name, "mechanism": mech, "expected": truth["effect"]["expected"], "subject": subj,
            "seed": seed, "u": u, "magnitude": truth["effect"]["magnitude"], "shape": truth["effect"]["shape"],
