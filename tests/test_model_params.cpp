@@ -164,9 +164,9 @@ TEST_CASE("final-model file: bad term keys and values are refused with file, lin
   const armfit::ModelParams m = armfit::load_model_params(file);
   CHECK(m.effects["tau_c"] == 0.05);
   CHECK(m.effects["omega_c"] == 0.05);  // its fixed default
-  const std::size_t phi_exp = armfit::effect_catalogue()[armfit::find_effect("orientation_offset")].all[1].index;
+  const std::size_t phi_exp = armfit::effect_catalogue()[armfit::find_effect("orientation_per_experiment")].all[0].index;
   CHECK(m.effects.as_array()[phi_exp + 2] == -0.02);
-  CHECK(m.terms == std::vector<std::string>{"joint_coulomb_friction", "orientation_offset"});
+  CHECK(m.terms == std::vector<std::string>{"joint_coulomb_friction", "orientation_per_experiment"});
 }
 
 TEST_CASE("parameter set: one description of the passive and the terms' parameters", "[io][final_model]") {

@@ -36,3 +36,4 @@ gen residual_muscle_tone 109
 gen orientation_offset 112
 gen angle_offset 114
 gen fading_muscle_tone 116
+gen orientation_per_experiment 117

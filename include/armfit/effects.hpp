@@ -17,6 +17,7 @@
 #include <algorithm>
 #include <array>
 #include <cstddef>
+#include <memory>
 #include <stdexcept>
 #include <string>
 #include <string_view>
@@ -68,7 +69,8 @@ struct EffectParams {
     for (std::size_t i = 0; i < size; ++i) e.v[i] = U(v[i]);
     return e;
   }
-  /// The value of a parameter by name (the first experiment's, if per experiment); throws
+  /// The value of a parameter by name (a per-experiment one's by `<name>` for the first
+  /// experiment's or `<name><experiment>` for any one's); throws
   /// std::out_of_range for an unknown name.
   T& operator[](std::string_view name);
   const T& operator[](std::string_view name) const { return const_cast<EffectParams&>(*this)[name]; }
@@ -91,6 +93,10 @@ bool term_on(const T* block) {
 /// parameters have), with its position in EffectParams.
 struct EffectParameterInfo : ParamSpec {
   std::size_t index;        ///< position in EffectParams::as_array() (first experiment's slot)
+  /// 0: one value for all experiments. 1, 2, 3: the value of a per-experiment parameter for
+  /// that experiment alone (EffectInfo::params lists one entry per experiment, named
+  /// `<name><experiment>`, its index that experiment's slot).
+  int experiment = 0;
 };
 
 /// One term of the catalogue.
@@ -102,11 +108,30 @@ struct EffectInfo {
   Acts acts;
   unsigned needs;             ///< Needs flags
   bool draw_side;
-  std::vector<EffectParameterInfo> params;  ///< the fitted parameters, in declaration order
+  /// The fitted parameters, in declaration order; a per-experiment one as one entry per
+  /// experiment (phi_exp1, phi_exp2, phi_exp3), each a parameter of the fit.
+  std::vector<EffectParameterInfo> params;
   std::size_t n_params;                     ///< params.size()
-  std::vector<EffectParameterInfo> all;     ///< every parameter, fitted and fixed
+  std::vector<EffectParameterInfo> all;     ///< every parameter, fitted and fixed (a per-experiment one once)
   std::size_t offset, width;                ///< its block in EffectParams
+  /// Containments (terms/registry.hpp): the catalogue index of the term whose model this one
+  /// contains (effect_count: none), the EffectParams index of that term's parameter and the
+  /// first slot of this term's per-experiment parameter that reproduces it.
+  std::size_t contains = effect_count;
+  std::size_t contains_from = 0, contains_into = 0;
 };
+
+namespace detail {
+
+/// Storage of the per-experiment parameters' names (`<name><experiment>`): the catalogue's
+/// string_views point into it for the program's lifetime.
+inline std::string_view per_experiment_name(std::string_view name, int experiment) {
+  static std::vector<std::unique_ptr<std::string>> store;
+  store.push_back(std::make_unique<std::string>(std::string(name) + std::to_string(experiment)));
+  return *store.back();
+}
+
+}  // namespace detail
 
 /// The catalogue, in the registry's order (the order of names in reports and tests).
 inline const std::vector<EffectInfo>& effect_catalogue() {
@@ -120,11 +145,35 @@ inline const std::vector<EffectInfo>& effect_catalogue() {
         const ParamSpec& p = Term::params[k];
         const EffectParameterInfo info{p, slot.offset + slot_of(Term::params, k)};
         e.all.push_back(info);
-        if (p.fitted) e.params.push_back(info);
+        if (!p.fitted) continue;
+        if (!p.per_experiment) {
+          e.params.push_back(info);
+          continue;
+        }
+        for (std::size_t j = 0; j < experiment_slots; ++j) {
+          EffectParameterInfo one = info;
+          one.name = detail::per_experiment_name(p.name, static_cast<int>(j + 1));
+          one.index = info.index + j;
+          one.experiment = static_cast<int>(j + 1);
+          e.params.push_back(one);
+        }
       }
       e.n_params = e.params.size();
       out.push_back(std::move(e));
     });
+    std::apply(
+        [&](auto... pairs) {
+          const auto mark = [&](auto pair) {
+            using C = decltype(pair);
+            EffectInfo& wide = out[term_index<typename C::wide>()];
+            const EffectInfo& narrow = out[term_index<typename C::narrow>()];
+            wide.contains = term_index<typename C::narrow>();
+            wide.contains_from = narrow.offset + slot_of(C::narrow::params, C::narrow_param);
+            wide.contains_into = wide.offset + slot_of(C::wide::params, C::wide_param);
+          };
+          (mark(pairs), ...);
+        },
+        Containments{});
     return out;
   }();
   return c;
@@ -153,9 +202,12 @@ inline std::size_t find_effect(std::string_view name) {
 
 template <typename T>
 T& EffectParams<T>::operator[](std::string_view name) {
-  for (const EffectInfo& e : effect_catalogue())
+  for (const EffectInfo& e : effect_catalogue()) {
     for (const EffectParameterInfo& p : e.all)
       if (p.name == name) return v[p.index];
+    for (const EffectParameterInfo& p : e.params)  // one experiment's value: phi_exp2
+      if (p.experiment != 0 && p.name == name) return v[p.index];
+  }
   throw std::out_of_range("no candidate-term parameter named \"" + std::string(name) + "\"");
 }
 

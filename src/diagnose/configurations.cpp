@@ -37,7 +37,7 @@ std::vector<FitTarget> ConfigurationSet::subset(const std::vector<std::size_t>& 
 LinearisedFit ConfigurationSet::linearise(const ModelPoint& point, const std::vector<std::size_t>& free_effects,
                                           const std::vector<std::size_t>& configs) const {
   Objective objective(subject_, subset(configs), pool_, solver_);
-  const ParameterLayout layout(free_effects);
+  const ParameterLayout layout = this->layout(free_effects, configs);
   std::vector<ConfigurationFit> scratch;
   const SampleFunction simulate = [&](const std::vector<double>& x, std::vector<double>& out) {
     const ModelPoint m = layout.unpack(x, point);
@@ -46,6 +46,11 @@ LinearisedFit ConfigurationSet::linearise(const ModelPoint& point, const std::ve
   const std::vector<double> x = layout.pack(point);
   return LinearisedFit(objective.targets(), sample_jacobian(simulate, x, layout.lo, layout.hi, layout.scale), x,
                        layout.lo, layout.hi);
+}
+
+ParameterLayout ConfigurationSet::layout(const std::vector<std::size_t>& free_effects,
+                                         const std::vector<std::size_t>& configs) const {
+  return ParameterLayout(free_effects, experiments_of(subset(configs)));
 }
 
 ResidualTotals totals_on(const std::vector<ConfigurationResidual>& r, const std::vector<std::size_t>& idx) {

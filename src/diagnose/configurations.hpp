@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "linearised.hpp"
+#include "parameter_layout.hpp"
 #include "records.hpp"
 #include "residuals.hpp"
 #include "../fit/objective.hpp"
@@ -53,6 +54,10 @@ class ConfigurationSet {
   /// configurations `configs` (linearised.hpp).
   LinearisedFit linearise(const ModelPoint& point, const std::vector<std::size_t>& free_effects,
                           const std::vector<std::size_t>& configs) const;
+
+  /// The free parameters of `free_effects` fitted to the configurations `configs`: a
+  /// per-experiment parameter only for the experiments among them (ParameterLayout).
+  ParameterLayout layout(const std::vector<std::size_t>& free_effects, const std::vector<std::size_t>& configs) const;
 
  private:
   const Subject& subject_;

@@ -43,6 +43,7 @@ struct Tried {
   RefitResult fit;
   Analysis analysis;
   double val = -1;  // mean MAE on the held-out configurations
+  std::size_t added = 0;  // parameters the term adds to the base model's
 };
 
 // One round of screen, refit, test, validate and accept on the base model `s.current`.
@@ -53,8 +54,8 @@ bool run_round(ConfigurationSet& set, Search& s, DiagnosisRound& round, Diagnosi
   const double base_mae = mean_mae_on(s.analysis.residuals, s.fit_set);
   const double base_val = mean_mae_on(s.analysis.residuals, s.hold_set);
   const auto base_active = active_effects(s.current.effects);
-  std::size_t p_free = PassiveParams<>::size;
-  for (std::size_t e : base_active) p_free += effect_catalogue()[e].n_params;
+  // Parameters counted as the fit sees them (a per-experiment one once per fitted experiment).
+  const std::size_t p_free = set.layout(base_active, s.fit_set).size();
 
   const ScreenResult screen = screen_step(
       screening_problem_of(set.subject(), set.all(), s.analysis.moments, s.current), s.current, opt);
@@ -85,7 +86,8 @@ bool run_round(ConfigurationSet& set, Search& s, DiagnosisRound& round, Diagnosi
     t.analysis = set.analyse(t.fit.point, false);
     const ResidualTotals tot = totals_on(t.analysis.residuals, s.fit_set);
     t.val = mean_mae_on(t.analysis.residuals, s.hold_set);
-    const NestedFTest test = nested_f_test(base_tot.chi2, tot.chi2, base_tot.n_eff, p_free, info.n_params);
+    t.added = set.layout(free, s.fit_set).size() - p_free;
+    const NestedFTest test = nested_f_test(base_tot.chi2, tot.chi2, base_tot.n_eff, p_free, t.added);
     CandidateResult& c = round.candidates[k];
     c.refitted = true;
     c.mae = mean_mae_on(t.analysis.residuals, s.fit_set);
@@ -125,7 +127,7 @@ bool run_round(ConfigurationSet& set, Search& s, DiagnosisRound& round, Diagnosi
       a.mae_after = c.mae;
       a.validation_mae_before = c.cv_mae_base;
       a.validation_mae_after = c.cv_mae;
-      a.evidence = evidence_of(c, base_tot, info.n_params, base_val, t.val);
+      a.evidence = evidence_of(c, base_tot, t.added, base_val, t.val);
       a.passive_after = t.fit.point.passive;
       a.fitted_with_exp1 = s.exp1_in_fit;
       d.effects.push_back(a);

@@ -5,7 +5,19 @@
 
 namespace armfit {
 
-ParameterLayout::ParameterLayout(const std::vector<std::size_t>& effects) {
+std::vector<Experiment> every_experiment() {
+  return {Experiment::extension_vertical, Experiment::flexion_horizontal, Experiment::extension_leaned};
+}
+
+std::vector<Experiment> experiments_of(const std::vector<FitTarget>& targets) {
+  std::vector<Experiment> out;
+  for (Experiment e : every_experiment())
+    if (std::any_of(targets.begin(), targets.end(), [&](const FitTarget& t) { return t.experiment == e; }))
+      out.push_back(e);
+  return out;
+}
+
+ParameterLayout::ParameterLayout(const std::vector<std::size_t>& effects, const std::vector<Experiment>& experiments) {
   const auto l = lower_bounds(), h = upper_bounds(), s = typical_scale();
   lo.assign(l.begin(), l.end());
   hi.assign(h.begin(), h.end());
@@ -18,6 +30,12 @@ ParameterLayout::ParameterLayout(const std::vector<std::size_t>& effects) {
     const EffectInfo& info = effect_catalogue()[e];
     for (std::size_t q = 0; q < info.n_params; ++q) {
       const EffectParameterInfo& p = info.params[q];
+      if (p.experiment != 0 &&
+          std::none_of(experiments.begin(), experiments.end(), [&](Experiment x) { return number(x) == p.experiment; })) {
+        held.push_back(p.index);
+        held_names.emplace_back(p.name);
+        continue;
+      }
       effect_params.push_back(p.index);
       lo.push_back(p.lower);
       hi.push_back(p.upper);
@@ -43,6 +61,7 @@ ModelPoint ParameterLayout::unpack(const std::vector<double>& x, const ModelPoin
   m.passive = PassiveParams<double>::from_array(a);
   auto e = m.effects.as_array();
   for (std::size_t k = 0; k < effect_params.size(); ++k) e[effect_params[k]] = x[PassiveParams<>::size + k];
+  for (std::size_t i : held) e[i] = 0;
   m.effects = EffectParams<double>::from_array(e);
   return m;
 }
@@ -71,6 +90,8 @@ std::vector<std::size_t> active_effects(const EffectParams<double>& e) {
 }
 
 std::vector<std::size_t> with_effect(std::vector<std::size_t> base, std::size_t effect) {
+  const std::size_t contained = effect_catalogue()[effect].contains;
+  base.erase(std::remove(base.begin(), base.end(), contained), base.end());
   base.push_back(effect);
   std::sort(base.begin(), base.end());
   return base;

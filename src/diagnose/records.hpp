@@ -88,6 +88,9 @@ struct MomentDeviation {
 struct EffectParameterEstimate {
   std::string name, unit;
   double value = 0, se = 0, ci_low = 0, ci_high = 0;
+  /// Not estimated: one experiment's value of a per-experiment parameter whose experiment is
+  /// not among the configurations fitted (held at 0; se and interval NaN).
+  bool held = false;
 };
 
 /// Why a candidate was accepted or not (the report says it in words, candidate_reason in

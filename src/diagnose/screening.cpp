@@ -131,8 +131,12 @@ std::vector<CandidateScore> screen_candidates(const ScreeningProblem& problem, c
   const double total = problem.design.total > 0 ? problem.design.total : 1;
   const auto current = point.effects.as_array();
   const Eigen::Index nb = problem.base.cols();
+  // A term that an active term contains adds nothing (terms/registry.hpp, Containments).
+  std::vector<bool> contained(effect_count, false);
+  for (std::size_t e = 0; e < effect_count; ++e)
+    if (effect_active(point.effects, e) && cat[e].contains < effect_count) contained[cat[e].contains] = true;
   for (std::size_t e = 0; e < effect_count; ++e) {
-    if (effect_active(point.effects, e)) continue;
+    if (effect_active(point.effects, e) || contained[e]) continue;
     const EffectInfo& info = cat[e];
     CandidateScore best{e, 0.0, point.effects};
     // Every non-empty subset of the term's parameters; an estimate out of bounds makes the
@@ -157,6 +161,12 @@ std::vector<CandidateScore> screen_candidates(const ScreeningProblem& problem, c
         est[pi.index] = v;
       }
       if (!feasible) continue;
+      // A term containing an active one takes over its value (every experiment's slot; the
+      // refit then fits it without the contained term, parameter_layout.hpp with_effect).
+      if (info.contains < effect_count && effect_active(point.effects, info.contains)) {
+        for (std::size_t j = 0; j < experiment_slots; ++j) est[info.contains_into + j] += est[info.contains_from];
+        est[info.contains_from] = 0;
+      }
       const double score = (rss_base - rss) / total;
       if (score > best.score) {
         best.score = score;

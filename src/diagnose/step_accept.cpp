@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include "diagnose/parameter_layout.hpp"
 
@@ -81,13 +82,25 @@ std::vector<EffectParameterEstimate> term_estimates(const ConfigurationSet& set,
   const LinearisedFit lin = set.linearise(point, free_effects, targets);
   std::vector<std::size_t> every(targets.size());
   for (std::size_t i = 0; i < every.size(); ++i) every[i] = i;
+  const ParameterLayout layout = set.layout(free_effects, targets);
   const std::vector<EffectParameterEstimate> all =
-      ParameterLayout(free_effects).with_intervals(lin.x(), lin.subset_uncertainty(every, lin.x()).se);
+      layout.with_intervals(lin.x(), lin.subset_uncertainty(every, lin.x()).se);
   std::vector<EffectParameterEstimate> out;
   const EffectInfo& info = effect_catalogue()[effect];
-  for (std::size_t q = 0; q < info.n_params; ++q)
+  const auto values = point.effects.as_array();
+  for (std::size_t q = 0; q < info.n_params; ++q) {
     for (const EffectParameterEstimate& e : all)
       if (e.name == info.params[q].name) out.push_back(e);
+    if (std::find(layout.held.begin(), layout.held.end(), info.params[q].index) != layout.held.end()) {
+      EffectParameterEstimate e;
+      e.name = std::string(info.params[q].name);
+      e.unit = std::string(info.params[q].unit);
+      e.value = values[info.params[q].index];
+      e.se = e.ci_low = e.ci_high = std::numeric_limits<double>::quiet_NaN();
+      e.held = true;
+      out.push_back(e);
+    }
+  }
   return out;
 }
 

@@ -51,7 +51,8 @@ EffectEvidence evidence_of(const CandidateResult& c, const ResidualTotals& base,
 
 /// The estimates of the parameters of the catalogue term `effect` at `point` (`free_effects`
 /// free), with standard errors and 95 % intervals from the sensitivity of the configurations
-/// `targets` (fit/uncertainty.hpp).
+/// `targets` (fit/uncertainty.hpp). A per-experiment value of an experiment not among
+/// `targets` is listed as held (EffectParameterEstimate::held), not estimated.
 std::vector<EffectParameterEstimate> term_estimates(const ConfigurationSet& set, const ModelPoint& point,
                                                     const std::vector<std::size_t>& free_effects,
                                                     const std::vector<std::size_t>& targets, std::size_t effect);

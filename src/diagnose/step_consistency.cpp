@@ -13,7 +13,7 @@ ConsistencyCheck consistency_step(const ConfigurationSet& set, const ModelPoint&
                                   const std::vector<std::size_t>& free_effects, const std::vector<std::size_t>& fit_set,
                                   double alpha) {
   ConsistencyCheck check;
-  const ParameterLayout layout(free_effects);
+  const ParameterLayout layout = set.layout(free_effects, fit_set);
   const LinearisedFit lin = set.linearise(point, free_effects, fit_set);
   if (!lin.ok()) return check;
   const std::vector<FitTarget>& all = set.all();

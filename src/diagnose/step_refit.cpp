@@ -8,7 +8,7 @@ RefitResult refit_step(const ConfigurationSet& set, const ModelPoint& start,
                        const std::vector<std::size_t>& free_effects, const std::vector<std::size_t>& targets,
                        const LocalRunOptions& local_options, int restarts) {
   Objective objective(set.subject(), set.subset(targets), set.pool(), set.solver());
-  const ParameterLayout layout(free_effects);
+  const ParameterLayout layout = set.layout(free_effects, targets);
   const VectorObjective f = [&](const std::vector<double>& x) {
     const ModelPoint m = layout.unpack(x, start);
     return objective(m.passive, m.effects);

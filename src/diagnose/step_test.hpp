@@ -17,7 +17,7 @@ struct NestedFTest {
 };
 
 /// The F-test of the term's q added parameters on top of `base_parameters` free ones. F and
-/// p are computed when nu >= 1 and chi2_term > 0.
+/// p are computed when q >= 1, nu >= 1 and chi2_term > 0 (otherwise nu 0: not testable).
 NestedFTest nested_f_test(double chi2_base, double chi2_term, double n_eff, std::size_t base_parameters,
                           std::size_t q);
 

@@ -82,14 +82,21 @@ json mismatch_json(const Mismatch& m) {
           {"explained_by", text_or_null(m.explained_by)}};
 }
 
+// Why a per-experiment value has no estimate (EffectParameterEstimate::held).
+constexpr const char* held_note = "not fitted: its experiment is not among the configurations fitted; held at 0";
+
 json effect_json(const AcceptedEffect& e) {
   json params = json::array();
-  for (const EffectParameterEstimate& p : e.params)
-    params.push_back({{"name", p.name},
-                      {"unit", p.unit},
-                      {"value", num(p.value)},
-                      {"se", num(p.se)},
-                      {"ci95", json::array({num(p.ci_low), num(p.ci_high)})}});
+  for (const EffectParameterEstimate& p : e.params) {
+    json one = {{"name", p.name},
+                {"unit", p.unit},
+                {"value", num(p.value)},
+                {"se", num(p.se)},
+                {"ci95", json::array({num(p.ci_low), num(p.ci_high)})}};
+    // One experiment's value of a per-experiment parameter, that experiment not fitted.
+    if (p.held) one["held"] = held_note;
+    params.push_back(one);
+  }
   const EffectEvidence& v = e.evidence;
   return {{"name", e.name},
           {"physics", e.physics},
@@ -402,8 +409,9 @@ std::vector<std::string> diagnosis_summary(const Diagnosis& d) {
   for (const AcceptedEffect& a : d.effects) {
     std::string values;
     for (const auto& p : a.params)
-      values += fmt::format("{}{} = {:.4g} (95 % CI {:.4g} to {:.4g}) {}", values.empty() ? "" : ", ", p.name,
-                            p.value, p.ci_low, p.ci_high, p.unit);
+      values += p.held ? fmt::format("{}{} held at 0 (its experiment not fitted)", values.empty() ? "" : ", ", p.name)
+                       : fmt::format("{}{} = {:.4g} (95 % CI {:.4g} to {:.4g}) {}", values.empty() ? "" : ", ",
+                                     p.name, p.value, p.ci_low, p.ci_high, p.unit);
     s.push_back(fmt::format("Missing physics: {}. Added {} with {}{}.", a.physics, a.name, values,
                             a.fitted_with_exp1 ? ", fitted on all three experiments" : ""));
     s.push_back(fmt::format(
@@ -603,8 +611,9 @@ std::string format_diagnosis_text(const Diagnosis& d, const std::string& subject
     if (!e.params.empty()) {
       put("| parameter | value | +- SE | 95 % interval |\n|---|---|---|---|\n");
       for (const EffectParameterEstimate& p : e.params)
-        put(fmt::format("| {} [{}] | {} | {} | [{}, {}] |\n", cell(p.name), cell(p.unit), g3(p.value),
-                        g3(p.se), g3(p.ci_low), g3(p.ci_high)));
+        put(p.held ? fmt::format("| {} [{}] | 0 | - | {} |\n", cell(p.name), cell(p.unit), held_note)
+                   : fmt::format("| {} [{}] | {} | {} | [{}, {}] |\n", cell(p.name), cell(p.unit), g3(p.value),
+                                 g3(p.se), g3(p.ci_low), g3(p.ci_high)));
       put("\n");
     }
     put(fmt::format("- MAE on the fitted configurations: {}\n", mae_change(e.mae_before, e.mae_after)));

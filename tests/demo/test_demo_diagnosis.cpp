@@ -7,6 +7,7 @@
 #include <nlohmann/json.hpp>
 
 #include <cmath>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -15,6 +16,7 @@
 #include <unistd.h>
 
 #include "armfit/effects.hpp"
+#include "io/subject_file.hpp"
 #include "pipeline/subject_fit.hpp"
 #include "synth/truth_file.hpp"
 
@@ -23,13 +25,17 @@ using nlohmann::json;
 
 namespace {
 
+fs::path demo_out_dir(const std::string& name, const std::vector<std::string>& excluded = {}) {
+  // Per process: two test runs at once (a release and a sanitizer build) must not share it.
+  return fs::temp_directory_path() / ("armfit_demo_test_" + std::to_string(::getpid()) + "_" + name +
+                                      (excluded.empty() ? "" : "_excluded"));
+}
+
 json run_demo(const std::string& name, const std::vector<std::string>& excluded = {}) {
   armfit::SubjectRunOptions o;
   o.diagnosis.excluded_terms = excluded;
   o.subject_file = fs::path(ARMFIT_SOURCE_DIR) / "data" / "demo" / (name + ".yaml");
-  // Per process: two test runs at once (a release and a sanitizer build) must not share it.
-  o.out_dir = fs::temp_directory_path() / ("armfit_demo_test_" + std::to_string(::getpid()) + "_" + name +
-                                           (excluded.empty() ? "" : "_excluded"));
+  o.out_dir = demo_out_dir(name, excluded);
   o.surfaces = false;
   o.threads = 2;
   armfit::run_subject_fit(o);
@@ -39,7 +45,7 @@ json run_demo(const std::string& name, const std::vector<std::string>& excluded 
   return json::parse(ss.str());
 }
 
-void check_demo(const std::string& name) {
+json check_demo(const std::string& name) {
   const armfit::SyntheticTruth truth = armfit::load_truth(fs::path(ARMFIT_SOURCE_DIR) / "data" / "demo" / "truth" /
                                                           (name + ".truth.yaml"));
   const json r = run_demo(name);
@@ -49,7 +55,7 @@ void check_demo(const std::string& name) {
     CHECK(d.at("verdict") == "none");
     CHECK(d.at("effects").empty());
     CHECK(d.at("mismatches").empty());
-    return;
+    return r;
   }
   REQUIRE(truth.effect_names.size() == 1);
   REQUIRE(!d.at("effects").empty());
@@ -58,7 +64,7 @@ void check_demo(const std::string& name) {
   CHECK(d.at("verdict") == "explained");
   CHECK(e.at("mae_after").get<double>() < e.at("mae_before").get<double>());
   CHECK(e.at("validation_mae_after").get<double>() < e.at("validation_mae_before").get<double>());
-  if (e.at("name") != truth.effect_names[0]) return;
+  if (e.at("name") != truth.effect_names[0]) return r;
   // Every parameter of the term whose truth is non-zero: the truth inside the 95 % interval.
   const auto values = truth.effects.as_array();
   const armfit::EffectInfo& info = armfit::effect_catalogue()[armfit::find_effect(truth.effect_names[0])];
@@ -75,6 +81,7 @@ void check_demo(const std::string& name) {
       CHECK(truth_value <= hi);
     }
   }
+  return r;
 }
 
 }  // namespace
@@ -98,6 +105,38 @@ DEMO_CASE(quadratic_damping)
 DEMO_CASE(angle_offset)
 DEMO_CASE(thixotropy)
 DEMO_CASE(fading_muscle_tone)
+
+// Orientation errors differing per experiment: besides the checks of every demo (named first,
+// each of the three values' interval holding its truth), one fitted parameter per experiment
+// fitted, counted so by the F-test, and the final-model file reading back bit-exactly as the
+// values of result.json.
+TEST_CASE("demo orientation_per_experiment", "[demo]") {
+  const json r = check_demo("orientation_per_experiment");
+  const json& d = r.at("diagnosis");
+  REQUIRE(!d.at("effects").empty());
+  const json& e = d.at("effects").at(0);
+  REQUIRE(e.at("name") == "orientation_per_experiment");
+  const bool all_three = e.at("fitted_with_exp1").get<bool>();
+  CHECK(all_three);  // the truth's experiment-1 offset is mispredicted: experiment 1 joins the fit
+  std::size_t fitted = 0;
+  for (const json& p : e.at("parameters")) {
+    INFO(p.dump());
+    if (!p.contains("held")) ++fitted;
+  }
+  CHECK(e.at("parameters").size() == 3);
+  CHECK(fitted == (all_three ? 3u : 2u));
+  CHECK(e.at("evidence").at("added_parameters").get<std::size_t>() == fitted);
+  // The final model as written reads back with the reported values, bit for bit.
+  REQUIRE(d.at("effects").size() == 1);  // then result.json's values are the final model's
+  const fs::path file = demo_out_dir("orientation_per_experiment") / "params.final.yaml";
+  const armfit::ModelParams back = armfit::load_model_params(file);
+  CHECK(back.terms == std::vector<std::string>{"orientation_per_experiment"});
+  for (const json& p : e.at("parameters")) {
+    const double reported = p.at("value").get<double>();
+    INFO(p.at("name") << ": reported " << reported << ", read back " << back.effects[p.at("name").get<std::string>()]);
+    CHECK(std::memcmp(&reported, &back.effects[p.at("name").get<std::string>()], sizeof(double)) == 0);
+  }
+}
 
 // An effect outside the catalogue: the Coulomb-friction demo diagnosed with that term ruled
 // out. The mismatch is still located; no other term may take its name; what remains is

@@ -20,7 +20,7 @@ MECHANISMS = {
     "muscle_tone": ("residual_muscle_tone", (0.5, 10.0), False, "N"),
     "forearm_inertia": ("inertia_error", (0.03, 0.3), True, "relative J_forearm"),
     "gravity_moment": ("gravity_moment_error", (0.015, 0.2), True, "relative m_arm d_arm"),
-    "orientation_per_experiment": ("orientation_offset", (0.01, 0.12), False, "rad (largest)"),
+    "orientation_per_experiment": ("orientation_per_experiment", (0.01, 0.12), False, "rad (largest)"),
     "stretch_reflex": ("stretch_reflex", (20.0, 600.0), False, "N s/m"),
     "velocity_squared_damping": ("quadratic_damping", (0.003, 0.06), False, "N m s^2/rad^2"),
     "angle_offset": ("angle_offset", (0.005, 0.08), True, "rad"),

@@ -83,6 +83,8 @@ def parse_result(result, truth):
         if e["name"] != eff["expected"]:
             continue
         for p in e.get("parameters", []):
+            if p.get("held"):  # one experiment's value, that experiment not fitted: no estimate to check
+                continue
             if p["name"] in eff["equivalent"]:
                 lo, hi = p["ci95"]
                 true = eff["equivalent"][p["name"]]
@@ -122,8 +124,11 @@ def run_one(armfit, work, name, mech, subj, seed, u, keep=False, timeout=900):
     gen_s = time.time() - t0
     out = os.path.join(pdir, "out")
     t0 = time.time()
-    proc = subprocess.run([armfit, "--subject", os.path.join(pdir, name + ".yaml"), "--out", out,
-                           "--no-surfaces", "--threads", "2"], capture_output=True, text=True, timeout=timeout)
+    try:
+        proc = subprocess.run([armfit, "--subject", os.path.join(pdir, name + ".yaml"), "--out", out,
+                               "--no-surfaces", "--threads", "2"], capture_output=True, text=True, timeout=timeout)
+    except subprocess.TimeoutExpired as ex:  # recorded as a failure to run, not fatal to the run
+        proc = subprocess.CompletedProcess(ex.cmd, "timeout", "", f"armfit_cli killed after {timeout} s")
     wall = time.time() - t0
     rec = {"name": name, "mechanism": mech, "expected": truth["effect"]["expected"], "subject": subj,
            "seed": seed, "u": u, "magnitude": truth["effect"]["magnitude"], "shape": truth["effect"]["shape"],
@@ -287,6 +292,7 @@ def main(argv=None):
     ap.add_argument("--report", help="write the markdown report here")
     ap.add_argument("--records", help="write one JSON record per protocol here (JSON lines)")
     ap.add_argument("--keep", action="store_true", help="keep the recordings")
+    ap.add_argument("--timeout", type=float, default=900, help="seconds before armfit_cli is killed (recorded as failed)")
     ap.add_argument("--resume", action="store_true", help="reuse the records of --records already there (same plan)")
     ap.add_argument("--smoke", action="store_true", help="one clean protocol: check the harness parses armfit's result")
     a = ap.parse_args(argv)
@@ -306,7 +312,7 @@ def main(argv=None):
         if name in done:
             records.append(done[name])
             continue
-        rec = run_one(a.armfit, a.work, name, mech, subj, seed, u, keep=a.keep)
+        rec = run_one(a.armfit, a.work, name, mech, subj, seed, u, keep=a.keep, timeout=a.timeout)
         records.append(rec)
         if a.records:
             with open(a.records, "a") as fh:

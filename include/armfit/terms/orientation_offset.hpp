@@ -1,6 +1,7 @@
 // orientation_offset: the upper arm was not held at the nominal angle, G(theta) ->
-// G(theta + phi + phi_e) with one offset phi shared by the experiments and one phi_e per
-// experiment (held at zero: with free-fall recordings only the shared one is fitted).
+// G(theta + phi), with one offset phi shared by the three experiments (a mounting or
+// reference error that every posture inherits). An offset that differs per experiment, each
+// posture set up separately, is a term of its own with one value per experiment.
 #pragma once
 
 #include "armfit/terms/term.hpp"
@@ -11,17 +12,15 @@ struct OrientationOffset {
   static constexpr TermDescription info{
       "orientation_offset", "the upper arm was not held at the nominal angle",
       "G(theta) -> G(theta + phi) in eqs. 2, 10, 11",
-      "a torque proportional to dG/dtheta, differing between experiments", Acts::gravity_angle,
-      needs_experiment};
-  enum : std::size_t { phi, phi_exp };
-  static constexpr std::array<ParamSpec, 2> params{{
+      "a torque proportional to dG/dtheta, differing between experiments", Acts::gravity_angle, needs_nothing};
+  enum : std::size_t { phi };
+  static constexpr std::array<ParamSpec, 1> params{{
       amplitude("phi", "rad", -0.35, 0.35, 0.02, 0.005, 0.12),
-      fixed_per_experiment("phi_exp", "rad", -0.35, 0.35, 0.02, 0.005, 0.12),
   }};
 
   template <typename T>
   static T value(const TermArgs<T>& a) {
-    return a.p[slot_of(params, phi)] + a.p[slot_of(params, phi_exp) + a.experiment_slot()];
+    return a.p[slot_of(params, phi)];
   }
 };
 

@@ -7,6 +7,7 @@
 #include <array>
 #include <cstddef>
 #include <tuple>
+#include <type_traits>
 #include <utility>
 
 #include "armfit/terms/angle_offset.hpp"
@@ -17,6 +18,7 @@
 #include "armfit/terms/joint_limit_stiffening.hpp"
 #include "armfit/terms/muscle_passive_nonlinear.hpp"
 #include "armfit/terms/orientation_offset.hpp"
+#include "armfit/terms/orientation_per_experiment.hpp"
 #include "armfit/terms/quadratic_damping.hpp"
 #include "armfit/terms/residual_muscle_tone.hpp"
 #include "armfit/terms/stretch_reflex.hpp"
@@ -32,7 +34,23 @@ struct TermList {
 using Registry = TermList<terms::JointCoulombFriction, terms::JointLimitStiffening, terms::MusclePassiveNonlinear,
                           terms::ResidualMuscleTone, terms::InertiaError, terms::GravityMomentError,
                           terms::OrientationOffset, terms::StretchReflex, terms::QuadraticDamping,
-                          terms::AngleOffset, terms::Thixotropy, terms::FadingMuscleTone>;
+                          terms::AngleOffset, terms::Thixotropy, terms::FadingMuscleTone,
+                          terms::OrientationPerExperiment>;
+
+/// Term `Wide` contains term `Narrow`: Wide's per-experiment parameter WideParam, equal in
+/// every experiment to Narrow's parameter NarrowParam, is the same model. The two are never
+/// fitted together (the pair would be collinear): the diagnosis does not propose Narrow while
+/// Wide is in the model, and a candidate Wide takes over Narrow's value (diagnose/screening).
+template <typename Wide, std::size_t WideParam, typename Narrow, std::size_t NarrowParam>
+struct Contains {
+  using wide = Wide;
+  using narrow = Narrow;
+  static constexpr std::size_t wide_param = WideParam, narrow_param = NarrowParam;
+};
+
+/// Every containment between registered terms.
+using Containments = std::tuple<Contains<terms::OrientationPerExperiment, terms::OrientationPerExperiment::phi_exp,
+                                         terms::OrientationOffset, terms::OrientationOffset::phi>>;
 
 /// A registered term with its position in the catalogue and its block in the flat layout of
 /// EffectParams.
@@ -74,7 +92,27 @@ struct has_delay : std::false_type {};
 template <typename Term>
 struct has_delay<Term, std::void_t<decltype(Term::delay_param)>> : std::true_type {};
 
+template <typename Term, std::size_t I>
+constexpr std::size_t index_in(TermList<>) {
+  return I;
+}
+template <typename Term, std::size_t I, typename First, typename... Rest>
+constexpr std::size_t index_in(TermList<First, Rest...>) {
+  if constexpr (std::is_same_v<Term, First>)
+    return I;
+  else
+    return index_in<Term, I + 1>(TermList<Rest...>{});
+}
+
 }  // namespace detail
+
+/// The catalogue index of a registered term.
+template <typename Term>
+constexpr std::size_t term_index() {
+  constexpr std::size_t i = detail::index_in<Term, 0>(Registry{});
+  static_assert(i < Registry::size, "not a registered term");
+  return i;
+}
 
 /// Calls f(TermSlot<Term, index, offset>{}) for every registered term, in catalogue order.
 template <typename F>

@@ -58,10 +58,12 @@ constexpr ParamSpec fixed_shape(std::string_view name, std::string_view unit, do
   return {name, unit, lower, upper, scale, lower, upper, ParamKind::shape, false, false, value, -1, false, {}};
 }
 
-/// An amplitude with one value per experiment, held at zero (not fitted).
-constexpr ParamSpec fixed_per_experiment(std::string_view name, std::string_view unit, double lower,
-                                         double upper, double scale, double phys_low, double phys_high) {
-  return {name, unit, lower, upper, scale, phys_low, phys_high, ParamKind::amplitude, false, true, 0.0, -1, lower < 0, {}};
+/// A fitted amplitude with one value per experiment, zero by default. The fit sees it as one
+/// parameter per experiment, `<name>1`, `<name>2`, `<name>3` (effect_catalogue); an
+/// experiment that is not among the configurations fitted has its value held at zero.
+constexpr ParamSpec per_experiment_amplitude(std::string_view name, std::string_view unit, double lower,
+                                             double upper, double scale, double phys_low, double phys_high) {
+  return {name, unit, lower, upper, scale, phys_low, phys_high, ParamKind::amplitude, true, true, 0.0, -1, lower < 0, {}};
 }
 
 /// Number of experiments a per-experiment parameter holds values for.
