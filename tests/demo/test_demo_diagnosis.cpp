@@ -31,11 +31,11 @@ fs::path demo_out_dir(const std::string& name, const std::vector<std::string>& e
                                       (excluded.empty() ? "" : "_excluded"));
 }
 
-json run_demo(const std::string& name, const std::vector<std::string>& excluded = {}) {
+json run_subject(const fs::path& subject_file, const fs::path& out_dir, const std::vector<std::string>& excluded) {
   armfit::SubjectRunOptions o;
   o.diagnosis.excluded_terms = excluded;
-  o.subject_file = fs::path(ARMFIT_SOURCE_DIR) / "data" / "demo" / (name + ".yaml");
-  o.out_dir = demo_out_dir(name, excluded);
+  o.subject_file = subject_file;
+  o.out_dir = out_dir;
   o.surfaces = false;
   o.threads = 2;
   armfit::run_subject_fit(o);
@@ -43,6 +43,11 @@ json run_demo(const std::string& name, const std::vector<std::string>& excluded 
   std::stringstream ss;
   ss << in.rdbuf();
   return json::parse(ss.str());
+}
+
+json run_demo(const std::string& name, const std::vector<std::string>& excluded = {}) {
+  return run_subject(fs::path(ARMFIT_SOURCE_DIR) / "data" / "demo" / (name + ".yaml"), demo_out_dir(name, excluded),
+                     excluded);
 }
 
 json check_demo(const std::string& name) {
@@ -73,6 +78,7 @@ json check_demo(const std::string& name) {
     for (std::size_t q = 0; q < info.n_params; ++q)
       if (p.at("name") == std::string(info.params[q].name)) index = info.params[q].index;
     REQUIRE(index < armfit::EffectParams<>::size);
+    if (p.contains("held")) continue;  // an experiment not fitted: no estimate (checked by its own test)
     const double truth_value = values[index];
     const double lo = p.at("ci95").at(0).get<double>(), hi = p.at("ci95").at(1).get<double>();
     INFO(p.at("name") << " = " << p.at("value") << " [" << lo << ", " << hi << "], truth " << truth_value);
@@ -106,36 +112,83 @@ DEMO_CASE(angle_offset)
 DEMO_CASE(thixotropy)
 DEMO_CASE(fading_muscle_tone)
 
-// Orientation errors differing per experiment: besides the checks of every demo (named first,
-// each of the three values' interval holding its truth), one fitted parameter per experiment
-// fitted, counted so by the F-test, and the final-model file reading back bit-exactly as the
-// values of result.json.
+// Orientation errors differing per experiment, with the journal's protocol (experiment 1 held
+// out): besides the checks of every demo (named first, the fitted values' intervals holding
+// their truth), experiment 1's value is held at 0 and says so, the F-test counted the two
+// fitted values, and the final-model file reads back bit-exactly as the values of result.json.
 TEST_CASE("demo orientation_per_experiment", "[demo]") {
   const json r = check_demo("orientation_per_experiment");
   const json& d = r.at("diagnosis");
-  REQUIRE(!d.at("effects").empty());
+  REQUIRE(d.at("effects").size() == 1);  // then result.json's values are the final model's
   const json& e = d.at("effects").at(0);
   REQUIRE(e.at("name") == "orientation_per_experiment");
-  const bool all_three = e.at("fitted_with_exp1").get<bool>();
-  CHECK(all_three);  // the truth's experiment-1 offset is mispredicted: experiment 1 joins the fit
-  std::size_t fitted = 0;
+  REQUIRE(e.at("parameters").size() == 3);
+  const bool exp1 = e.at("fitted_with_exp1").get<bool>();
   for (const json& p : e.at("parameters")) {
     INFO(p.dump());
-    if (!p.contains("held")) ++fitted;
+    const bool held = p.contains("held");
+    CHECK(held == (p.at("name") == "phi_exp1" && !exp1));
+    if (held) {
+      CHECK(p.at("value").get<double>() == 0.0);
+      CHECK(p.at("ci95").at(0).is_null());
+    }
   }
-  CHECK(e.at("parameters").size() == 3);
-  CHECK(fitted == (all_three ? 3u : 2u));
-  CHECK(e.at("evidence").at("added_parameters").get<std::size_t>() == fitted);
-  // The final model as written reads back with the reported values, bit for bit.
-  REQUIRE(d.at("effects").size() == 1);  // then result.json's values are the final model's
+  CHECK(e.at("evidence").at("added_parameters").get<int>() == (exp1 ? 3 : 2));
   const fs::path file = demo_out_dir("orientation_per_experiment") / "params.final.yaml";
   const armfit::ModelParams back = armfit::load_model_params(file);
   CHECK(back.terms == std::vector<std::string>{"orientation_per_experiment"});
   for (const json& p : e.at("parameters")) {
     const double reported = p.at("value").get<double>();
-    INFO(p.at("name") << ": reported " << reported << ", read back " << back.effects[p.at("name").get<std::string>()]);
-    CHECK(std::memcmp(&reported, &back.effects[p.at("name").get<std::string>()], sizeof(double)) == 0);
+    const double read = back.effects[p.at("name").get<std::string>()];
+    INFO(p.at("name") << ": reported " << reported << ", read back " << read);
+    CHECK(std::memcmp(&reported, &read, sizeof(double)) == 0);
   }
+}
+
+// The same recordings with all three experiments fitted (validation: {experiments: []}): the
+// three offsets are fitted, the F-test counts three parameters, and each interval holds its
+// truth (+0.03, -0.02, +0.015 rad).
+TEST_CASE("demo orientation_per_experiment, all three experiments fitted", "[demo]") {
+  const fs::path demo = fs::path(ARMFIT_SOURCE_DIR) / "data" / "demo";
+  std::ifstream in(demo / "orientation_per_experiment.yaml");
+  std::stringstream ss;
+  ss << in.rdbuf();
+  std::string text = ss.str();
+  const auto replace_all = [&](const std::string& from, const std::string& to) {
+    for (std::size_t at = text.find(from); at != std::string::npos; at = text.find(from, at + to.size()))
+      text.replace(at, from.size(), to);
+  };
+  const std::string fit = "fit: {earlier_fit: ../P4.table3.yaml}";
+  REQUIRE(text.find(fit) != std::string::npos);
+  replace_all(fit, "fit: {earlier_fit: " + (demo.parent_path() / "P4.table3.yaml").string() +
+                       ", experiments: [1, 2, 3], validation: {experiments: []}}");
+  replace_all("{file: orientation_per_experiment/", "{file: " + (demo / "orientation_per_experiment").string() + "/");
+  const fs::path dir = demo_out_dir("orientation_per_experiment_all");
+  fs::create_directories(dir);
+  const fs::path subject = dir.parent_path() / (dir.filename().string() + ".yaml");
+  {
+    std::ofstream out(subject);
+    out << text;
+  }
+  const json r = run_subject(subject, dir, {});
+  const json& d = r.at("diagnosis");
+  INFO(d.at("summary").dump(1));
+  REQUIRE(!d.at("effects").empty());
+  const json& e = d.at("effects").at(0);
+  REQUIRE(e.at("name") == "orientation_per_experiment");
+  CHECK(d.at("verdict") == "explained");
+  CHECK(e.at("evidence").at("added_parameters").get<int>() == 3);
+  const double truth[3] = {0.03, -0.02, 0.015};
+  REQUIRE(e.at("parameters").size() == 3);
+  for (std::size_t j = 0; j < 3; ++j) {
+    const json& p = e.at("parameters").at(j);
+    INFO(p.dump());
+    CHECK(p.at("name") == "phi_exp" + std::to_string(j + 1));
+    CHECK(!p.contains("held"));
+    CHECK(p.at("ci95").at(0).get<double>() <= truth[j]);
+    CHECK(truth[j] <= p.at("ci95").at(1).get<double>());
+  }
+  fs::remove(subject);
 }
 
 // An effect outside the catalogue: the Coulomb-friction demo diagnosed with that term ruled
