@@ -68,6 +68,11 @@ EffectParams<double> one_effect(const std::string& name) {
   if (name == "angle_offset") e["delta"] = 0.05;
   if (name == "thixotropy") e["k_thix"] = 5;
   if (name == "fading_muscle_tone") e["F_fade1"] = e["F_fade2"] = 20;
+  if (name == "orientation_per_experiment") {
+    e["phi_exp1"] = 0.1;
+    e["phi_exp2"] = -0.06;
+    e["phi_exp3"] = 0.08;
+  }
   return e;
 }
 

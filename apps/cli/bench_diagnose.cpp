@@ -87,6 +87,14 @@ void run_diagnose_benchmark(const DiagnoseBenchOptions& o) {
       if (info.draw_side && info.n_params > 1 && (d.seed % 2) == 1) q = 1;
       auto a = truth.effects.as_array();
       a[info.params[q].index] = d.value;
+      // A per-experiment parameter: a different size and sign in each experiment (fixed
+      // factors, so the plan's random draws stay those of the other terms), the largest in
+      // experiment 2.
+      if (info.params[q].experiment != 0) {
+        constexpr double factor[armfit::experiment_slots] = {0.5, 1.0, -0.7};
+        const std::size_t first = info.params[q].index - static_cast<std::size_t>(info.params[q].experiment - 1);
+        for (std::size_t j = 0; j < armfit::experiment_slots; ++j) a[first + j] = d.value * factor[j];
+      }
       truth.effects = armfit::EffectParams<double>::from_array(a);
       truth.effect_names = {d.truth_effect};
     }
