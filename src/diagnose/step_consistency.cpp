@@ -47,7 +47,7 @@ ConsistencyCheck consistency_step(ConfigurationSet& set, const ModelPoint& point
                                   const std::vector<std::size_t>& free_effects, const std::vector<std::size_t>& fit_set,
                                   double alpha, const LocalRunOptions& local, int restarts) {
   ConsistencyCheck check;
-  const ParameterLayout layout(free_effects);
+  const ParameterLayout layout = set.layout(free_effects, fit_set);
   const LinearisedFit lin = set.linearise(point, free_effects, fit_set);
   if (!lin.ok()) return check;
   const std::vector<FitTarget>& all = set.all();

@@ -9,7 +9,7 @@ namespace armfit {
 RefitResult refit_step(const ConfigurationSet& set, const ModelPoint& start,
                        const std::vector<std::size_t>& free_effects, const std::vector<std::size_t>& targets,
                        const LocalRunOptions& local_options, int restarts) {
-  return refit_step(set, start, ParameterLayout(free_effects), targets, local_options, restarts);
+  return refit_step(set, start, set.layout(free_effects, targets), targets, local_options, restarts);
 }
 
 RefitResult refit_step(const ConfigurationSet& set, const ModelPoint& start, const ParameterLayout& layout,

@@ -84,6 +84,8 @@ def parse_result(result, truth):
         if e["name"] != eff["expected"]:
             continue
         for p in e.get("parameters", []):
+            if p.get("held"):  # one experiment's value, that experiment not fitted: no estimate to check
+                continue
             if p["name"] in eff["equivalent"]:
                 lo, hi = p["ci95"]
                 true = eff["equivalent"][p["name"]]
@@ -134,13 +136,11 @@ def run_one(armfit, work, name, mech, subj, seed, u, keep=False, timeout=900, ge
     pdir = os.path.join(work, name)
     out = os.path.join(pdir, "out")
     t0 = time.time()
-    cmd = [armfit, "--subject", os.path.join(pdir, name + ".yaml"), "--out", out, "--no-surfaces", "--threads", "2"]
     try:
-        proc = subprocess.run(cmd, capture_output=True, text=True, timeout=timeout)
-    except subprocess.TimeoutExpired as e:
-        # Recorded as a failed run (exit -1), not the end of the whole evaluation.
-        err = e.stderr.decode(errors="replace") if isinstance(e.stderr, bytes) else (e.stderr or "")
-        proc = subprocess.CompletedProcess(cmd, -1, "", err + "\n[harness] armfit_cli killed after %d s" % timeout)
+        proc = subprocess.run([armfit, "--subject", os.path.join(pdir, name + ".yaml"), "--out", out,
+                               "--no-surfaces", "--threads", "2"], capture_output=True, text=True, timeout=timeout)
+    except subprocess.TimeoutExpired as ex:  # recorded as a failure to run, not fatal to the run
+        proc = subprocess.CompletedProcess(ex.cmd, "timeout", "", f"armfit_cli killed after {timeout} s")
     wall = time.time() - t0
     rec = {"name": name, "mechanism": mech, "expected": truth["effect"]["expected"], "subject": subj,
            "seed": seed, "u": u, "magnitude": truth["effect"]["magnitude"], "shape": truth["effect"]["shape"],
@@ -304,6 +304,7 @@ def main(argv=None):
     ap.add_argument("--report", help="write the markdown report here")
     ap.add_argument("--records", help="write one JSON record per protocol here (JSON lines)")
     ap.add_argument("--keep", action="store_true", help="keep the recordings")
+    ap.add_argument("--timeout", type=float, default=900, help="seconds before armfit_cli is killed (recorded as failed)")
     ap.add_argument("--resume", action="store_true", help="reuse the records of --records already there (same plan)")
     ap.add_argument("--overlap", action="store_true",
                     help="generate the next protocol (one background process) while armfit runs on this one; "
@@ -340,7 +341,8 @@ def main(argv=None):
                 if nxt + 1 < len(pending):  # the next protocol is generated while armfit runs on this one
                     futures[nxt + 1] = ahead.submit(generate_one, a.work, *pending[nxt + 1])
             nxt += 1
-            rec = run_one(a.armfit, a.work, name, mech, subj, seed, u, keep=a.keep, generated=generated)
+            rec = run_one(a.armfit, a.work, name, mech, subj, seed, u, keep=a.keep, timeout=a.timeout,
+                          generated=generated)
             records.append(rec)
             if a.records:
                 with open(a.records, "a") as fh:
