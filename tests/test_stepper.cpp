@@ -259,8 +259,7 @@ TEST_CASE("stepper: a continuous force law is evaluated inside the integration",
     b.step(1e-3, fine);
   }
   CHECK(a.state().theta == Approx(b.state().theta).margin(2e-4));
-  Controller bad = [](double, const StepperState&) -> MuscleCommand { return MuscleCommand::intensity(0.5, 0); };
-  CHECK_THROWS_AS(a.step(1e-3, bad), std::invalid_argument);
+  // A law commanding stimulation integrates the activations (test_stepper_stimulation_law.cpp).
   Controller negative = [](double, const StepperState&) { return MuscleCommand::forces(-1, 0); };
   CHECK_THROWS_AS(a.step(1e-3, negative), std::invalid_argument);
   // The stepper is usable after an exception.
@@ -341,8 +340,8 @@ TEST_CASE("feedforward: the inverse model fed forward reproduces a minimum-jerk 
 
 TEST_CASE("stepper: a diagnosed model's terms act in the stepper as in the free fall", "[stepper]") {
   // Terms reading the time since the release and the rest angle (fading tone, thixotropy)
-  // and a state term (quadratic damping); the stretch reflex reads the delayed state and is
-  // refused.
+  // and a state term (quadratic damping); the stretch reflex, which reads the delayed state,
+  // is in test_stepper_delayed_state.cpp.
   const Subject s = armfit_test::subject(1);
   const PassiveParams<double> p = armfit_test::table3(1);
   EffectParams<double> fx;
@@ -377,9 +376,4 @@ TEST_CASE("stepper: a diagnosed model's terms act in the stepper as in the free 
     CHECK(effect > 1e-2);
     CHECK(worst < 1e-6);
   }
-  EffectParams<double> reflex;
-  reflex["g_r"] = 50;
-  StepperOptions o;
-  o.effects = reflex;
-  CHECK_THROWS_WITH(Stepper(s, p, 0.0, o), Catch::Contains("delayed state"));
 }

@@ -106,7 +106,8 @@ void add_bench_options(CLI::App& app, BenchCommandOptions& o) {
   app.add_option("--table", o.diagnosis.table_file, "--diagnose: also write the Markdown tables to this file");
   app.add_flag("--stepper", o.stepper,
                "Only the stepper benchmarks: a 1-ms control step with stimulation and activation, a 10-s "
-               "closed loop at 1 kHz, and the stepped free fall against the simulator");
+               "closed loop at 1 kHz, the continuous 4-state mode against the held mode, and the stepped free "
+               "fall (without and with a stretch reflex) against the simulator");
 }
 
 int run_bench_command(const BenchCommandOptions& o) {

@@ -140,7 +140,59 @@ int run_stepper_benchmarks(const std::string& subject_file, const std::string& p
                *std::min_element(run_cpu.begin(), run_cpu.end()), *std::max_element(run_cpu.begin(), run_cpu.end()),
                median(rms_errors));
 
-    // 3. Accuracy at the fit's tolerance: a free fall stepped at 1 ms against the simulator.
+    // 3. The four-state continuous mode against the held mode: the same PD law on
+    //    stimulation (tracking the min-jerk movement), sampled at each 1-ms step's start and
+    //    held (two states, exact activation), or evaluated inside the integration (four
+    //    states). Both in the same run, one after the other, so that their ratio is of the
+    //    same machine load.
+    {
+      const armfit::DesiredTrajectory desired = armfit::minimum_jerk(th0, th1, 1.0, 0.5);
+      auto pd = [&desired](double t, const armfit::StepperState& x) {
+        const armfit::DesiredState d = desired(t);
+        const double e = 3.0 * (x.theta - d.theta) + 0.3 * (x.omega - d.omega);
+        return armfit::MuscleCommand::intensity(std::clamp(0.2 + e, 0.0, 1.0), std::clamp(0.2 - e, 0.0, 1.0));
+      };
+      const armfit::Controller law = pd;
+      std::vector<double> held_med, cont_med, ratios, held_steps, cont_steps, cont_switches;
+      for (int r = 0; r < o.runs; ++r) {
+        for (int mode = 0; mode < 2; ++mode) {
+          armfit::Stepper st(subject, params, 0.0);
+          armfit::StepperState x;
+          x.theta = th0;
+          st.set_state(x);
+          std::vector<double> per_step;
+          per_step.reserve(static_cast<std::size_t>(o.steps));
+          long steps = 0, switches = 0;
+          for (int k = 0; k < o.steps; ++k) {
+            const auto t0 = Clock::now();
+            const armfit::StepOutput out = mode == 0 ? st.step(h, pd(st.state().t, st.state())) : st.step(h, law);
+            const std::chrono::duration<double, std::micro> dt = Clock::now() - t0;
+            if (!out.sim.ok()) throw std::runtime_error(std::string("stepper failed: ") + out.sim.message);
+            per_step.push_back(dt.count());
+            steps += out.sim.steps;
+            for (const armfit::SwitchEvent& ev : st.events()) switches += ev.index >= armfit::switch_count;
+          }
+          (mode == 0 ? held_med : cont_med).push_back(median(per_step));
+          (mode == 0 ? held_steps : cont_steps).push_back(static_cast<double>(steps) / o.steps);
+          if (mode == 1) cont_switches.push_back(static_cast<double>(switches));
+        }
+        ratios.push_back(cont_med.back() / held_med.back());
+      }
+      fmt::print("PD law on stimulation, 1-ms steps: held per step (2 states, exact activation) median {:.2f} us "
+                 "(runs {:.2f}-{:.2f}, {:.1f} CVODE steps per step); continuous (4 states) median {:.2f} us "
+                 "(runs {:.2f}-{:.2f}, {:.1f} CVODE steps per step, {:.0f} activation switches per run); "
+                 "ratio continuous / held in the same run: median {:.2f} (runs {:.2f}-{:.2f})\n",
+                 median(held_med), *std::min_element(held_med.begin(), held_med.end()),
+                 *std::max_element(held_med.begin(), held_med.end()), median(held_steps), median(cont_med),
+                 *std::min_element(cont_med.begin(), cont_med.end()), *std::max_element(cont_med.begin(), cont_med.end()),
+                 median(cont_steps), median(cont_switches), median(ratios),
+                 *std::min_element(ratios.begin(), ratios.end()), *std::max_element(ratios.begin(), ratios.end()));
+    }
+
+    // 4. Accuracy at the fit's tolerance: a free fall stepped at 1 ms against the simulator,
+    //    without and with a stretch reflex (g_r 300 N s/m; the stepper's history of the
+    //    delayed state against the simulator's).
+    for (const bool with_reflex : {false, true})
     for (const double rtol : {1e-6, 1e-10})
     for (int e = 1; e <= 3; ++e) {
       armfit::SolverOptions solver;
@@ -148,7 +200,9 @@ int run_stepper_benchmarks(const std::string& subject_file, const std::string& p
       solver.atol = rtol * 1e-2;
       solver.max_steps = 1000000;
       const armfit::Experiment ex = *armfit::experiment_from_number(e);
-      const armfit::ArmModel<double> m = armfit::make_model(subject, params, ex, 0.0);
+      armfit::EffectParams<double> fx;
+      if (with_reflex) fx["g_r"] = 300;
+      const armfit::ArmModel<double> m = armfit::make_model(subject, params, ex, 0.0, fx);
       const double theta0 = armfit::nominal_theta0(ex, subject.limits.theta_lim1);
       const std::vector<double> grid = armfit::uniform_grid(2.0, 1000.0);
       armfit::Simulator sim(solver);
@@ -157,6 +211,7 @@ int run_stepper_benchmarks(const std::string& subject_file, const std::string& p
       armfit::StepperOptions so;
       so.experiment = ex;
       so.solver = solver;
+      so.effects = fx;
       armfit::Stepper st(subject, params, armfit::posture_angle(ex), so);
       armfit::StepperState x;
       x.theta = theta0;
@@ -169,9 +224,10 @@ int run_stepper_benchmarks(const std::string& subject_file, const std::string& p
         worst = std::max(worst, std::fabs(out.state.theta - ref.theta[k]));
         events += out.sim.events;
       }
-      fmt::print("free fall, experiment {}, stepped at 1 ms vs Simulator::simulate (rtol {:.0e}, atol {:.0e}): "
+      fmt::print("free fall{}, experiment {}, stepped at 1 ms vs Simulator::simulate (rtol {:.0e}, atol {:.0e}): "
                  "max |dtheta| {:.2e} rad over 2 s, {} events stepped, {} in the free fall\n",
-                 e, rtol, solver.atol, worst, events, sim.events().size());
+                 with_reflex ? " with stretch reflex (g_r 300)" : "", e, rtol, solver.atol, worst, events,
+                 sim.events().size());
     }
     return 0;
   } catch (const std::exception& e) {

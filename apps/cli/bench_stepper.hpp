@@ -1,6 +1,7 @@
 // armfit_bench's stepper benchmarks (--stepper): one 1-ms control step with stimulation and
-// activation (median over many steps), a 10-s closed-loop run at 1 kHz, and the stepper's
-// agreement with the free-fall simulator at the fit's tolerance.
+// activation (median over many steps), a 10-s closed-loop run at 1 kHz, the continuous
+// four-state mode against the held mode, and the agreement with the free-fall simulator
+// (without and with a stretch reflex).
 #pragma once
 
 #include <string>

@@ -12,6 +12,7 @@
 #include <stdexcept>
 #include <string>
 
+#include "simulate/delay_history.hpp"
 #include "simulate/hermite.hpp"
 #include "simulate/sundials_fixed2.hpp"
 
@@ -99,18 +100,39 @@ constexpr int sign_of(double v) { return (v > 0) - (v < 0); }
 // SUNDIALS' unit roundoff (UNIT_ROUNDOFF of double precision).
 constexpr double uround = DBL_EPSILON;
 
+// Switching functions at most: the model's and the two of the augmented states.
+constexpr int g_max = switch_count + 2;
+
+// One CVODE instance with its vectors and solvers, of the state length dim (2: theta,
+// theta'; 4: with the two augmented states).
+struct SolverSet {
+  int dim = 2;
+  SundialsHandles h;
+  double* y = nullptr;          // N_VGetArrayPointer(h.y)
+  double* ytmp = nullptr;       // N_VGetArrayPointer(h.ytmp)
+  const double* zn1 = nullptr;  // CVODE's Nordsieck column zn[1] = h y'(t_n)
+  double step_bound = 0;        // CVodeSetMaxStep in force (0: none)
+};
+
 }  // namespace
 
 struct Simulator::Impl {
   SolverOptions opt;
-  SundialsHandles h;
-  double* y = nullptr;     // N_VGetArrayPointer(h.y)
-  double* ytmp = nullptr;  // N_VGetArrayPointer(h.ytmp)
+  // The length-2 solver, made with the Simulator; the length-4 one at its first use.
+  SolverSet s2;
+  std::unique_ptr<SolverSet> s4;
+  SolverSet* cur = &s2;  // the one of the current simulation
+  double* y = nullptr;     // cur->y
+  double* ytmp = nullptr;  // cur->ytmp
+  int dim = 2;             // cur->dim
+  int n_g = switch_count;  // switching functions of the current simulation
 
   // Per-simulation workspace, read by the C callbacks through user_data.
   const ArmModel<double>* model = nullptr;
   const ActiveForceFunction* active = nullptr;
   const StateForceFunction* active_state = nullptr;  // instead of active (simulate_from)
+  const AugmentedFunction* augmented = nullptr;      // instead of both (simulate_augmented)
+  AugmentedEval aug{};                               // its last evaluation
   Workspace<double> ws;
   std::exception_ptr callback_error;
   std::string last_message;
@@ -119,73 +141,29 @@ struct Simulator::Impl {
   // Switching-function tracking over the current step [t_lo, t_hi]: values at both ends,
   // and the sign each function had at t_lo (0: not known yet, a function exactly on its
   // surface where the motion started; it takes the sign it first has, without an event).
-  using GArray = std::array<double, switch_count>;
+  // The model's switch_count functions, then those of the augmented states (n_g in all).
+  using GArray = std::array<double, g_max>;
   GArray g_lo{}, g_hi{}, g_mid{};
-  std::array<int, switch_count> s_lo{};
+  std::array<int, g_max> s_lo{};
   double t_lo = 0;
   long g_evals = 0;
   // The ends of the current segment's last steps, for sampling the output grid.
   detail::HermiteHistory hist;
-
-  const double* zn1 = nullptr;  // CVODE's Nordsieck column zn[1] = h y'(t_n)
 
   // Inputs of the candidate terms (armfit/terms/): time since the start of the simulation
   // (the release), the rest angle, and for terms reading the delayed state the muscles'
   // lengthening velocities `lag` earlier, from the accepted history.
   double t_start = 0;
   double lag = 0;         // delay of the delayed state (delayed_state_lag); 0: no history kept
-  double step_bound = 0;  // CVodeSetMaxStep in force (0: none)
-  // Accepted step ends of the whole simulation (t, theta, theta', theta''), in time order.
-  // A switching root appears twice, with the acceleration of the mode before and after it,
-  // so that each interval between two nodes lies within one smooth segment. Its capacity is
-  // kept across simulations (no allocation once it has grown to a simulation's length).
-  struct DelayNode {
-    double t, theta, omega, acc;
-  };
-  std::vector<DelayNode> delay_hist;
-  std::size_t delay_hint = 0;  // interval of the last look-up (the delayed time mostly advances)
+  // Accepted step ends of the whole simulation, for the delayed look-ups: the simulation's
+  // own (cleared at each start, capacity kept), or the caller's (StartState::history),
+  // continued across simulations.
+  detail::DelayHistory own_delay;
+  detail::DelayHistory* delay = &own_delay;
+  bool delay_continued = false;  // delay is the caller's
 
   void push_delay(double t, const double* yv, double acc) {
-    if (lag > 0) delay_hist.push_back({t, yv[0], yv[1], acc});
-  }
-
-  // theta, theta' at td by cubic Hermite interpolation of the delay history; the first node
-  // (rest) before it, the last accepted node after it.
-  void delayed_state(double td, double& theta, double& omega) {
-    const std::vector<DelayNode>& H = delay_hist;
-    const std::size_t n = H.size();
-    if (n == 0) {
-      theta = y[0];
-      omega = 0.0;
-      return;
-    }
-    if (td >= H[n - 1].t) {
-      theta = H[n - 1].theta;
-      omega = H[n - 1].omega;
-      return;
-    }
-    if (td <= H[0].t) {
-      theta = H[0].theta;
-      omega = H[0].omega;
-      return;
-    }
-    // Interval j with H[j].t <= td < H[j + 1].t (the last of equal times: after a root).
-    std::size_t j = std::min(delay_hint, n - 2);
-    while (j > 0 && H[j].t > td) --j;
-    while (j + 2 < n && H[j + 1].t <= td) ++j;
-    delay_hint = j;
-    const DelayNode& a = H[j];
-    const DelayNode& b = H[j + 1];
-    const double dt = b.t - a.t;
-    if (!(dt > 0)) {
-      theta = b.theta;
-      omega = b.omega;
-      return;
-    }
-    const double s = (td - a.t) / dt, s2 = s * s, s3 = s2 * s;
-    const double h00 = 2 * s3 - 3 * s2 + 1, h10 = s3 - 2 * s2 + s, h01 = -2 * s3 + 3 * s2, h11 = s3 - s2;
-    theta = h00 * a.theta + h10 * dt * a.omega + h01 * b.theta + h11 * dt * b.omega;
-    omega = h00 * a.omega + h10 * dt * a.acc + h01 * b.omega + h11 * dt * b.acc;
+    if (lag > 0) delay->push(t, yv[0], yv[1], acc);
   }
 
   // The effect inputs at time t (ws.in); the delayed velocities only if a term reads them.
@@ -193,13 +171,11 @@ struct Simulator::Impl {
     ws.in.t = t - t_start;
     if (!(lag > 0)) return;
     const double td = t - lag;
-    if (td <= t_start) {
+    if (!delay_continued && td <= t_start) {
       ws.in.v_delayed = {0.0, 0.0};  // at rest before the release
       return;
     }
-    double th = 0, om = 0;
-    delayed_state(td, th, om);
-    ws.in.v_delayed = {biceps_path(model->arm, th).dl * om, triceps_path(model->arm, th).dl * om};
+    ws.in.v_delayed = delay->lengthening_velocities(model->arm, td);
   }
 
   // Starts the history of a new segment at the state in y (current mode, active forces).
@@ -214,8 +190,8 @@ struct Simulator::Impl {
   // evaluation of the model).
   bool push_step_end(double t) {
     double hu = 0;
-    if (CVodeGetLastStep(h.cvode, &hu) != CV_SUCCESS || hu == 0) return false;
-    const double yp[2] = {zn1[0] / hu, zn1[1] / hu};
+    if (CVodeGetLastStep(cur->h.cvode, &hu) != CV_SUCCESS || hu == 0) return false;
+    const double yp[2] = {cur->zn1[0] / hu, cur->zn1[1] / hu};
     hist.push(t, y, yp);
     push_delay(t, y, yp[1]);
     return true;
@@ -223,9 +199,8 @@ struct Simulator::Impl {
 
   // The state at t inside the step just taken, on CVODE's interpolating polynomial.
   bool interpolate_cvode(double t, double* out) {
-    if (CVodeGetDky(h.cvode, t, 0, h.ytmp) != CV_SUCCESS) return false;
-    out[0] = ytmp[0];
-    out[1] = ytmp[1];
+    if (CVodeGetDky(cur->h.cvode, t, 0, cur->h.ytmp) != CV_SUCCESS) return false;
+    for (int i = 0; i < dim; ++i) out[i] = ytmp[i];
     return true;
   }
 
@@ -234,7 +209,7 @@ struct Simulator::Impl {
   // the last at least half as long), else CVODE's polynomial (the first steps after a
   // restart).
   bool sample_at(double t, double* out) {
-    if (hist.usable(0.5)) {
+    if (dim == 2 && hist.usable(0.5)) {
       hist.eval(t, out);
       return true;
     }
@@ -242,11 +217,20 @@ struct Simulator::Impl {
   }
 
   explicit Impl(SolverOptions o) : opt(o) {
+    setup(s2, 2);
+    use(s2);
+    events.reserve(static_cast<std::size_t>(opt.max_events) + 1);
+  }
+
+  // Makes the CVODE instance of S for states of length dim (2 or 4).
+  void setup(SolverSet& S, int d) {
+    SundialsHandles& h = S.h;
+    S.dim = d;
     check_flag(SUNContext_Create(nullptr, &h.ctx), "SUNContext_Create");
-    h.y = check_ptr(detail::new_fixed2_vector(h.ctx), "new_fixed2_vector");
+    h.y = check_ptr(d == 2 ? detail::new_fixed2_vector(h.ctx) : detail::new_fixed4_vector(h.ctx), "new_fixed_vector");
     h.ytmp = check_ptr(N_VClone(h.y), "N_VClone");
-    y = N_VGetArrayPointer(h.y);
-    ytmp = N_VGetArrayPointer(h.ytmp);
+    S.y = N_VGetArrayPointer(h.y);
+    S.ytmp = N_VGetArrayPointer(h.ytmp);
     const bool adams = opt.method != IntegrationMethod::bdf_newton;
     h.cvode = check_ptr(CVodeCreate(adams ? CV_ADAMS : CV_BDF, h.ctx), "CVodeCreate");
     check_flag(CVodeInit(h.cvode, &Impl::rhs, 0.0, h.y), "CVodeInit");
@@ -263,7 +247,7 @@ struct Simulator::Impl {
       void* ud = nullptr;
       check_flag(CVodeGetNonlinearSystemData(h.cvode, &tcur, &ypred, &yn, &fn, &gamma, &rl1, &z1, &ud),
                  "CVodeGetNonlinearSystemData");
-      zn1 = detail::fixed2_data(check_ptr(z1, "CVodeGetNonlinearSystemData (zn[1])"));
+      S.zn1 = detail::fixed_data(check_ptr(z1, "CVodeGetNonlinearSystemData (zn[1])"));
     }
     if (opt.method == IntegrationMethod::adams_fixed_point) {
       h.nls = check_ptr(detail::new_cvode_fixed_point_solver(h.ctx, h.y, &Impl::fp_rhs, this),
@@ -278,17 +262,27 @@ struct Simulator::Impl {
     } else {
       h.nls = check_ptr(SUNNonlinSol_Newton(h.y, h.ctx), "SUNNonlinSol_Newton");
       check_flag(CVodeSetNonlinearSolver(h.cvode, h.nls), "CVodeSetNonlinearSolver");
-      h.A = check_ptr(SUNDenseMatrix(2, 2, h.ctx), "SUNDenseMatrix");
-      h.ls = check_ptr(detail::new_dense2_solver(h.ctx), "new_dense2_solver");
+      h.A = check_ptr(SUNDenseMatrix(d, d, h.ctx), "SUNDenseMatrix");
+      h.ls = check_ptr(d == 2 ? detail::new_dense2_solver(h.ctx) : detail::new_dense4_solver(h.ctx), "new_dense_solver");
       check_flag(CVodeSetLinearSolver(h.cvode, h.ls, h.A), "CVodeSetLinearSolver");
       check_flag(CVodeSetJacFn(h.cvode, &Impl::jacobian), "CVodeSetJacFn");
     }
-    events.reserve(static_cast<std::size_t>(opt.max_events) + 1);
+  }
+
+  // Makes S the solver of the following simulation.
+  void use(SolverSet& S) {
+    cur = &S;
+    y = S.y;
+    ytmp = S.ytmp;
+    dim = S.dim;
   }
 
   // Active forces and effect inputs at time t and state (theta, theta').
   void refresh_active_forces(double t, const double* state) {
-    if (active_state && *active_state)
+    if (augmented) {
+      (*augmented)(t, state, aug);
+      ws.fce = aug.fce;
+    } else if (active_state && *active_state)
       ws.fce = (*active_state)(t, state[0], state[1]);
     else
       ws.fce = active && *active ? (*active)(t) : ActiveForces<double>{};
@@ -301,8 +295,12 @@ struct Simulator::Impl {
   bool eval_g(double t, const double* state, double* g) {
     refresh_active_forces(t, state);
     switching_functions(*model, ws.mode, state[0], state[1], ws.fce, g, ws.in);
+    if (augmented) {
+      g[switch_count] = aug.switching[0];
+      g[switch_count + 1] = aug.switching[1];
+    }
     ++g_evals;
-    for (int i = 0; i < switch_count; ++i)
+    for (int i = 0; i < n_g; ++i)
       if (!std::isfinite(g[i])) g_nonfinite = true;
     return !g_nonfinite;
   }
@@ -333,19 +331,20 @@ struct Simulator::Impl {
   // final bracket past the crossing, as CVODE's. Sets t_root, the state there (in h.y), and
   // crossing[i] = +1 / -1 for each function crossing up / down there. Returns false if
   // CVodeGetDky failed or a switching function was not finite (g_nonfinite).
-  bool locate_root(double t_hi, double t_step, double& t_root, std::array<int, switch_count>& crossing) {
+  bool locate_root(double t_hi, double t_step, double& t_root, std::array<int, g_max>& crossing) {
     const double ttol = (std::fabs(t_hi) + std::fabs(t_step)) * uround * 100;
     double tlo = t_lo, thi = t_hi;
     GArray glo = g_lo, ghi = g_hi;
-    std::array<int, switch_count> slo = s_lo;
-    double y_root[2] = {y[0], y[1]};
+    std::array<int, g_max> slo = s_lo;
+    double y_root[4] = {y[0], y[1], 0.0, 0.0};
+    for (int i = 2; i < dim; ++i) y_root[i] = y[i];
     // The function with the largest fraction |g_hi / (g_hi - g_lo)| among those that change
     // sign in (tlo, thi); -1 if none does. `zero` is set if one vanishes at thi.
     auto pick = [&](const GArray& g, bool& zero) {
       int imax = -1;
       double maxfrac = 0;
       zero = false;
-      for (int i = 0; i < switch_count; ++i) {
+      for (int i = 0; i < n_g; ++i) {
         if (slo[i] == 0) continue;
         if (g[i] == 0) {
           zero = true;
@@ -375,7 +374,7 @@ struct Simulator::Impl {
           const double fracint = std::fabs(thi - tlo) / ttol;
           tmid = thi - (fracint > 5 ? 0.1 : 0.5 / fracint) * (thi - tlo);
         }
-        double ymid[2];
+        double ymid[4];
         if (!interpolate_cvode(tmid, ymid) || !eval_g(tmid, ymid, g_mid.data())) return false;
         side_prev = side;
         bool zero_mid = false;
@@ -383,26 +382,24 @@ struct Simulator::Impl {
         if (i_mid >= 0 || zero_mid) {  // the first crossing is in (tlo, tmid]
           thi = tmid;
           ghi = g_mid;
-          y_root[0] = ymid[0];
-          y_root[1] = ymid[1];
+          for (int i = 0; i < dim; ++i) y_root[i] = ymid[i];
           if (i_mid < 0) break;  // a zero exactly at tmid, no sign change before it
           imax = i_mid;
           side = 1;
         } else {  // in (tmid, thi]
           tlo = tmid;
           glo = g_mid;
-          for (int i = 0; i < switch_count; ++i)
+          for (int i = 0; i < n_g; ++i)
             if (slo[i] != 0) slo[i] = sign_of(glo[i]);
           side = 2;
         }
       }
     }
     t_root = thi;
-    for (int i = 0; i < switch_count; ++i)
+    for (int i = 0; i < n_g; ++i)
       crossing[i] = slo[i] != 0 && (ghi[i] == 0 || sign_of(ghi[i]) != slo[i]) ? -slo[i] : 0;
     g_hi = ghi;
-    y[0] = y_root[0];
-    y[1] = y_root[1];
+    for (int i = 0; i < dim; ++i) y[i] = y_root[i];
     return true;
   }
 
@@ -414,6 +411,14 @@ struct Simulator::Impl {
       const double acc = acceleration(*model, ws.mode, s[0], s[1], ws.fce, ws.in);
       d[0] = s[1];
       d[1] = acc;
+      if (augmented) {
+        d[2] = aug.rate[0];
+        d[3] = aug.rate[1];
+        if (!std::isfinite(d[2]) || !std::isfinite(d[3])) {
+          nonfinite_rhs = true;
+          return 1;
+        }
+      }
       if (std::isfinite(acc)) return 0;
       nonfinite_rhs = true;
       return 1;  // recoverable: CVODE retries with a smaller step
@@ -423,7 +428,7 @@ struct Simulator::Impl {
     }
   }
   static int rhs(realtype t, N_Vector yv, N_Vector ydot, void* user_data) noexcept {
-    return static_cast<Impl*>(user_data)->eval_rhs(t, detail::fixed2_data(yv), detail::fixed2_data(ydot));
+    return static_cast<Impl*>(user_data)->eval_rhs(t, detail::fixed_data(yv), detail::fixed_data(ydot));
   }
   // The right-hand side as the fixed-point solver calls it (CVODE does not count these).
   static int fp_rhs(double t, const double* yv, double* f, void* data) noexcept {
@@ -437,6 +442,7 @@ struct Simulator::Impl {
   static int jacobian(realtype t, N_Vector yv, N_Vector /*fy*/, SUNMatrix J, void* user_data,
                       N_Vector, N_Vector, N_Vector) noexcept {
     auto* self = static_cast<Impl*>(user_data);
+    if (self->dim == 4) return self->jacobian_differences(t, yv, J);
     try {
       const double* s = detail::fixed2_data(yv);
       self->refresh_active_forces(t, s);
@@ -452,15 +458,40 @@ struct Simulator::Impl {
     }
   }
 
+  // The Jacobian of the length-4 system by forward differences, column j with CVODE's
+  // increment (cvLsDenseDQJac): sqrt(uround) max(|y_j|, 1 / ewt_j) (the augmented function
+  // is a black box: a control law). Each column costs one right-hand side.
+  int jacobian_differences(double t, N_Vector yv, SUNMatrix J) noexcept {
+    const double* s = detail::fixed_data(yv);
+    double f0[4] = {}, f1[4] = {}, yj[4] = {}, w[4] = {};
+    const int r0 = eval_rhs(t, s, f0);
+    if (r0 != 0) return r0;
+    for (int i = 0; i < 4; ++i) w[i] = opt.rtol * std::fabs(s[i]) + opt.atol;  // 1 / ewt
+    for (int j = 0; j < 4; ++j) {
+      for (int i = 0; i < 4; ++i) yj[i] = s[i];
+      const double inc = std::sqrt(uround) * std::max(std::fabs(s[j]), w[j]);
+      yj[j] += inc;
+      const int r = eval_rhs(t, yj, f1);
+      if (r != 0) return r;
+      for (int i = 0; i < 4; ++i) SM_ELEMENT_D(J, i, j) = (f1[i] - f0[i]) / inc;
+    }
+    return 0;
+  }
+
   static int error_weights(N_Vector yv, N_Vector ewt, void* user_data) noexcept {
     const auto* self = static_cast<const Impl*>(user_data);
-    const double* s = detail::fixed2_data(yv);
-    double* w = detail::fixed2_data(ewt);
+    const double* s = detail::fixed_data(yv);
+    double* w = detail::fixed_data(ewt);
     const double d0 = self->opt.rtol * std::fabs(s[0]) + self->opt.atol;
     const double d1 = self->opt.rtol * std::fabs(s[1]) + self->opt.atol;
     if (!(d0 > 0) || !(d1 > 0)) return -1;  // as CVODE's own check: a weight would be <= 0
     w[0] = 1.0 / d0;
     w[1] = 1.0 / d1;
+    for (int i = 2; i < self->dim; ++i) {
+      const double di = self->opt.rtol * std::fabs(s[i]) + self->opt.atol;
+      if (!(di > 0)) return -1;
+      w[i] = 1.0 / di;
+    }
     return 0;
   }
 
@@ -491,12 +522,13 @@ SimResult Simulator::simulate(const ArmModel<double>& model, double theta0,
   if (t_grid.empty()) throw std::invalid_argument("Simulator::simulate: empty time grid");
   impl_->active_state = nullptr;
   impl_->active = active;
+  impl_->augmented = nullptr;
   StartState start;
   start.theta = theta0;
   start.omega = 0.0;
   start.t_release = t_grid.front();
   start.theta_rest = theta0;
-  return run(model, start, t_grid, out);
+  return run(model, start, t_grid, out, false);
 }
 
 SimResult Simulator::simulate_from(const ArmModel<double>& model, const StartState& start,
@@ -505,12 +537,35 @@ SimResult Simulator::simulate_from(const ArmModel<double>& model, const StartSta
   if (t_grid.empty()) throw std::invalid_argument("Simulator::simulate_from: empty time grid");
   impl_->active_state = active;
   impl_->active = nullptr;
-  return run(model, start, t_grid, out);
+  impl_->augmented = nullptr;
+  return run(model, start, t_grid, out, false);
+}
+
+SimResult Simulator::simulate_augmented(const ArmModel<double>& model, const StartState& start,
+                                        const std::vector<double>& t_grid, Trajectory& out,
+                                        const AugmentedFunction& f) {
+  if (t_grid.empty()) throw std::invalid_argument("Simulator::simulate_augmented: empty time grid");
+  if (!f) throw std::invalid_argument("Simulator::simulate_augmented: empty augmented function");
+  impl_->active_state = nullptr;
+  impl_->active = nullptr;
+  impl_->augmented = &f;
+  struct Reset {  // f is the caller's: not kept past the call
+    Impl& s;
+    ~Reset() { s.augmented = nullptr; }
+  } reset{*impl_};
+  return run(model, start, t_grid, out, true);
 }
 
 SimResult Simulator::run(const ArmModel<double>& model, const StartState& start,
-                         const std::vector<double>& t_grid, Trajectory& out) {
+                         const std::vector<double>& t_grid, Trajectory& out, bool augmented) {
   Impl& s = *impl_;
+  if (augmented && !s.s4) {
+    auto s4 = std::make_unique<SolverSet>();
+    s.setup(*s4, 4);
+    s.s4 = std::move(s4);
+  }
+  s.use(augmented ? *s.s4 : s.s2);
+  s.n_g = augmented ? g_max : switch_count;
   SimResult r;
   s.events.clear();
   s.callback_error = nullptr;
@@ -522,6 +577,21 @@ SimResult Simulator::run(const ArmModel<double>& model, const StartState& start,
   out.t.assign(t_grid.begin(), t_grid.end());
   out.theta.assign(n, std::nan(""));
   out.omega.assign(n, std::nan(""));
+  for (auto& z : out.z) {
+    if (augmented)
+      z.assign(n, std::nan(""));
+    else
+      z.clear();
+  }
+  // Sample k is the state v (of the current length).
+  auto store = [&](std::size_t k, const double* v) {
+    out.theta[k] = v[0];
+    out.omega[k] = v[1];
+    if (augmented) {
+      out.z[0][k] = v[2];
+      out.z[1][k] = v[3];
+    }
+  };
 
   auto fail = [&](SimStatus st, std::string msg) {
     r.status = st;
@@ -547,6 +617,12 @@ SimResult Simulator::run(const ArmModel<double>& model, const StartState& start,
   const double t_end = t_grid.back();
   y[0] = theta0;
   y[1] = start.omega;
+  if (augmented) {
+    if (!std::isfinite(start.z[0]) || !std::isfinite(start.z[1]))
+      return fail(SimStatus::invalid_input, "initial augmented state is not finite");
+    y[2] = start.z[0];
+    y[3] = start.z[1];
+  }
   // The effect inputs: time from the start (the release), rest angle theta0; for terms
   // reading the delayed state the delay history, and steps no longer than the delay, so
   // that the delayed time of every evaluation lies in the accepted history (method of
@@ -560,29 +636,36 @@ SimResult Simulator::run(const ArmModel<double>& model, const StartState& start,
   } catch (const std::invalid_argument& e) {
     return fail(SimStatus::invalid_input, e.what());
   }
-  if (lag > 0 && (start.omega != 0.0 || start.t_release != t))
+  s.delay_continued = start.history != nullptr;
+  s.delay = s.delay_continued ? start.history : &s.own_delay;
+  if (lag > 0 && !s.delay_continued && (start.omega != 0.0 || start.t_release != t))
     return fail(SimStatus::invalid_input,
                 "a term reads the delayed state, whose history before a start in motion is unknown");
-  if (lag != s.step_bound) {
-    if (CVodeSetMaxStep(s.h.cvode, lag) != CV_SUCCESS)
+  // (A root within rounding of the previous simulation's end is its last node.)
+  if (lag > 0 && s.delay_continued && !s.delay->empty() &&
+      std::abs(s.delay->back().t - t) > 1e-10 * std::max(1.0, std::abs(t)))
+    return fail(SimStatus::invalid_input, "the delayed-state history does not end at the start time");
+  if (lag != s.cur->step_bound) {
+    if (CVodeSetMaxStep(s.cur->h.cvode, lag) != CV_SUCCESS)
       return fail(SimStatus::solver_error, "CVodeSetMaxStep failed: " + s.last_message);
-    s.step_bound = lag;
+    s.cur->step_bound = lag;
   }
   s.lag = lag;
-  s.delay_hist.clear();
-  s.delay_hint = 0;
-  if (lag > 0 && s.delay_hist.capacity() == 0) s.delay_hist.reserve(1024);
+  if (!s.delay_continued) s.delay->clear();
+  if (lag > 0 && s.delay->capacity() == 0) s.delay->reserve(1024);
+  // A continued history that is empty starts here: the state before is the start state
+  // (its acceleration is never interpolated: the restart adds the node again, with it).
+  if (lag > 0 && s.delay_continued && s.delay->empty()) s.delay->push(t, y[0], y[1], 0.0);
   s.refresh_active_forces(t, y);
   s.ws.mode = mode_from_state(model, y[0], y[1], s.ws.fce, nullptr, s.ws.in);
-  out.theta[0] = y[0];
-  out.omega[0] = y[1];
+  store(0, y);
 
   // CVODE's counters restart at every CVodeReInit; add each segment's once.
   bool segment_open = false;
   auto add_counters = [&] {
     long v = 0;
-    if (segment_open && CVodeGetNumSteps(s.h.cvode, &v) == CV_SUCCESS) r.steps += v;
-    if (segment_open && CVodeGetNumRhsEvals(s.h.cvode, &v) == CV_SUCCESS) r.rhs_evals += v;
+    if (segment_open && CVodeGetNumSteps(s.cur->h.cvode, &v) == CV_SUCCESS) r.steps += v;
+    if (segment_open && CVodeGetNumRhsEvals(s.cur->h.cvode, &v) == CV_SUCCESS) r.rhs_evals += v;
     segment_open = false;
     r.rhs_evals += s.fp_rhs_evals;
     s.fp_rhs_evals = 0;
@@ -597,20 +680,20 @@ SimResult Simulator::run(const ArmModel<double>& model, const StartState& start,
   // step, without an event, as in CVODE's own root finder: at rest inside a limit zone,
   // theta' and theta'' both vanish, and the noise sign of theta' would otherwise toggle the
   // damper at each restart, a sequence of events 1e-13 s apart.
-  std::array<int, switch_count> crossing{};
+  std::array<int, g_max> crossing{};
   auto restart = [&](double t0) {
     if (!s.eval_g(t0, y, s.g_lo.data())) return CV_RTFUNC_FAIL;
-    for (int i = 0; i < switch_count; ++i) {
+    for (int i = 0; i < s.n_g; ++i) {
       const bool fiat = crossing[i] != 0 && s.g_lo[i] != 0;
       s.s_lo[i] = fiat ? crossing[i] : sign_of(s.g_lo[i]);
       if (fiat) s.g_lo[i] = 0;  // the secant steps of a search start from the root itself
     }
     s.t_lo = t0;
     s.reset_history(t0);
-    int f = CVodeReInit(s.h.cvode, t0, s.h.y);
+    int f = CVodeReInit(s.cur->h.cvode, t0, s.cur->h.y);
     segment_open = f == CV_SUCCESS;
-    if (f == CV_SUCCESS) f = CVodeSetInitStep(s.h.cvode, s.initial_step(t0, t_end));
-    if (f == CV_SUCCESS) f = CVodeSetStopTime(s.h.cvode, t_end);  // never step past t_end
+    if (f == CV_SUCCESS) f = CVodeSetInitStep(s.cur->h.cvode, s.initial_step(t0, t_end));
+    if (f == CV_SUCCESS) f = CVodeSetStopTime(s.cur->h.cvode, t_end);  // never step past t_end
     return f;
   };
   const char* const g_failed = "a switching function is not finite (active forces or parameters)";
@@ -620,10 +703,9 @@ SimResult Simulator::run(const ArmModel<double>& model, const StartState& start,
 
   // Sample i at time tk inside the step just taken (HermiteHistory or CVODE's polynomial).
   auto sample = [&](std::size_t i, double tk) {
-    double v[2] = {0.0, 0.0};
+    double v[4] = {0.0, 0.0, 0.0, 0.0};
     const bool ok = s.sample_at(tk, v);
-    out.theta[i] = v[0];
-    out.omega[i] = v[1];
+    store(i, v);
     return ok;
   };
   auto fail_dky = [&] {
@@ -641,7 +723,7 @@ SimResult Simulator::run(const ArmModel<double>& model, const StartState& start,
   while (k < n) {
     double tret = t;
     s.nonfinite_rhs = false;
-    flag = CVode(s.h.cvode, t_end, s.h.y, &tret, CV_ONE_STEP);
+    flag = CVode(s.cur->h.cvode, t_end, s.cur->h.y, &tret, CV_ONE_STEP);
     if (s.callback_error) {
       add_counters();
       std::rethrow_exception(s.callback_error);
@@ -672,18 +754,17 @@ SimResult Simulator::run(const ArmModel<double>& model, const StartState& start,
       return fail(SimStatus::rhs_failure, g_failed);
     }
     bool crossed = false;
-    for (int i = 0; i < switch_count && !crossed; ++i)
+    for (int i = 0; i < s.n_g && !crossed; ++i)
       crossed = s.s_lo[i] != 0 && (s.g_hi[i] == 0 || sign_of(s.g_hi[i]) != s.s_lo[i]);
     if (!crossed) {
       for (; k < n && t_grid[k] <= tret; ++k) {
         if (t_grid[k] == tret) {
-          out.theta[k] = y[0];
-          out.omega[k] = y[1];
+          store(k, y);
         } else if (!sample(k, t_grid[k])) {
           return fail_dky();
         }
       }
-      for (int i = 0; i < switch_count; ++i) {
+      for (int i = 0; i < s.n_g; ++i) {
         s.g_lo[i] = s.g_hi[i];
         if (s.g_hi[i] != 0) s.s_lo[i] = sign_of(s.g_hi[i]);
       }
@@ -699,14 +780,14 @@ SimResult Simulator::run(const ArmModel<double>& model, const StartState& start,
     if (s.lag > 0) {
       // The step end past the root is not part of the trajectory; the root is, with the
       // acceleration of the mode that led to it (the new mode's is added at the restart).
-      s.delay_hist.pop_back();
+      s.delay->pop_back();
       s.refresh_active_forces(t_root, y);
       s.push_delay(t_root, y, acceleration(model, s.ws.mode, y[0], y[1], s.ws.fce, s.ws.in));
     }
     const double root_tol = 1e-12 * std::max(1.0, std::abs(t_root));
     for (; k < n && t_grid[k] < t_root - root_tol; ++k)
       if (!sample(k, t_grid[k])) return fail_dky();
-    for (int i = 0; i < switch_count; ++i) {
+    for (int i = 0; i < s.n_g; ++i) {
       if (crossing[i] == 0) continue;
       if (static_cast<int>(s.events.size()) >= s.opt.max_events) {
         add_counters();
@@ -725,10 +806,7 @@ SimResult Simulator::run(const ArmModel<double>& model, const StartState& start,
     add_counters();
     segment_steps = 0;
     // A root on (or within rounding of) the next output time is that sample.
-    for (; k < n && t_grid[k] - t <= root_tol; ++k) {
-      out.theta[k] = y[0];
-      out.omega[k] = y[1];
-    }
+    for (; k < n && t_grid[k] - t <= root_tol; ++k) store(k, y);
     if (k < n) {
       flag = restart(t);
       if (flag != CV_SUCCESS)

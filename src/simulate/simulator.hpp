@@ -12,13 +12,16 @@
 //
 // The SUNDIALS objects are of fixed size 2 (sundials_fixed2.hpp): the Debian build of
 // SUNDIALS is unoptimised, and its generic vectors and solver modules cost more than the
-// model on a two-state system.
+// model on a two-state system. simulate_augmented integrates two more states with the arm
+// (the muscles' activations under a continuous stimulation law) on a second CVODE instance
+// of size 4, made at its first use.
 //
 // One Simulator owns one CVODE instance and is reused for any number of simulations: after
 // the first, a simulation allocates nothing (CVodeReInit, preallocated buffers). It is not
 // thread-safe; use one per thread.
 #pragma once
 
+#include <array>
 #include <functional>
 #include <memory>
 #include <string>
@@ -74,9 +77,11 @@ struct SimResult {
   bool ok() const { return status == SimStatus::ok; }
 };
 
-/// Sampled trajectory: theta [rad], theta' [rad/s] at each grid time [s].
+/// Sampled trajectory: theta [rad], theta' [rad/s] at each grid time [s]; z, the augmented
+/// states (simulate_augmented only, empty otherwise).
 struct Trajectory {
   std::vector<double> t, theta, omega;
+  std::array<std::vector<double>, 2> z;
 };
 
 /// Active contractile forces as functions of time [N]; empty for passive movement.
@@ -87,6 +92,27 @@ using ActiveForceFunction = std::function<ActiveForces<double>(double t)>;
 /// feedback controller. Called inside the integration (right-hand side, switching functions).
 using StateForceFunction = std::function<ActiveForces<double>(double t, double theta, double omega)>;
 
+/// What an AugmentedFunction gives at one state.
+struct AugmentedEval {
+  ActiveForces<double> fce{};          ///< contractile forces [N]
+  std::array<double, 2> rate{0, 0};    ///< dz_i/dt of the augmented states
+  /// Switching functions of the augmented states: the integration is stopped where one
+  /// crosses zero, the crossing located like the model's and recorded as an event of index
+  /// switch_count + i, and CVODE restarted there (for a right-hand side that is continuous
+  /// but not smooth across the surface, e.g. a time constant that switches).
+  std::array<double, 2> switching{1, 1};
+};
+
+/// The contractile forces, the rates of two augmented states z and their switching
+/// functions at time t [s] and state y = (theta [rad], theta' [rad/s], z_1, z_2). Called
+/// inside the integration (right-hand side, switching functions); whatever it throws is
+/// rethrown by simulate_augmented once CVODE has returned.
+using AugmentedFunction = std::function<void(double t, const double* y, AugmentedEval& out)>;
+
+namespace detail {
+class DelayHistory;
+}
+
 /// Where simulate_from starts: any state, with the inputs of the candidate terms that read
 /// the time since the release and the rest angle.
 struct StartState {
@@ -94,6 +120,13 @@ struct StartState {
   double omega = 0;       ///< angular velocity [rad/s]
   double t_release = 0;   ///< time of the release [s] (EffectInputs::t counts from it), <= t_grid[0]
   double theta_rest = 0;  ///< rest angle of the terms that read it [rad]
+  std::array<double, 2> z{0, 0};  ///< augmented states at t_grid[0] (simulate_augmented)
+  /// For terms reading the delayed state: the accepted states before t_grid[0], which the
+  /// simulation reads and extends with its own (simulate/delay_history.hpp). Empty, it is
+  /// started at t_grid[0] with the start state as the constant state before it (at rest
+  /// for omega 0); otherwise its last node must be at t_grid[0]. nullptr: the simulation
+  /// keeps its own, and the start must be the release from rest.
+  detail::DelayHistory* history = nullptr;
 };
 
 class Simulator {
@@ -114,11 +147,21 @@ class Simulator {
 
   /// As simulate, from any state: theta, theta' at t_grid[0], with contractile forces that
   /// may depend on the state. Models with terms that read the delayed state are refused
-  /// (invalid_input) unless the start is the release from rest (omega 0, t_release ==
-  /// t_grid[0]): their history before t_grid[0] is not known.
+  /// (invalid_input) unless start.history gives their history before t_grid[0] or the start
+  /// is the release from rest (omega 0, t_release == t_grid[0]).
   SimResult simulate_from(const ArmModel<double>& model, const StartState& start,
                           const std::vector<double>& t_grid, Trajectory& out,
                           const StateForceFunction* active = nullptr);
+
+  /// As simulate_from, with two more states z integrated with (theta, theta'): the state
+  /// y = (theta, theta', z_1, z_2) obeys theta'' = eq. 1 with the contractile forces of `f`,
+  /// z_i' = f's rate_i; f's switching functions are located as events besides the model's
+  /// (index switch_count + i). The error weights of z are 1 / (rtol |z_i| + atol), as the
+  /// mechanical states'. out.z holds z at every grid time. With the Newton methods the
+  /// Jacobian is by forward differences (f is a black box). Throws what f throws.
+  SimResult simulate_augmented(const ArmModel<double>& model, const StartState& start,
+                               const std::vector<double>& t_grid, Trajectory& out,
+                               const AugmentedFunction& f);
 
   /// The switching events located by the last simulate() call, in time order.
   const std::vector<SwitchEvent>& events() const;
@@ -127,7 +170,7 @@ class Simulator {
 
  private:
   SimResult run(const ArmModel<double>& model, const StartState& start,
-                const std::vector<double>& t_grid, Trajectory& out);
+                const std::vector<double>& t_grid, Trajectory& out, bool augmented);
   struct Impl;
   std::unique_ptr<Impl> impl_;
 };

@@ -1,5 +1,6 @@
 #include "simulate/stepper.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 #include <string>
@@ -69,8 +70,8 @@ Stepper::Stepper(const Subject& subject, const PassiveParams<double>& params, do
   model_ = make_model(subject, params, options.experiment, options.m_load, options.effects);
   model_.upper_arm_angle = upper_arm_angle;
   require(model_.J > 0 && std::isfinite(model_.J), "the moment of inertia J must be positive");
-  const double lag = delayed_state_lag(model_.effects);  // throws std::invalid_argument for a bad delay
-  require(!(lag > 0), "terms that read the delayed state are not supported (their history is not kept across steps)");
+  lag_ = delayed_state_lag(model_.effects);  // throws std::invalid_argument for a bad delay
+  locate_switches_ = options.locate_activation_switches;
   muscles_ = options.muscles ? *options.muscles
                              : std::array<MuscleActiveParams<double>, 2>{
                                    default_active_params(Muscle::biceps, subject.arm),
@@ -92,7 +93,7 @@ Stepper::Stepper(const Subject& subject, const PassiveParams<double>& params, do
       const MuscleCommand c = (*law_)(t, s);
       if (c.kind != MuscleCommand::Kind::force)
         throw std::invalid_argument(
-            "Stepper: a continuous control law must command forces; hold stimulation with a ZeroOrderHold");
+            "Stepper: a continuous control law changed its command from forces to stimulation within a step");
       check_command(c);
       return ActiveForces<double>{c.value[0], c.value[1]};
     }
@@ -101,6 +102,33 @@ Stepper::Stepper(const Subject& subject, const PassiveParams<double>& params, do
     for (int i = 0; i < 2; ++i) a[i] = activation_after(muscles_[i].activation, u_[i], a0_[i], t - t0_);
     return contractile_forces(a, theta, omega);
   };
+  aug_fn_ = [this](double t, const double* y, AugmentedEval& out) { augmented_at(t, y, out, nullptr, nullptr); };
+}
+
+void Stepper::augmented_at(double t, const double* y, AugmentedEval& out, MuscleCommand* command,
+                           std::array<double, 2>* excitation) const {
+  StepperState s;
+  s.t = t;
+  s.theta = y[0];
+  s.omega = y[1];
+  // The law and the contractile element see activations in [0, 1]; the rate is of the
+  // integrated value, so an excursion of the order of the tolerance is pulled back.
+  s.activation = {std::clamp(y[2], 0.0, 1.0), std::clamp(y[3], 0.0, 1.0)};
+  const MuscleCommand c = (*law_)(t, s);
+  if (c.kind != MuscleCommand::Kind::stimulation)
+    throw std::invalid_argument(
+        "Stepper: a continuous control law changed its command from stimulation to forces within a step");
+  check_command(c);
+  for (int i = 0; i < 2; ++i) {
+    const RecruitmentParams<double>& r = muscles_[i].recruitment;
+    const double u = recruitment(r, stimulation_pulse_width(r, c.unit, c.value[i]));
+    out.rate[i] = activation_rate(muscles_[i].activation, u, y[2 + i]);
+    // tau switches where u - a changes sign: da/dt is continuous there (zero) but not smooth.
+    out.switching[i] = locate_switches_ ? u - y[2 + i] : 1.0;
+    if (excitation) (*excitation)[i] = u;
+  }
+  out.fce = contractile_forces(s.activation, s.theta, s.omega);
+  if (command) *command = c;
 }
 
 Stepper::~Stepper() = default;
@@ -112,6 +140,7 @@ void Stepper::set_state(const StepperState& s) {
             std::string("activation of the ") + muscle_name(i) + " must be in [0, 1]");
   state_ = s;
   if (t_release_ > s.t) t_release_ = s.t;  // the terms count from a release at or before now
+  history_.clear();  // the next step starts it at s, held constant before
 }
 
 void Stepper::set_release(double t_release, double theta_rest) {
@@ -125,6 +154,13 @@ EffectInputs<double> Stepper::inputs_at(double t) const {
   EffectInputs<double> in;
   in.t = t - t_release_;
   in.theta_rest = theta_rest_;
+  if (lag_ > 0) {
+    if (history_.empty())  // just after set_state: the state held before it
+      in.v_delayed = {biceps_path(model_.arm, state_.theta).dl * state_.omega,
+                      triceps_path(model_.arm, state_.theta).dl * state_.omega};
+    else
+      in.v_delayed = history_.lengthening_velocities(model_.arm, t - lag_);
+  }
   return in;
 }
 
@@ -202,6 +238,14 @@ StepOutput Stepper::advance(double dt, const MuscleCommand* held, const Controll
   const double t0 = state_.t;
   const double t1 = t0 + dt;
   require(t1 > t0, "the step dt is below the time's resolution");
+  // A continuous law commanding stimulation: the four-state system. The kind is the law's
+  // at the step's start (the law is evaluated once more for it).
+  bool augmented = false;
+  if (law) {
+    const MuscleCommand c0 = (*law)(t0, state_);
+    check_command(c0);
+    augmented = c0.kind == MuscleCommand::Kind::stimulation;
+  }
   cmd_ = held;
   law_ = law;
   t0_ = t0;
@@ -218,17 +262,29 @@ StepOutput Stepper::advance(double dt, const MuscleCommand* held, const Controll
   start.omega = state_.omega;
   start.t_release = t_release_;
   start.theta_rest = theta_rest_;
+  start.z = state_.activation;
+  // The delayed look-ups of this step are at t0 - lag or later: older nodes go. What the
+  // step appends is taken back if it fails.
+  if (lag_ > 0) {
+    history_.forget_before(t0 - lag_);
+    start.history = &history_;
+  }
+  const std::size_t history_kept = history_.size();
   StepOutput out;
   if (held) out.command = *held;
   out.excitation = u_;
-  struct Reset {  // the force function reads these only during the integration
+  struct Reset {  // the force functions read these only during the integration
     Stepper& s;
+    std::size_t kept;
+    bool done = false;
     ~Reset() {
       s.cmd_ = nullptr;
       s.law_ = nullptr;
+      if (!done) s.history_.truncate(kept);
     }
-  } reset{*this};
-  out.sim = sim_.simulate_from(model_, start, grid_, traj_, &force_fn_);
+  } reset{*this, history_kept};
+  out.sim = augmented ? sim_.simulate_augmented(model_, start, grid_, traj_, aug_fn_)
+                      : sim_.simulate_from(model_, start, grid_, traj_, &force_fn_);
   events_.assign(sim_.events().begin(), sim_.events().end());
   if (!out.sim.ok()) {
     out.state = state_;
@@ -238,16 +294,27 @@ StepOutput Stepper::advance(double dt, const MuscleCommand* held, const Controll
   next.t = t1;
   next.theta = traj_.theta[1];
   next.omega = traj_.omega[1];
-  if (stim)
+  if (augmented)
+    for (int i = 0; i < 2; ++i) next.activation[i] = std::clamp(traj_.z[i][1], 0.0, 1.0);
+  else if (stim)
     for (int i = 0; i < 2; ++i) next.activation[i] = activation_after(muscles_[i].activation, u_[i], a0_[i], dt);
   else
     next.activation = a0_;
-  const ActiveForces<double> fce = force_fn_(t1, next.theta, next.omega);
+  ActiveForces<double> fce;
+  if (augmented) {
+    const double y[4] = {next.theta, next.omega, traj_.z[0][1], traj_.z[1][1]};
+    AugmentedEval e;
+    augmented_at(t1, y, e, &out.command, &out.excitation);
+    fce = e.fce;
+  } else {
+    fce = force_fn_(t1, next.theta, next.omega);
+  }
+  reset.done = true;
   state_ = next;
   out.state = next;
   out.F_CE = {fce.F_CE1, fce.F_CE2};
   out.torques = torques_at(t1, next.theta, next.omega, fce);
-  if (law) out.command = MuscleCommand::forces(fce.F_CE1, fce.F_CE2);
+  if (law && !augmented) out.command = MuscleCommand::forces(fce.F_CE1, fce.F_CE2);
   return out;
 }
 
