@@ -1,6 +1,6 @@
 // The fixed-size SUNDIALS objects of the simulator (src/simulate/sundials_fixed2.hpp): every
 // N_Vector operation against its definition in the SUNDIALS documentation, and the 2x2
-// linear solver against a direct solution.
+// linear solver against a direct solution; the length-4 vector and 4x4 solver likewise.
 #include <catch2/catch.hpp>
 
 #include <sundials/sundials_context.h>
@@ -9,7 +9,9 @@
 #include <sunmatrix/sunmatrix_dense.h>
 
 #include <cmath>
+#include <array>
 #include <memory>
+#include <type_traits>
 
 #include "simulate/sundials_fixed2.hpp"
 
@@ -146,6 +148,64 @@ TEST_CASE("simulator nvector: the 2x2 direct solver solves with pivoting") {
   SM_ELEMENT_D(A, 0, 1) = 2.0;
   SM_ELEMENT_D(A, 1, 0) = 2.0;
   SM_ELEMENT_D(A, 1, 1) = 4.0;
+  CHECK(SUNLinSolSetup(S, A) == SUNLS_LUFACT_FAIL);
+  SUNLinSolFree(S);
+  SUNMatDestroy(A);
+}
+
+TEST_CASE("simulator nvector: the length-4 vector and the 4x4 solver") {
+  Context c;
+  auto make = [&](std::array<double, 4> v) {
+    N_Vector x = armfit::detail::new_fixed4_vector(c.ctx);
+    REQUIRE(x != nullptr);
+    for (int i = 0; i < 4; ++i) N_VGetArrayPointer(x)[i] = v[static_cast<std::size_t>(i)];
+    return std::unique_ptr<std::remove_pointer_t<N_Vector>, void (*)(N_Vector)>(x, N_VDestroy);
+  };
+  auto x = make({3.0, -4.0, 0.25, 1.0}), y = make({0.5, 2.0, -1.0, 4.0}), z = make({0, 0, 0, 0}),
+       w = make({0.25, 0.5, 2.0, 1.0});
+  const double* zd = N_VGetArrayPointer(z.get());
+  CHECK(armfit::detail::is_fixed4_vector(x.get()));
+  CHECK_FALSE(armfit::detail::is_fixed2_vector(x.get()));
+  CHECK(N_VGetLength(x.get()) == 4);
+  {
+    N_Vector cl = N_VClone(x.get());
+    CHECK(armfit::detail::is_fixed4_vector(cl));
+    N_VDestroy(cl);
+  }
+  N_VLinearSum(2.0, x.get(), -1.0, y.get(), z.get());
+  CHECK((zd[0] == 5.5 && zd[1] == -10.0 && zd[2] == 1.5 && zd[3] == -2.0));
+  CHECK(N_VDotProd(x.get(), y.get()) == 1.5 - 8.0 - 0.25 + 4.0);
+  CHECK(N_VMaxNorm(x.get()) == 4.0);
+  CHECK(N_VMin(x.get()) == -4.0);
+  CHECK(N_VL1Norm(x.get()) == 8.25);
+  // WRMS norm: sqrt(sum (x_i w_i)^2 / 4).
+  CHECK(N_VWrmsNorm(x.get(), w.get()) == Approx(std::sqrt((0.5625 + 4.0 + 0.25 + 1.0) / 4)));
+  double cs[3] = {1.0, -2.0, 0.5};
+  N_Vector X[3] = {x.get(), y.get(), w.get()};
+  REQUIRE(N_VLinearCombination(3, cs, X, z.get()) == 0);
+  CHECK((zd[0] == 3.0 - 1.0 + 0.125 && zd[2] == 0.25 + 2.0 + 1.0 && zd[3] == 1.0 - 8.0 + 0.5));
+
+  // A 4x4 system needing row interchanges, against its known solution.
+  SUNMatrix A = SUNDenseMatrix(4, 4, c.ctx);
+  SUNLinearSolver S = armfit::detail::new_dense4_solver(c.ctx);
+  REQUIRE((A != nullptr && S != nullptr));
+  const double M[4][4] = {{0, 2, 1, 0}, {1, 0, 0, 3}, {4, 1, -1, 0}, {0, 0, 2, 5}};
+  const std::array<double, 4> sol{1.0, -2.0, 0.5, 3.0};
+  std::array<double, 4> rhs{};
+  for (int r = 0; r < 4; ++r)
+    for (int k = 0; k < 4; ++k) {
+      SM_ELEMENT_D(A, r, k) = M[r][k];
+      rhs[static_cast<std::size_t>(r)] += M[r][k] * sol[static_cast<std::size_t>(k)];
+    }
+  auto b = make(rhs), xs = make({0, 0, 0, 0});
+  REQUIRE(SUNLinSolSetup(S, A) == SUNLS_SUCCESS);
+  REQUIRE(SUNLinSolSolve(S, A, xs.get(), b.get(), 0.0) == SUNLS_SUCCESS);
+  for (int i = 0; i < 4; ++i) CHECK(N_VGetArrayPointer(xs.get())[i] == Approx(sol[static_cast<std::size_t>(i)]).margin(1e-14));
+  // Solving in place (x aliasing b).
+  REQUIRE(SUNLinSolSolve(S, A, b.get(), b.get(), 0.0) == SUNLS_SUCCESS);
+  CHECK(N_VGetArrayPointer(b.get())[3] == Approx(3.0));
+  // Singular (row 4 twice row 2): a recoverable setup failure.
+  for (int k = 0; k < 4; ++k) SM_ELEMENT_D(A, 3, k) = 2 * M[1][k];
   CHECK(SUNLinSolSetup(S, A) == SUNLS_LUFACT_FAIL);
   SUNLinSolFree(S);
   SUNMatDestroy(A);
