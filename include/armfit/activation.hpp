@@ -50,8 +50,12 @@ struct RecruitmentParams {
 /// 17:359-411, activation time constant of the order of 10 ms, deactivation several times
 /// slower) as used by Thelen (2003, "Adjustment of muscle mechanics model parameters to
 /// simulate dynamic contractions in older adults", J. Biomech. Eng. 125:70-77) without its
-/// activation-dependent factor. Because the sign of u - a cannot change while u is held,
-/// a held excitation gives the exact exponential a(t) = u + (a0 - u) exp(-t / tau).
+/// activation-dependent factor (Thelen scales both time constants with a; here they are
+/// constant, a departure). Because the sign of u - a cannot change while u is
+/// held, a held excitation gives the exact exponential a(t) = u + (a0 - u) exp(-t / tau).
+/// The switch of tau at u = a leaves da/dt continuous (zero there) but not smooth: its
+/// derivative in a jumps from -1/tau_act to -1/tau_deact. An integrator of a varying u
+/// (Stepper::step with a continuous stimulation law) locates that crossing as an event.
 template <typename T = double>
 struct ActivationParams {
   T tau_act = T(0.010);    ///< activation time constant [s], > 0
@@ -126,13 +130,15 @@ T pulse_width_for_recruitment(const RecruitmentParams<T>& r, const T& u) {
   return r.pw_threshold + v * (r.pw_saturation - r.pw_threshold);
 }
 
-/// The time constant of da/dt at excitation u and activation a [s].
+/// The time constant of da/dt at excitation u and activation a [s]: tau_act if u > a
+/// (activation), tau_deact otherwise (deactivation), as Zajac (1989).
 template <typename T>
 T activation_time_constant(const ActivationParams<T>& p, const T& u, const T& a) {
   return u > a ? p.tau_act : p.tau_deact;
 }
 
-/// da/dt = (u - a) / tau(u, a) [1/s].
+/// da/dt = (u - a) / tau(u, a) [1/s] at excitation u in [0, 1] and activation a in [0, 1]
+/// (first-order activation dynamics, Zajac 1989; see ActivationParams).
 template <typename T>
 T activation_rate(const ActivationParams<T>& p, const T& u, const T& a) {
   return (u - a) / activation_time_constant(p, u, a);
@@ -158,7 +164,8 @@ T excitation_for_activation(const ActivationParams<T>& p, const T& a0, const T& 
   return (a1 - a0 * e) / (T(1) - e);
 }
 
-/// Active force-length relation f_l(l~) = exp(-(l~ - 1)^2 / gamma), l~ = x / l_opt [-].
+/// Active force-length relation f_l(l~) = exp(-(l~ - 1)^2 / gamma), l~ = x / l_opt [-]
+/// (Thelen 2003's Gaussian; see ContractionParams).
 template <typename T>
 T force_length(const ContractionParams<T>& c, const T& l_norm) {
   using std::exp;

@@ -29,6 +29,7 @@ namespace armfit {
 
 namespace detail {
 
+/// Every term's parameters at their defaults (amplitudes zero, shapes at their fixed values).
 template <typename T>
 std::array<T, effect_value_count> default_effect_values() {
   std::array<T, effect_value_count> v{};
@@ -56,12 +57,15 @@ struct EffectParams {
     v = defaults;
   }
 
+  /// The flat values, in catalogue order (the fit's parameter vector).
   const std::array<T, size>& as_array() const { return v; }
+  /// From flat values in the order of as_array().
   static EffectParams from_array(const std::array<T, size>& a) {
     EffectParams e;
     e.v = a;
     return e;
   }
+  /// The same values in scalar type U.
   template <typename U>
   EffectParams<U> cast() const {
     EffectParams<U> e;

@@ -21,6 +21,7 @@ inline std::optional<Experiment> experiment_from_number(long n) {
   return std::nullopt;
 }
 
+/// The experiment's number in the journal (sec. 4.2-4.4): 1, 2 or 3.
 inline int number(Experiment e) { return static_cast<int>(e); }
 
 /// Gravity lever factor G(theta): gravity torque = (m_arm d_arm + m_load d_load) g G(theta).

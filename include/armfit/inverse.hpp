@@ -32,10 +32,11 @@ struct InverseSolution {
   bool saturated = false;
 };
 
-/// The contractile forces and activations of the least total activation that give theta''
-/// = alpha [rad/s^2] at (theta [rad], omega [rad/s]), with both activations at least
-/// co_contraction in [0, 1). `in` are the candidate terms' inputs (time since release, rest
-/// angle).
+/// The contractile forces [N] and activations of the least total activation that give
+/// theta'' = alpha [rad/s^2] at (theta [rad], omega [rad/s]) under eq. 2 with the tensions
+/// of eq. 3 (tau_need = J alpha - sum of the torques with F_CE = 0; see the file comment),
+/// with both activations at least co_contraction in [0, 1). `in` are the candidate terms'
+/// inputs (time since release, rest angle, delayed state).
 template <typename T>
 InverseSolution<T> inverse_muscle_forces(const ArmModel<T>& m, const std::array<MuscleActiveParams<T>, 2>& muscles,
                                          const T& theta, const T& omega, const T& alpha,

@@ -49,6 +49,7 @@ struct ArmModel {
   /// 10, 11). `experiment` still selects the per-experiment parameters of the terms.
   std::optional<double> upper_arm_angle{};
 
+  /// The same model in scalar type U (e.g. Dual, for automatic differentiation).
   template <typename U>
   ArmModel<U> cast() const {
     return {arm.template cast<U>(), limits.template cast<U>(), params.template cast<U>(),
@@ -56,7 +57,10 @@ struct ArmModel {
   }
 };
 
-/// The model of one configuration (experiment, hand load) of a subject.
+/// The model of one configuration of a subject: experiment e (its G(theta), eqs. 2, 10, 11,
+/// and the per-experiment term parameters), hand load m_load [kg] >= 0, J = s.J(m_load)
+/// (eq. 12, or the subject's measured inertia, Table 2), the subject's g [m/s^2] and muscle
+/// torque sign; the passive parameters p (Table 3's seven) and the candidate terms.
 inline ArmModel<double> make_model(const Subject& s, const PassiveParams<double>& p, Experiment e,
                                    double m_load, const EffectParams<double>& effects = {}) {
   return {s.arm, s.limits, p, e, m_load, s.J(m_load), s.gravity, s.sign, effects};
@@ -104,6 +108,7 @@ struct TorqueTerms {
   T limit_terms = T(0);    ///< Acts::limit_torque
   T joint_terms = T(0);    ///< Acts::joint_torque
 
+  /// The sum of the torques, J theta'' of eq. 2 [N m].
   T total() const {
     return gravity + joint_damping + biceps + triceps + lim1 + lim2 + damping_terms + limit_terms +
            joint_terms;
@@ -232,7 +237,8 @@ T gravity_angle(const ArmModel<T>& m, const T& theta) {
   return a;
 }
 
-/// Gravity factor at the model's upper-arm orientation, G(theta + gravity-angle terms).
+/// Gravity factor at the model's upper-arm orientation, G(theta + gravity-angle terms): the
+/// experiment's G (eqs. 2, 10, 11), or sin(. + phi) for a general posture (upper_arm_angle).
 template <typename T>
 T model_gravity_factor(const ArmModel<T>& m, const T& theta) {
   if (m.upper_arm_angle) return gravity_factor_at(*m.upper_arm_angle, gravity_angle(m, theta));
@@ -527,9 +533,15 @@ struct EnergyTerms {
   T triceps;   ///< k_m2 (x_2 - x_20)^2 / 2 while x_2 > x_20
   T limits;    ///< k_lim (theta - theta_lim)^2 / 2 inside a limit zone
 
+  /// The total stored energy [J].
   T total() const { return kinetic + gravity + biceps + triceps + limits; }
 };
 
+/// The energy terms of the model at (theta [rad], theta' [rad/s]) [J]: J theta'^2 / 2, the
+/// gravity potential (m_arm d_arm + m_load d_load) g P(theta) with -dP/dtheta = G (of the
+/// experiment or the general posture), the parallel springs' k_mi (x_i - x_i0)^2 / 2 while
+/// stretched (eq. 3; a slack muscle stores none) and the limit spring's k_lim depth^2 / 2
+/// (eqs. 8-9). The candidate terms are not included (most are not conservative).
 template <typename T>
 EnergyTerms<T> energy_terms(const ArmModel<T>& m, const T& theta, const T& omega) {
   EnergyTerms<T> e;

@@ -54,6 +54,8 @@ MusclePath<T> triceps_path(const ArmGeometry<T>& a, const T& theta) {
   return {l, -a.d21, T(0)};
 }
 
+/// The path of muscle m at elbow angle theta [rad]: biceps_path (eqs. 4-5) or triceps_path
+/// (eqs. 6-7).
 template <typename T>
 MusclePath<T> muscle_path(Muscle m, const ArmGeometry<T>& a, const T& theta) {
   return m == Muscle::biceps ? biceps_path(a, theta) : triceps_path(a, theta);
@@ -71,9 +73,10 @@ T natural_length(Muscle m, const ArmGeometry<T>& a) {
   return m == Muscle::biceps ? a.x10 : a.x20;
 }
 
-/// Spring k_mi and damper b_mi of muscle i.
+/// Parallel spring k_mi of muscle i (eq. 3) [N/m].
 template <typename T>
 T muscle_spring(Muscle m, const PassiveParams<T>& p) { return m == Muscle::biceps ? p.k_m1 : p.k_m2; }
+/// Parallel damper b_mi of muscle i (eq. 3) [N s/m].
 template <typename T>
 T muscle_damper(Muscle m, const PassiveParams<T>& p) { return m == Muscle::biceps ? p.b_m1 : p.b_m2; }
 

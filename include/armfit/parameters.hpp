@@ -74,12 +74,14 @@ inline constexpr std::array<ParamSpec, 7> passive_parameters = {{
 }};
 
 namespace detail {
+/// The names of a parameter description array, in its order.
 template <std::size_t N>
 constexpr std::array<std::string_view, N> spec_names(const std::array<ParamSpec, N>& s) {
   std::array<std::string_view, N> out{};
   for (std::size_t i = 0; i < N; ++i) out[i] = s[i].name;
   return out;
 }
+/// The SI units of a parameter description array, in its order.
 template <std::size_t N>
 constexpr std::array<std::string_view, N> spec_units(const std::array<ParamSpec, N>& s) {
   std::array<std::string_view, N> out{};
@@ -106,10 +108,13 @@ struct PassiveParams {
   /// Their SI units, in the same order.
   static constexpr std::array<std::string_view, size> units = detail::spec_units(passive_parameters);
 
+  /// The values in the order of `names` (b_arm, k_m1, b_m1, k_m2, b_m2, k_lim, b_lim).
   std::array<T, size> as_array() const { return {b_arm, k_m1, b_m1, k_m2, b_m2, k_lim, b_lim}; }
+  /// From values in the order of as_array().
   static PassiveParams from_array(const std::array<T, size>& v) {
     return {v[0], v[1], v[2], v[3], v[4], v[5], v[6]};
   }
+  /// The same values in scalar type U.
   template <typename U>
   PassiveParams<U> cast() const {
     return {U(b_arm), U(k_m1), U(b_m1), U(k_m2), U(b_m2), U(k_lim), U(b_lim)};

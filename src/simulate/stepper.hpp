@@ -40,12 +40,15 @@ struct MuscleCommand {
   StimulationUnit unit = StimulationUnit::intensity;  ///< for stimulation
   std::array<double, 2> value{0.0, 0.0};  ///< forces [N] or stimulation ([0, 1] or [us])
 
+  /// Contractile forces F_CE of biceps and triceps [N], >= 0.
   static MuscleCommand forces(double F_biceps, double F_triceps) {
     return {Kind::force, StimulationUnit::intensity, {F_biceps, F_triceps}};
   }
+  /// Normalised stimulation intensities in [0, 1] (pulse width q pw_max, then recruitment).
   static MuscleCommand intensity(double q_biceps, double q_triceps) {
     return {Kind::stimulation, StimulationUnit::intensity, {q_biceps, q_triceps}};
   }
+  /// Stimulation pulse widths [us], >= 0 (recruitment saturates above pw_saturation).
   static MuscleCommand pulse_width(double pw_biceps_us, double pw_triceps_us) {
     return {Kind::stimulation, StimulationUnit::pulse_width_us, {pw_biceps_us, pw_triceps_us}};
   }
@@ -82,9 +85,9 @@ class ZeroOrderHold {
   /// period [s] > 0; the first sample is at the first step's start. Throws
   /// std::invalid_argument for a period that is not positive and finite.
   ZeroOrderHold(Controller law, double period);
-  double period() const { return period_; }
+  double period() const { return period_; }     ///< the control period [s]
   long samples() const { return evaluations_; }  ///< evaluations of the law so far
-  const MuscleCommand& held() const { return held_; }
+  const MuscleCommand& held() const { return held_; }  ///< the command held now
 
  private:
   friend class Stepper;
