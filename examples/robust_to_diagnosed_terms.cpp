@@ -20,7 +20,8 @@
 // 16 % above the measured 0.138 kg m). A diagnosed parameters file would give the same terms;
 // the engine had no reader for one when this was written. The joint-limit stiffening is left
 // out because the movement stays 10 deg inside both limits, where it is zero; the stretch
-// reflex because the stepper refuses terms that read the delayed state.
+// reflex because the stepper refused terms reading the delayed state when this was written
+// (it steps them now, docs/stepper.md; the numbers in docs/library.md are without it).
 //
 // Writes out_dir/robust_to_diagnosed_terms.csv (per 1-ms period: time, desired angle, the
 // angle of runs 1-3, the pulse widths of runs 1-3) and out_dir/robust_to_diagnosed_terms.png
