@@ -151,7 +151,8 @@ class Stepper {
 
   /// Advances by dt with the continuous feedback law evaluated inside the integration (at
   /// every right-hand side and switching-function evaluation). The kind of command the law
-  /// gives at the step's start holds for the step (a change throws std::invalid_argument):
+  /// gives at the step's start (one more evaluation there) holds for the step (a change
+  /// throws std::invalid_argument):
   /// forces act directly (activations unchanged); stimulation drives the activation
   /// dynamics da_i/dt = (u_i - a_i) / tau(u_i, a_i) (activation_rate), integrated with
   /// (theta, theta') in one four-state system, each a_i = u_i crossing (where tau switches
