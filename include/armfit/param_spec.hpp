@@ -5,6 +5,8 @@
 // file writers read one table instead of keeping their own copies.
 #pragma once
 
+#include <array>
+#include <cstddef>
 #include <string_view>
 
 namespace armfit {
@@ -32,6 +34,13 @@ struct ParamSpec {
   int side;                ///< -1: both; 0 / 1: biceps / triceps (muscle places), extension / flexion (limit)
   bool two_sided;          ///< plausible with either sign (phys range taken for |value|)
   std::string_view doc = {};  ///< what it is, in a few words (reports, parameters files)
+  /// Shape parameters: the values the diagnosis profiles it over when its term is a
+  /// candidate (the first grid_size of grid, ascending; `value` among them). None: held at value.
+  std::array<double, 5> grid = {};
+  std::size_t grid_size = 0;
 };
+
+/// Whether the diagnosis chooses this parameter from its grid (a shape with two or more values).
+constexpr bool profiled(const ParamSpec& p) { return p.kind == ParamKind::shape && p.grid_size > 1; }
 
 }  // namespace armfit

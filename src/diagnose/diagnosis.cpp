@@ -13,6 +13,7 @@
 #include "diagnose/configurations.hpp"
 #include "diagnose/parameter_layout.hpp"
 #include "diagnose/residuals.hpp"
+#include "diagnose/shape_grid.hpp"
 #include "diagnose/step_accept.hpp"
 #include "diagnose/step_consistency.hpp"
 #include "diagnose/step_describe.hpp"
@@ -43,7 +44,23 @@ struct Tried {
   RefitResult fit;
   Analysis analysis;
   double val = -1;  // mean MAE on the held-out configurations
+  std::vector<ModelPoint> variants;  // its refits at the shape-grid points tried (fit.point among them)
 };
+
+// Parameters the candidate `effect` adds: its fitted ones, and its profiled shapes when
+// they are chosen from their grids.
+std::size_t added_parameters(std::size_t effect, const DiagnosisOptions& opt) {
+  return opt.profile_shapes ? counted_parameters(effect) : effect_catalogue()[effect].n_params;
+}
+
+// The profiled shapes of term `effect` at `e`, with their grids.
+std::vector<ShapeChoice> shape_choices(const EffectParams<double>& e, std::size_t effect) {
+  std::vector<ShapeChoice> out;
+  for (const EffectParameterInfo& p : profiled_shapes(effect))
+    out.push_back({std::string(p.name), std::string(p.unit), e.v[p.index],
+                   std::vector<double>(p.grid.begin(), p.grid.begin() + static_cast<long>(p.grid_size))});
+  return out;
+}
 
 // One round of screen, refit, test, validate and accept on the base model `s.current`.
 // Returns whether a term was accepted (then `s` holds the new model and its analysis).
@@ -54,10 +71,11 @@ bool run_round(ConfigurationSet& set, Search& s, DiagnosisRound& round, Diagnosi
   const double base_val = mean_mae_on(s.analysis.residuals, s.hold_set);
   const auto base_active = active_effects(s.current.effects);
   std::size_t p_free = PassiveParams<>::size;
-  for (std::size_t e : base_active) p_free += effect_catalogue()[e].n_params;
+  for (std::size_t e : base_active) p_free += added_parameters(e, opt);
 
   const ScreenResult screen = screen_step(
-      screening_problem_of(set.subject(), set.all(), s.analysis.moments, s.current), s.current, opt);
+      screening_problem_of(set.subject(), set.all(), s.analysis.moments, s.current, opt.profile_shapes), s.current,
+      opt);
   const double alpha_each = per_candidate_alpha(opt.alpha, screen.n_refit);
   // The base model's cross-validation once per round, each candidate's after its refit.
   // (Computed on first need in a second pass when the screen chose none.)
@@ -79,14 +97,34 @@ bool run_round(ConfigurationSet& set, Search& s, DiagnosisRound& round, Diagnosi
     const EffectInfo& info = effect_catalogue()[t.score.effect];
     say(fmt::format("diagnosis: refitting with {}", info.name));
     const auto free = with_effect(base_active, t.score.effect);
-    ModelPoint start = s.current;
-    start.effects = t.score.estimate;
-    t.fit = refit_step(set, start, free, s.fit_set, opt.local, opt.refit_restarts);
-    t.analysis = set.analyse(t.fit.point, false);
-    const ResidualTotals tot = totals_on(t.analysis.residuals, s.fit_set);
+    // The profile: the screen's best grid points refitted, the lowest chi2 kept (ties: the
+    // screen's order). Without profiled shapes, the one start.
+    std::vector<EffectParams<double>> starts{t.score.estimate};
+    for (const ShapeVariant& v : t.score.variants)
+      if (static_cast<int>(starts.size()) < std::max(opt.shape_refits, 1) &&
+          !same_shapes(v.estimate, t.score.estimate, t.score.effect))
+        starts.push_back(v.estimate);
+    ResidualTotals tot;
+    for (std::size_t v = 0; v < starts.size() && (v == 0 || !set.stopped()); ++v) {
+      ModelPoint start = s.current;
+      start.effects = starts[v];
+      RefitResult fit = refit_step(set, start, free, s.fit_set, opt.local, opt.refit_restarts);
+      Analysis analysis = set.analyse(fit.point, false);
+      const ResidualTotals vt = totals_on(analysis.residuals, s.fit_set);
+      t.variants.push_back(fit.point);
+      if (v == 0 || vt.chi2 < tot.chi2) {
+        tot = vt;
+        t.fit = std::move(fit);
+        t.analysis = std::move(analysis);
+      }
+    }
     t.val = mean_mae_on(t.analysis.residuals, s.hold_set);
-    const NestedFTest test = nested_f_test(base_tot.chi2, tot.chi2, base_tot.n_eff, p_free, info.n_params);
+    const std::size_t q = added_parameters(t.score.effect, opt);
+    const NestedFTest test = nested_f_test(base_tot.chi2, tot.chi2, base_tot.n_eff, p_free, q);
     CandidateResult& c = round.candidates[k];
+    c.shapes = shape_choices(t.fit.point.effects, t.score.effect);
+    c.shape_variants_screened = static_cast<int>(t.score.variants.size());
+    c.shape_variants_refitted = static_cast<int>(t.variants.size());
     c.refitted = true;
     c.mae = mean_mae_on(t.analysis.residuals, s.fit_set);
     c.chi2 = tot.chi2;
@@ -97,7 +135,12 @@ bool run_round(ConfigurationSet& set, Search& s, DiagnosisRound& round, Diagnosi
     c.outcome = test_outcome(test, alpha);
     if (always_validate || c.outcome == CandidateOutcome::significant) {
       if (base_cv.empty()) base_cv = cross_validate(set, s.current, base_active, s.every);
-      const CrossValidation cv = compare_folds(base_cv, cross_validate(set, t.fit.point, free, s.every));
+      // Each fold chooses the shape variant on its own training configurations.
+      std::vector<std::size_t> chosen;
+      const CrossValidation cv =
+          compare_folds(base_cv, cross_validate_choosing(set, t.variants, free, s.every, &chosen));
+      for (std::size_t f : chosen)
+        if (!same_shapes(t.variants[f].effects, t.fit.point.effects, t.score.effect)) ++c.cv_folds_other_shape;
       c.cv_folds = cv.folds;
       c.cv_folds_improved = cv.folds_improved;
       c.cv_mae_base = cv.mae_base;
@@ -121,11 +164,12 @@ bool run_round(ConfigurationSet& set, Search& s, DiagnosisRound& round, Diagnosi
       a.name = std::string(info.name);
       a.physics = std::string(info.physics);
       a.params = term_estimates(set, t.fit.point, free, s.fit_set, t.score.effect);
+      a.shapes = c.shapes;
       a.mae_before = base_mae;
       a.mae_after = c.mae;
       a.validation_mae_before = c.cv_mae_base;
       a.validation_mae_after = c.cv_mae;
-      a.evidence = evidence_of(c, base_tot, info.n_params, base_val, t.val);
+      a.evidence = evidence_of(c, base_tot, added_parameters(t.score.effect, opt), base_val, t.val);
       a.passive_after = t.fit.point.passive;
       a.fitted_with_exp1 = s.exp1_in_fit;
       d.effects.push_back(a);

@@ -90,6 +90,14 @@ struct EffectParameterEstimate {
   double value = 0, se = 0, ci_low = 0, ci_high = 0;
 };
 
+/// A shape parameter of a term (a delay, a threshold, a smoothing width, a fade time) as the
+/// diagnosis chose it from its grid (ParamSpec::grid; diagnose/shape_grid.hpp).
+struct ShapeChoice {
+  std::string name, unit;
+  double value = 0;
+  std::vector<double> grid;  ///< the values it was chosen from
+};
+
 /// Why a candidate was accepted or not (the report says it in words, candidate_reason in
 /// report/diagnosis_report.hpp, from these codes and the candidate's numbers).
 enum class CandidateOutcome {
@@ -120,6 +128,11 @@ struct CandidateResult {
   /// Refitted in the round's second pass: none of the screen's choices was accepted, so the
   /// rest of the catalogue was refitted too (DiagnosisOptions::refit_beyond_screen).
   bool beyond_screen = false;
+  /// Its profiled shapes at the refit kept (the lowest chi2 of those refitted); the number
+  /// of grid points (variants) the screen scored and the refit tried; and the folds of the
+  /// cross-validation whose training configurations chose another variant than all of them did.
+  std::vector<ShapeChoice> shapes;
+  int shape_variants_screened = 0, shape_variants_refitted = 0, cv_folds_other_shape = 0;
   bool accepted = false;
   CandidateOutcome outcome = CandidateOutcome::not_refitted;  ///< why it was accepted or not
 };
@@ -142,6 +155,7 @@ struct AcceptedEffect {
   std::string name;
   std::string physics;
   std::vector<EffectParameterEstimate> params;
+  std::vector<ShapeChoice> shapes;  ///< its profiled shapes as chosen (held in the final model)
   double mae_before = 0, mae_after = 0;                       ///< fitted configurations [rad]
   /// Unseen data: the cross-validation's mean MAE (each configuration predicted from a fit
   /// without it), without and with the term [rad].
@@ -228,6 +242,11 @@ struct DiagnosisOptions {
   LocalRunOptions local = refit_run_options();  ///< optimiser runs of the refits
   int refit_restarts = 1;       ///< restarts after the first run of a refit
   bool check_consistency = true;  ///< fit each load and experiment alone (absorbed effects)
+  /// Profile a candidate's shapes over their grids (diagnose/shape_grid.hpp): the screen
+  /// scores every grid point, the best `shape_refits` are refitted and the lowest chi2 kept;
+  /// each profiled shape counts as a parameter in the F-test. Off: shapes held at their values.
+  bool profile_shapes = true;
+  int shape_refits = 2;
   /// Catalogue terms not to consider (names): to rule out physics known to be absent, or to
   /// see what the diagnosis says of an effect outside the catalogue.
   std::vector<std::string> excluded_terms;

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "diagnose/shape_grid.hpp"
 #include "fit/optimizer.hpp"
 
 namespace armfit {
@@ -55,7 +56,7 @@ std::vector<double> column(const Subject& subject, const FitTarget& t, const Smo
 }  // namespace
 
 ScreeningProblem build_screening_problem(const Subject& subject, const std::vector<ScreeningRows>& rows,
-                                         const ModelPoint& point, std::size_t stride) {
+                                         const ModelPoint& point, std::size_t stride, bool profile_shapes) {
   ScreeningProblem p;
   // Which samples are used.
   std::vector<std::vector<std::size_t>> used(rows.size());
@@ -94,6 +95,16 @@ ScreeningProblem build_screening_problem(const Subject& subject, const std::vect
   p.effect_columns.resize(effect_count);
   for (std::size_t e = 0; e < effect_count; ++e)
     p.effect_columns[e].resize(n, static_cast<Eigen::Index>(cat[e].n_params));
+  // The other grid points of the candidates' shapes (a term in the model keeps its shapes).
+  p.shape_points.resize(effect_count);
+  p.shape_columns.resize(effect_count);
+  for (std::size_t e = 0; e < effect_count; ++e) {
+    if (!profile_shapes || effect_active(point.effects, e)) continue;
+    for (const EffectParams<double>& g : shape_grid(point.effects, e))
+      if (!same_shapes(g, point.effects, e)) p.shape_points[e].push_back(g);
+    p.shape_columns[e].assign(p.shape_points[e].size(),
+                              Eigen::MatrixXd(n, static_cast<Eigen::Index>(cat[e].n_params)));
+  }
 
   Eigen::Index row = 0;
   for (std::size_t c = 0; c < rows.size(); ++c) {
@@ -107,6 +118,15 @@ ScreeningProblem build_screening_problem(const Subject& subject, const std::vect
       for (std::size_t q = 0; q < cat[e].n_params; ++q)
         ecols[e].push_back(column(subject, t, s, point, PassiveParams<>::size + cat[e].params[q].index,
                                   0.01 * cat[e].params[q].scale));
+    std::vector<std::vector<std::vector<std::vector<double>>>> scols(effect_count);
+    for (std::size_t e = 0; e < effect_count; ++e)
+      for (const EffectParams<double>& g : p.shape_points[e]) {
+        const ModelPoint at{point.passive, g};
+        scols[e].emplace_back();
+        for (std::size_t q = 0; q < cat[e].n_params; ++q)
+          scols[e].back().push_back(column(subject, t, s, at, PassiveParams<>::size + cat[e].params[q].index,
+                                           0.01 * cat[e].params[q].scale));
+      }
     for (std::size_t k : used[c]) {
       p.design.y[row] = m.dM[k];
       p.design.w_sqrt[row] = 1 / m.dM_noise[k];
@@ -114,6 +134,10 @@ ScreeningProblem build_screening_problem(const Subject& subject, const std::vect
       for (std::size_t e = 0; e < effect_count; ++e)
         for (std::size_t q = 0; q < cat[e].n_params; ++q)
           p.effect_columns[e](row, static_cast<Eigen::Index>(q)) = ecols[e][q][k];
+      for (std::size_t e = 0; e < effect_count; ++e)
+        for (std::size_t g = 0; g < scols[e].size(); ++g)
+          for (std::size_t q = 0; q < cat[e].n_params; ++q)
+            p.shape_columns[e][g](row, static_cast<Eigen::Index>(q)) = scols[e][g][q][k];
       p.row_config[static_cast<std::size_t>(row)] = c;
       p.row_sample[static_cast<std::size_t>(row)] = k;
       ++row;
@@ -129,12 +153,23 @@ std::vector<CandidateScore> screen_candidates(const ScreeningProblem& problem, c
   if (problem.design.y.size() == 0) return out;
   const double rss_base = problem.design.rss(problem.base);
   const double total = problem.design.total > 0 ? problem.design.total : 1;
-  const auto current = point.effects.as_array();
   const Eigen::Index nb = problem.base.cols();
   for (std::size_t e = 0; e < effect_count; ++e) {
     if (effect_active(point.effects, e)) continue;
     const EffectInfo& info = cat[e];
-    CandidateScore best{e, 0.0, point.effects};
+    CandidateScore best{e, 0.0, point.effects, {}};
+    // The point's shapes first, then the other grid points (screening.hpp).
+    std::vector<const Eigen::MatrixXd*> columns{&problem.effect_columns[e]};
+    std::vector<EffectParams<double>> shapes{point.effects};
+    if (e < problem.shape_points.size())
+      for (std::size_t g = 0; g < problem.shape_points[e].size(); ++g) {
+        columns.push_back(&problem.shape_columns[e][g]);
+        shapes.push_back(problem.shape_points[e][g]);
+      }
+    for (std::size_t g = 0; g < columns.size(); ++g) {
+    ShapeVariant variant{0.0, shapes[g]};
+    bool any_feasible = false;
+    const auto current = shapes[g].as_array();
     // Every non-empty subset of the term's parameters; an estimate out of bounds makes the
     // subset infeasible (its parameter then stays at the current value, a smaller subset).
     const unsigned subsets = 1u << info.n_params;
@@ -145,7 +180,7 @@ std::vector<CandidateScore> screen_candidates(const ScreeningProblem& problem, c
       Eigen::MatrixXd X(problem.base.rows(), nb + static_cast<Eigen::Index>(qs.size()));
       X.leftCols(nb) = problem.base;
       for (std::size_t i = 0; i < qs.size(); ++i)
-        X.col(nb + static_cast<Eigen::Index>(i)) = problem.effect_columns[e].col(static_cast<Eigen::Index>(qs[i]));
+        X.col(nb + static_cast<Eigen::Index>(i)) = columns[g]->col(static_cast<Eigen::Index>(qs[i]));
       Eigen::VectorXd beta;
       const double rss = problem.design.rss(X, &beta);
       bool feasible = true;
@@ -158,10 +193,20 @@ std::vector<CandidateScore> screen_candidates(const ScreeningProblem& problem, c
       }
       if (!feasible) continue;
       const double score = (rss_base - rss) / total;
-      if (score > best.score) {
-        best.score = score;
-        best.estimate = EffectParams<double>::from_array(est);
+      if (!any_feasible || score > variant.score) {
+        any_feasible = true;
+        variant.score = score;
+        variant.estimate = EffectParams<double>::from_array(est);
       }
+    }
+    if (any_feasible) best.variants.push_back(variant);
+    }
+    std::stable_sort(best.variants.begin(), best.variants.end(),
+                     [](const ShapeVariant& a, const ShapeVariant& b) { return a.score > b.score; });
+    // The best variant, if it explains anything (as before: a score of 0 keeps the point's effects).
+    if (!best.variants.empty() && best.variants.front().score > 0) {
+      best.score = best.variants.front().score;
+      best.estimate = best.variants.front().estimate;
     }
     out.push_back(best);
   }

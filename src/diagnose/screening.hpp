@@ -35,10 +35,19 @@ struct ScreeningRows {
   const MomentDeviation* moment = nullptr;
 };
 
+/// One variant of a candidate (a point of its shapes' grid, shape_grid.hpp) as screened.
+struct ShapeVariant {
+  double score = 0;                   ///< as CandidateScore::score, with these shapes
+  EffectParams<double> estimate{};    ///< the point's effects with these shapes and the term's estimate
+};
+
 struct CandidateScore {
   std::size_t effect = 0;             ///< catalogue index
   double score = 0;                   ///< fraction of the weighted dM variance explained beyond the base
   EffectParams<double> estimate{};    ///< the point's effects with this term's estimate added
+  /// Its shape variants with a feasible estimate, best first (the best is score, estimate);
+  /// one (the point's shapes) for a term without profiled shapes.
+  std::vector<ShapeVariant> variants;
 };
 
 /// The design (rows) and the columns of the base parameters (the seven passive ones and the
@@ -47,17 +56,24 @@ struct ScreeningProblem {
   WeightedDesign design;
   Eigen::MatrixXd base;                                  ///< base columns
   std::vector<Eigen::MatrixXd> effect_columns;           ///< per catalogue term (its parameters' columns)
+  /// Per catalogue term not in the point, the other points of its shapes' grid
+  /// (shape_grid.hpp) and its columns there; empty for a term without profiled shapes.
+  std::vector<std::vector<EffectParams<double>>> shape_points;
+  std::vector<std::vector<Eigen::MatrixXd>> shape_columns;
   std::vector<std::size_t> row_config;                   ///< configuration of each row
   std::vector<std::size_t> row_sample;                   ///< its sample index in that configuration
 };
 
 /// Builds the problem; rows every `stride` samples, skipping the first and last 0.05 s of a
-/// configuration (one-sided smoothing) and samples without a noise estimate.
+/// configuration (one-sided smoothing) and samples without a noise estimate; with
+/// `profile_shapes` also the columns at the other points of the candidates' shape grids.
 ScreeningProblem build_screening_problem(const Subject& subject, const std::vector<ScreeningRows>& rows,
-                                         const ModelPoint& point, std::size_t stride = 2);
+                                         const ModelPoint& point, std::size_t stride = 2,
+                                         bool profile_shapes = false);
 
 /// Scores the catalogue terms not yet in `point` (those with a non-zero amplitude count as
-/// in: effect_active), best first. Ties are broken by catalogue order.
+/// in: effect_active), best first, each at the best point of its shapes' grid. Ties are
+/// broken by catalogue order (and within a term by grid order).
 std::vector<CandidateScore> screen_candidates(const ScreeningProblem& problem, const ModelPoint& point);
 
 }  // namespace armfit

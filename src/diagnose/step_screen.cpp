@@ -21,10 +21,11 @@ ScreenResult screen_step(const ScreeningProblem& problem, const ModelPoint& poin
 }
 
 ScreeningProblem screening_problem_of(const Subject& subject, const std::vector<FitTarget>& configurations,
-                                      const std::vector<MomentDeviation>& moments, const ModelPoint& point) {
+                                      const std::vector<MomentDeviation>& moments, const ModelPoint& point,
+                                      bool profile_shapes) {
   std::vector<ScreeningRows> rows;
   for (std::size_t i = 0; i < configurations.size(); ++i) rows.push_back({&configurations[i], &moments[i]});
-  return build_screening_problem(subject, rows, point);
+  return build_screening_problem(subject, rows, point, 2, profile_shapes);
 }
 
 }  // namespace armfit

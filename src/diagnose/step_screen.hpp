@@ -22,8 +22,10 @@ struct ScreenResult {
 /// above 1e-3 and at least `options.refit_score_ratio` times the best score.
 ScreenResult screen_step(const ScreeningProblem& problem, const ModelPoint& point, const DiagnosisOptions& options);
 
-/// The screening problem of every configuration at `point` from their moment deviations.
+/// The screening problem of every configuration at `point` from their moment deviations
+/// (with the candidates' shape grids if `profile_shapes`).
 ScreeningProblem screening_problem_of(const Subject& subject, const std::vector<FitTarget>& configurations,
-                                      const std::vector<MomentDeviation>& moments, const ModelPoint& point);
+                                      const std::vector<MomentDeviation>& moments, const ModelPoint& point,
+                                      bool profile_shapes = false);
 
 }  // namespace armfit

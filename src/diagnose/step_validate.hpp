@@ -18,6 +18,18 @@ std::vector<double> cross_validate(const ConfigurationSet& set, const ModelPoint
                                    const std::vector<std::size_t>& free_effects,
                                    const std::vector<std::size_t>& configs);
 
+/// Cross-validation of a candidate whose shapes were profiled: `variants` are its refits at
+/// several points of its shapes' grid (shape_grid.hpp). Each fold chooses its variant on its
+/// own training configurations (the one whose linearised refit to them has the lowest mean
+/// MAE there) and predicts the left-out configuration with it, so the shape choice never sees
+/// the configuration it is judged on. The left-out MAE per fold, in `configs` order, and in
+/// `chosen` (if given) each fold's variant; empty if a sensitivity failed. With one variant,
+/// cross_validate.
+std::vector<double> cross_validate_choosing(const ConfigurationSet& set, const std::vector<ModelPoint>& variants,
+                                            const std::vector<std::size_t>& free_effects,
+                                            const std::vector<std::size_t>& configs,
+                                            std::vector<std::size_t>* chosen = nullptr);
+
 /// The folds of the base model and of the candidate compared.
 struct CrossValidation {
   int folds = 0;            ///< 0: not compared (a fold list empty, or of other lengths)

@@ -82,6 +82,23 @@ json mismatch_json(const Mismatch& m) {
           {"explained_by", text_or_null(m.explained_by)}};
 }
 
+json shapes_json(const std::vector<ShapeChoice>& shapes) {
+  json out = json::array();
+  for (const ShapeChoice& s : shapes) {
+    json grid = json::array();
+    for (double g : s.grid) grid.push_back(num(g));
+    out.push_back({{"name", s.name}, {"unit", s.unit}, {"value", num(s.value)}, {"grid", grid}});
+  }
+  return out;
+}
+
+// "reflex_delay = 0.1 s, reflex_threshold = 0.15 m/s"
+std::string shapes_text(const std::vector<ShapeChoice>& shapes) {
+  std::string out;
+  for (const ShapeChoice& s : shapes) out += fmt::format("{}{} = {:.4g} {}", out.empty() ? "" : ", ", s.name, s.value, s.unit);
+  return out;
+}
+
 json effect_json(const AcceptedEffect& e) {
   json params = json::array();
   for (const EffectParameterEstimate& p : e.params)
@@ -94,6 +111,7 @@ json effect_json(const AcceptedEffect& e) {
   return {{"name", e.name},
           {"physics", e.physics},
           {"parameters", params},
+          {"shapes", shapes_json(e.shapes)},
           {"mae_before", num(e.mae_before)},
           {"mae_after", num(e.mae_after)},
           {"validation_mae_before", num(e.validation_mae_before)},
@@ -131,6 +149,10 @@ json candidate_json(const CandidateResult& c) {
           {"cv_folds", c.cv_folds},
           {"cv_folds_improved", c.cv_folds_improved},
           {"beyond_screen", c.beyond_screen},
+          {"shapes", shapes_json(c.shapes)},
+          {"shape_variants_screened", c.shape_variants_screened},
+          {"shape_variants_refitted", c.shape_variants_refitted},
+          {"cv_folds_other_shape", c.cv_folds_other_shape},
           {"accepted", c.accepted},
           {"reason", candidate_reason(c)}};
 }
@@ -404,7 +426,8 @@ std::vector<std::string> diagnosis_summary(const Diagnosis& d) {
     for (const auto& p : a.params)
       values += fmt::format("{}{} = {:.4g} (95 % CI {:.4g} to {:.4g}) {}", values.empty() ? "" : ", ", p.name,
                             p.value, p.ci_low, p.ci_high, p.unit);
-    s.push_back(fmt::format("Missing physics: {}. Added {} with {}{}.", a.physics, a.name, values,
+    s.push_back(fmt::format("Missing physics: {}. Added {} with {}{}{}.", a.physics, a.name, values,
+                            a.shapes.empty() ? "" : "; shape chosen from its grid: " + shapes_text(a.shapes),
                             a.fitted_with_exp1 ? ", fitted on all three experiments" : ""));
     s.push_back(fmt::format(
         "MAE on the fitted configurations {:.4f} -> {:.4f} rad; on unseen data {:.4f} -> {:.4f} rad "
@@ -605,6 +628,15 @@ std::string format_diagnosis_text(const Diagnosis& d, const std::string& subject
       for (const EffectParameterEstimate& p : e.params)
         put(fmt::format("| {} [{}] | {} | {} | [{}, {}] |\n", cell(p.name), cell(p.unit), g3(p.value),
                         g3(p.se), g3(p.ci_low), g3(p.ci_high)));
+      put("\n");
+    }
+    if (!e.shapes.empty()) {
+      put("| shape | chosen | grid profiled over |\n|---|---|---|\n");
+      for (const ShapeChoice& sc : e.shapes) {
+        std::string grid;
+        for (double g : sc.grid) grid += (grid.empty() ? "" : ", ") + g3(g);
+        put(fmt::format("| {} [{}] | {} | {} |\n", cell(sc.name), cell(sc.unit), g3(sc.value), grid));
+      }
       put("\n");
     }
     put(fmt::format("- MAE on the fitted configurations: {}\n", mae_change(e.mae_before, e.mae_after)));

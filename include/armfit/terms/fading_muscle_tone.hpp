@@ -20,7 +20,8 @@ struct FadingMuscleTone {
   static constexpr std::array<ParamSpec, 3> params{{
       amplitude("F_fade1", "N", 0, 200, 2, 1, 30, 0),
       amplitude("F_fade2", "N", 0, 200, 2, 1, 30, 1),
-      fixed_shape("tau_fade", "s", 0.3, 0.05, 2, 0.02),  // relaxation time after release
+      // relaxation time after release: within the first swing to over several
+      profiled_shape("tau_fade", "s", 0.3, 0.05, 2, 0.02, {0.1, 0.3, 0.8}),
   }};
 
   template <typename T>

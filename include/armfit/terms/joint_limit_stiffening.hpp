@@ -19,7 +19,8 @@ struct JointLimitStiffening {
   static constexpr std::array<ParamSpec, 3> params{{
       amplitude("k_lim_exp1", "N m/rad", 0, 1000, 20, 5, 300, 0),
       amplitude("k_lim_exp2", "N m/rad", 0, 1000, 20, 5, 300, 1),
-      fixed_shape("theta_s", "rad", 0.1, 0.01, 1, 0.01),  // exponential depth scale
+      // exponential depth scale: ligaments stiffening within 2 to 12 deg of the limit
+      profiled_shape("theta_s", "rad", 0.1, 0.01, 1, 0.01, {0.04, 0.1, 0.2}),
   }};
 
   template <typename T>

@@ -19,7 +19,8 @@ struct MusclePassiveNonlinear {
   static constexpr std::array<ParamSpec, 3> params{{
       amplitude("k_e1", "N/m", 0, 5000, 100, 10, 300, 0),
       amplitude("k_e2", "N/m", 0, 5000, 100, 10, 300, 1),
-      fixed_shape("s0_ratio", "1", 0.1, 0.02, 0.5, 0.01),  // s0 / x_i0: exponential strain scale
+      // s0 / x_i0: exponential strain scale, steep (5 %) to gradual (20 %)
+      profiled_shape("s0_ratio", "1", 0.1, 0.02, 0.5, 0.01, {0.05, 0.1, 0.2}),
   }};
 
   template <typename T>

@@ -16,8 +16,10 @@ struct StretchReflex {
   enum : std::size_t { g_r, delay, threshold };
   static constexpr std::array<ParamSpec, 3> params{{
       amplitude("g_r", "N s/m", 0, 2000, 20, 10, 300),
-      fixed_shape("reflex_delay", "s", 0.05, 0.02, 0.2, 0.005),        // latency
-      fixed_shape("reflex_threshold", "m/s", 0.05, 0, 0.5, 0.01),     // lengthening-velocity threshold
+      // latency: short (spinal, 25-50 ms) to long-latency (75-150 ms) stretch reflexes
+      profiled_shape("reflex_delay", "s", 0.05, 0.02, 0.2, 0.005, {0.03, 0.05, 0.075, 0.1, 0.15}),
+      // lengthening-velocity threshold: from any stretch to fast stretch only (spasticity)
+      profiled_shape("reflex_threshold", "m/s", 0.05, 0, 0.5, 0.01, {0, 0.025, 0.05, 0.1, 0.15}),
   }};
   /// The parameter that is the delay of the delayed state this term reads.
   static constexpr std::size_t delay_param = delay;

@@ -58,6 +58,19 @@ constexpr ParamSpec fixed_shape(std::string_view name, std::string_view unit, do
   return {name, unit, lower, upper, scale, lower, upper, ParamKind::shape, false, false, value, -1, false, {}};
 }
 
+/// A shape parameter held at `value` in a fit, which the diagnosis profiles over `grid` (a
+/// few physiologically spaced values, ascending, `value` among them) when its term is a
+/// candidate: the term's amplitudes are refitted at each grid point and the best kept.
+template <std::size_t G>
+constexpr ParamSpec profiled_shape(std::string_view name, std::string_view unit, double value, double lower,
+                                   double upper, double scale, const double (&grid)[G]) {
+  static_assert(G >= 2 && G <= 5, "a profile grid has 2 to 5 values");
+  ParamSpec p = fixed_shape(name, unit, value, lower, upper, scale);
+  for (std::size_t i = 0; i < G; ++i) p.grid[i] = grid[i];
+  p.grid_size = G;
+  return p;
+}
+
 /// An amplitude with one value per experiment, held at zero (not fitted).
 constexpr ParamSpec fixed_per_experiment(std::string_view name, std::string_view unit, double lower,
                                          double upper, double scale, double phys_low, double phys_high) {

@@ -17,7 +17,8 @@ struct Thixotropy {
   enum : std::size_t { k_thix, tau_thix };
   static constexpr std::array<ParamSpec, 2> params{{
       amplitude("k_thix", "N m/rad", 0, 50, 0.5, 0.2, 6),
-      fixed_shape("tau_thix", "s", 0.2, 0.02, 2, 0.02),  // fade time after release
+      // fade time after release: loosening within a swing to over a few
+      profiled_shape("tau_thix", "s", 0.2, 0.02, 2, 0.02, {0.08, 0.2, 0.5}),
   }};
 
   template <typename T>
