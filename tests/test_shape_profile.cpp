@@ -57,6 +57,13 @@ TEST_CASE("shape grids: each profiled shape's grid holds its fixed value, ascend
       CHECK_FALSE(p.fitted);
     }
     CHECK(armfit::counted_parameters(e) == info.n_params + armfit::profiled_shapes(e).size());
+    // At the fixed shapes (the catalogue's hypothesis) only the fitted parameters count; moved, all.
+    const armfit::EffectParams<double> defaults;
+    CHECK(armfit::fixed_shapes(defaults, e));
+    CHECK(armfit::counted_parameters(e, defaults) == info.n_params);
+    for (const armfit::EffectParams<double>& g : armfit::shape_grid(defaults, e))
+      CHECK(armfit::counted_parameters(e, g) ==
+            (armfit::fixed_shapes(g, e) ? info.n_params : armfit::counted_parameters(e)));
     const auto grid = armfit::shape_grid(armfit::EffectParams<double>{}, e);
     CHECK(grid.size() == combinations);
     // Every combination once: no two points with the same shapes.

@@ -47,10 +47,10 @@ struct Tried {
   std::vector<ModelPoint> variants;  // its refits at the shape-grid points tried (fit.point among them)
 };
 
-// Parameters the candidate `effect` adds: its fitted ones, and its profiled shapes when
-// they are chosen from their grids.
-std::size_t added_parameters(std::size_t effect, const DiagnosisOptions& opt) {
-  return opt.profile_shapes ? counted_parameters(effect) : effect_catalogue()[effect].n_params;
+// Parameters the term `effect` adds with its shapes as in `at`: its fitted ones, and its
+// profiled shapes when the data moved them from their fixed values (shape_grid.hpp).
+std::size_t added_parameters(std::size_t effect, const EffectParams<double>& at, const DiagnosisOptions& opt) {
+  return opt.profile_shapes ? counted_parameters(effect, at) : effect_catalogue()[effect].n_params;
 }
 
 // The profiled shapes of term `effect` at `e`, with their grids.
@@ -71,7 +71,7 @@ bool run_round(ConfigurationSet& set, Search& s, DiagnosisRound& round, Diagnosi
   const double base_val = mean_mae_on(s.analysis.residuals, s.hold_set);
   const auto base_active = active_effects(s.current.effects);
   std::size_t p_free = PassiveParams<>::size;
-  for (std::size_t e : base_active) p_free += added_parameters(e, opt);
+  for (std::size_t e : base_active) p_free += added_parameters(e, s.current.effects, opt);
 
   const ScreenResult screen = screen_step(
       screening_problem_of(set.subject(), set.all(), s.analysis.moments, s.current, opt.profile_shapes), s.current,
@@ -97,30 +97,39 @@ bool run_round(ConfigurationSet& set, Search& s, DiagnosisRound& round, Diagnosi
     const EffectInfo& info = effect_catalogue()[t.score.effect];
     say(fmt::format("diagnosis: refitting with {}", info.name));
     const auto free = with_effect(base_active, t.score.effect);
-    // The profile: the screen's best grid points refitted, the lowest chi2 kept (ties: the
-    // screen's order). Without profiled shapes, the one start.
+    // The profile: the screen's best `shape_refits` grid points and the fixed shapes (if the
+    // screen found them feasible) refitted; kept is the most significant, each tested with
+    // its own parameter count (ties: the lower chi2, then the screen's order). Without
+    // profiled shapes, the one start.
     std::vector<EffectParams<double>> starts{t.score.estimate};
+    const auto add_start = [&](const EffectParams<double>& e) {
+      for (const EffectParams<double>& x : starts)
+        if (same_shapes(x, e, t.score.effect)) return;
+      starts.push_back(e);
+    };
     for (const ShapeVariant& v : t.score.variants)
-      if (static_cast<int>(starts.size()) < std::max(opt.shape_refits, 1) &&
-          !same_shapes(v.estimate, t.score.estimate, t.score.effect))
-        starts.push_back(v.estimate);
+      if (static_cast<int>(starts.size()) < std::max(opt.shape_refits, 1)) add_start(v.estimate);
+    for (const ShapeVariant& v : t.score.variants)
+      if (fixed_shapes(v.estimate, t.score.effect)) add_start(v.estimate);
     ResidualTotals tot;
+    NestedFTest test;
     for (std::size_t v = 0; v < starts.size() && (v == 0 || !set.stopped()); ++v) {
       ModelPoint start = s.current;
       start.effects = starts[v];
       RefitResult fit = refit_step(set, start, free, s.fit_set, opt.local, opt.refit_restarts);
       Analysis analysis = set.analyse(fit.point, false);
       const ResidualTotals vt = totals_on(analysis.residuals, s.fit_set);
+      const std::size_t vq = added_parameters(t.score.effect, fit.point.effects, opt);
+      const NestedFTest vtest = nested_f_test(base_tot.chi2, vt.chi2, base_tot.n_eff, p_free, vq);
       t.variants.push_back(fit.point);
-      if (v == 0 || vt.chi2 < tot.chi2) {
+      if (v == 0 || vtest.p < test.p || (vtest.p == test.p && vt.chi2 < tot.chi2)) {
         tot = vt;
+        test = vtest;
         t.fit = std::move(fit);
         t.analysis = std::move(analysis);
       }
     }
     t.val = mean_mae_on(t.analysis.residuals, s.hold_set);
-    const std::size_t q = added_parameters(t.score.effect, opt);
-    const NestedFTest test = nested_f_test(base_tot.chi2, tot.chi2, base_tot.n_eff, p_free, q);
     CandidateResult& c = round.candidates[k];
     c.shapes = shape_choices(t.fit.point.effects, t.score.effect);
     c.shape_variants_screened = static_cast<int>(t.score.variants.size());
@@ -169,7 +178,7 @@ bool run_round(ConfigurationSet& set, Search& s, DiagnosisRound& round, Diagnosi
       a.mae_after = c.mae;
       a.validation_mae_before = c.cv_mae_base;
       a.validation_mae_after = c.cv_mae;
-      a.evidence = evidence_of(c, base_tot, added_parameters(t.score.effect, opt), base_val, t.val);
+      a.evidence = evidence_of(c, base_tot, added_parameters(t.score.effect, t.fit.point.effects, opt), base_val, t.val);
       a.passive_after = t.fit.point.passive;
       a.fitted_with_exp1 = s.exp1_in_fit;
       d.effects.push_back(a);

@@ -13,6 +13,16 @@ std::size_t counted_parameters(std::size_t effect) {
   return effect_catalogue()[effect].n_params + profiled_shapes(effect).size();
 }
 
+std::size_t counted_parameters(std::size_t effect, const EffectParams<double>& at) {
+  return fixed_shapes(at, effect) ? effect_catalogue()[effect].n_params : counted_parameters(effect);
+}
+
+bool fixed_shapes(const EffectParams<double>& e, std::size_t effect) {
+  for (const EffectParameterInfo& p : profiled_shapes(effect))
+    if (e.v[p.index] != p.value) return false;
+  return true;
+}
+
 std::vector<EffectParams<double>> shape_grid(const EffectParams<double>& base, std::size_t effect) {
   std::vector<EffectParams<double>> out{base};
   for (const EffectParameterInfo& p : profiled_shapes(effect)) {
