@@ -13,6 +13,7 @@
 #include "diagnose/configurations.hpp"
 #include "diagnose/parameter_layout.hpp"
 #include "diagnose/residuals.hpp"
+#include "diagnose/shape_grid.hpp"
 #include "diagnose/step_accept.hpp"
 #include "diagnose/step_consistency.hpp"
 #include "diagnose/step_describe.hpp"
@@ -43,8 +44,24 @@ struct Tried {
   RefitResult fit;
   Analysis analysis;
   double val = -1;  // mean MAE on the held-out configurations
-  std::size_t added = 0;  // parameters the term adds to the base model's
+  std::size_t added = 0;  // parameters the term adds to the base model's (as tested)
+  std::vector<ModelPoint> variants;  // its refits at the shape-grid points tried (fit.point among them)
 };
+
+// Profiled shapes of the term `effect` counted as parameters with its shapes as in `at`: all
+// of them when the data moved them from their fixed values, else none (shape_grid.hpp).
+std::size_t moved_shapes(std::size_t effect, const EffectParams<double>& at, const DiagnosisOptions& opt) {
+  return opt.profile_shapes ? counted_parameters(effect, at) - effect_catalogue()[effect].n_params : 0;
+}
+
+// The profiled shapes of term `effect` at `e`, with their grids.
+std::vector<ShapeChoice> shape_choices(const EffectParams<double>& e, std::size_t effect) {
+  std::vector<ShapeChoice> out;
+  for (const EffectParameterInfo& p : profiled_shapes(effect))
+    out.push_back({std::string(p.name), std::string(p.unit), e.v[p.index],
+                   std::vector<double>(p.grid.begin(), p.grid.begin() + static_cast<long>(p.grid_size))});
+  return out;
+}
 
 // One round of screen, refit, test, validate and accept on the base model `s.current`.
 // Returns whether a term was accepted (then `s` holds the new model and its analysis).
@@ -54,11 +71,14 @@ bool run_round(ConfigurationSet& set, Search& s, DiagnosisRound& round, Diagnosi
   const double base_mae = mean_mae_on(s.analysis.residuals, s.fit_set);
   const double base_val = mean_mae_on(s.analysis.residuals, s.hold_set);
   const auto base_active = active_effects(s.current.effects);
-  // Parameters counted as the fit sees them (a per-experiment one once per fitted experiment).
-  const std::size_t p_free = set.layout(base_active, s.fit_set).size();
+  // Parameters counted as the fit sees them (a per-experiment one once per fitted experiment),
+  // and the profiled shapes the data moved.
+  std::size_t p_free = set.layout(base_active, s.fit_set).size();
+  for (std::size_t e : base_active) p_free += moved_shapes(e, s.current.effects, opt);
 
   const ScreenResult screen = screen_step(
-      screening_problem_of(set.subject(), set.all(), s.analysis.moments, s.current), s.current, opt);
+      screening_problem_of(set.subject(), set.all(), s.analysis.moments, s.current, opt.profile_shapes), s.current,
+      opt);
   const double alpha_each = per_candidate_alpha(opt.alpha, screen.n_refit);
   // The base model's cross-validation once per round, each candidate's after its refit.
   // (Computed on first need in a second pass when the screen chose none.)
@@ -80,15 +100,46 @@ bool run_round(ConfigurationSet& set, Search& s, DiagnosisRound& round, Diagnosi
     const EffectInfo& info = effect_catalogue()[t.score.effect];
     say(fmt::format("diagnosis: refitting with {}", info.name));
     const auto free = with_effect(base_active, t.score.effect);
-    ModelPoint start = s.current;
-    start.effects = t.score.estimate;
-    t.fit = refit_step(set, start, free, s.fit_set, opt.local, opt.refit_restarts);
-    t.analysis = set.analyse(t.fit.point, false);
-    const ResidualTotals tot = totals_on(t.analysis.residuals, s.fit_set);
+    // The profile: the screen's best `shape_refits` grid points and the fixed shapes (if the
+    // screen found them feasible) refitted; kept is the most significant, each tested with
+    // its own parameter count (ties: the lower chi2, then the screen's order). Without
+    // profiled shapes, the one start.
+    std::vector<EffectParams<double>> starts{t.score.estimate};
+    const auto add_start = [&](const EffectParams<double>& e) {
+      for (const EffectParams<double>& x : starts)
+        if (same_shapes(x, e, t.score.effect)) return;
+      starts.push_back(e);
+    };
+    for (const ShapeVariant& v : t.score.variants)
+      if (static_cast<int>(starts.size()) < std::max(opt.shape_refits, 1)) add_start(v.estimate);
+    for (const ShapeVariant& v : t.score.variants)
+      if (fixed_shapes(v.estimate, t.score.effect)) add_start(v.estimate);
+    // The term's fitted parameters as the fit sees them; net of a term it contains.
+    const std::size_t layout_added = set.layout(free, s.fit_set).size() - set.layout(base_active, s.fit_set).size();
+    ResidualTotals tot;
+    NestedFTest test;
+    for (std::size_t v = 0; v < starts.size() && (v == 0 || !set.stopped()); ++v) {
+      ModelPoint start = s.current;
+      start.effects = starts[v];
+      RefitResult fit = refit_step(set, start, free, s.fit_set, opt.local, opt.refit_restarts);
+      Analysis analysis = set.analyse(fit.point, false);
+      const ResidualTotals vt = totals_on(analysis.residuals, s.fit_set);
+      const std::size_t vq = layout_added + moved_shapes(t.score.effect, fit.point.effects, opt);
+      const NestedFTest vtest = nested_f_test(base_tot.chi2, vt.chi2, base_tot.n_eff, p_free, vq);
+      t.variants.push_back(fit.point);
+      if (v == 0 || vtest.p < test.p || (vtest.p == test.p && vt.chi2 < tot.chi2)) {
+        tot = vt;
+        test = vtest;
+        t.added = vq;
+        t.fit = std::move(fit);
+        t.analysis = std::move(analysis);
+      }
+    }
     t.val = mean_mae_on(t.analysis.residuals, s.hold_set);
-    t.added = set.layout(free, s.fit_set).size() - p_free;
-    const NestedFTest test = nested_f_test(base_tot.chi2, tot.chi2, base_tot.n_eff, p_free, t.added);
     CandidateResult& c = round.candidates[k];
+    c.shapes = shape_choices(t.fit.point.effects, t.score.effect);
+    c.shape_variants_screened = static_cast<int>(t.score.variants.size());
+    c.shape_variants_refitted = static_cast<int>(t.variants.size());
     c.refitted = true;
     c.mae = mean_mae_on(t.analysis.residuals, s.fit_set);
     c.chi2 = tot.chi2;
@@ -99,7 +150,12 @@ bool run_round(ConfigurationSet& set, Search& s, DiagnosisRound& round, Diagnosi
     c.outcome = test_outcome(test, alpha);
     if (always_validate || c.outcome == CandidateOutcome::significant) {
       if (base_cv.empty()) base_cv = cross_validate(set, s.current, base_active, s.every);
-      const CrossValidation cv = compare_folds(base_cv, cross_validate(set, t.fit.point, free, s.every));
+      // Each fold chooses the shape variant on its own training configurations.
+      std::vector<std::size_t> chosen;
+      const CrossValidation cv =
+          compare_folds(base_cv, cross_validate_choosing(set, t.variants, free, s.every, &chosen));
+      for (std::size_t f : chosen)
+        if (!same_shapes(t.variants[f].effects, t.fit.point.effects, t.score.effect)) ++c.cv_folds_other_shape;
       c.cv_folds = cv.folds;
       c.cv_folds_improved = cv.folds_improved;
       c.cv_mae_base = cv.mae_base;
@@ -123,6 +179,7 @@ bool run_round(ConfigurationSet& set, Search& s, DiagnosisRound& round, Diagnosi
       a.name = std::string(info.name);
       a.physics = std::string(info.physics);
       a.params = term_estimates(set, t.fit.point, free, s.fit_set, t.score.effect);
+      a.shapes = c.shapes;
       a.mae_before = base_mae;
       a.mae_after = c.mae;
       a.validation_mae_before = c.cv_mae_base;
