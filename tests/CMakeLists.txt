@@ -8,15 +8,21 @@ target_link_libraries(armfit_tests PRIVATE armfit::engine armfit_warnings Catch2
   yaml-cpp)
 target_compile_definitions(armfit_tests PRIVATE
   ARMFIT_SOURCE_DIR="${PROJECT_SOURCE_DIR}" ARMFIT_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data")
-catch_discover_tests(armfit_tests)
+# Test cases tagged [no_asan] repeat, at many times the cost, paths that other tests take
+# under the sanitizers; they get the label no_asan (CI's sanitizer run leaves them out).
+catch_discover_tests(armfit_tests TEST_SPEC "~[no_asan]")
+catch_discover_tests(armfit_tests TEST_SPEC "[no_asan]" PROPERTIES LABELS no_asan)
 
 # The diagnosis on the demo datasets (data/demo): one test per dataset, label "demo" (each
-# runs a full fit and diagnosis, 10-30 s).
+# runs a full fit and diagnosis, 10-60 s); only those tagged [sanitized] run under the
+# sanitizers, the others get the label demo_no_asan (label filters are regular expressions:
+# -L demo selects all, -LE no_asan leaves these out).
 add_executable(armfit_demo_tests main.cpp demo/test_demo_diagnosis.cpp demo/test_final_model.cpp)
 target_link_libraries(armfit_demo_tests PRIVATE armfit::engine armfit_warnings Catch2::Catch2
   nlohmann_json::nlohmann_json)
 target_compile_definitions(armfit_demo_tests PRIVATE ARMFIT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-catch_discover_tests(armfit_demo_tests TEST_PREFIX "demo: " PROPERTIES LABELS demo)
+catch_discover_tests(armfit_demo_tests TEST_SPEC "[sanitized]" TEST_PREFIX "demo: " PROPERTIES LABELS demo)
+catch_discover_tests(armfit_demo_tests TEST_SPEC "~[sanitized]" TEST_PREFIX "demo: " PROPERTIES LABELS demo_no_asan)
 
 # Allocation counting replaces global operator new, so it has a binary of its own.
 add_executable(armfit_alloc_tests alloc/main.cpp)

@@ -36,7 +36,12 @@ foreach(sig KILL INT TERM HUP)
             bash ${CMAKE_CURRENT_SOURCE_DIR}/kill_test.sh $<TARGET_FILE:armfit_cli>
             ${CMAKE_CURRENT_SOURCE_DIR}/data/small/P1_small.yaml ${ARMFIT_HARDENING_DIR}/kill_${sig}
             ${ARMFIT_KILLS} ${sig})
-  set_tests_properties("${name}" PROPERTIES LABELS hardening TIMEOUT 900)
+  # Under the sanitizers only SIGINT: SIGTERM and SIGHUP take its path, SIGKILL none of armfit's.
+  if(sig STREQUAL "INT")
+    set_tests_properties("${name}" PROPERTIES LABELS hardening TIMEOUT 900)
+  else()
+    set_tests_properties("${name}" PROPERTIES LABELS "hardening;no_asan" TIMEOUT 900)
+  endif()
 endforeach()
 
 # A full disk (a small tmpfs) at 7 sizes: exit 5, the earlier result intact, nothing left

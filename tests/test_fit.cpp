@@ -104,7 +104,7 @@ TEST_CASE("fit: seeds, stages and restarts follow the journal's protocol", "[fit
   CHECK(s.restarts.empty());
 }
 
-TEST_CASE("fit: the result does not depend on the number of threads", "[fit]") {
+TEST_CASE("fit: the result does not depend on the number of threads", "[fit][no_asan]") {
   const auto p = armfit_test::processed_protocol("P4", 5);
   armfit::FitProcedureOptions o;
   o.local.max_evaluations = 300;

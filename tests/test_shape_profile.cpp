@@ -133,7 +133,7 @@ TEST_CASE("final-model file: shapes chosen from a grid round-trip bit for bit", 
 
 TEST_CASE("diagnosis: a reflex of 0.10 s delay and 0.15 m/s threshold is named with the nearest grid shapes, "
           "and the profile fits better than the fixed shapes",
-          "[shapes][diagnose]") {
+          "[shapes][diagnose][no_asan]") {
   const std::string dir = ARMFIT_SOURCE_DIR;
   const armfit::LoadedSubject s = armfit::load_subject(dir + "/data/P1.yaml");
   armfit::SyntheticTruth truth = armfit::load_truth(dir + "/data/synthetic/P1.truth.yaml");

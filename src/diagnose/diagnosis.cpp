@@ -26,6 +26,34 @@ namespace armfit {
 
 namespace {
 
+// Wall time per step, summed over the rounds (Diagnosis::step_seconds).
+class StepClock {
+ public:
+  // Runs f() and adds its wall time to step `name`; returns what f returns.
+  template <class F>
+  decltype(auto) time(const char* name, F&& f) {
+    struct Add {
+      StepClock& c;
+      const char* name;
+      std::chrono::steady_clock::time_point t0 = std::chrono::steady_clock::now();
+      ~Add() { c.add(name, std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count()); }
+    } add{*this, name};
+    return f();
+  }
+  void add(const char* name, double seconds) {
+    for (auto& [n, s] : steps_)
+      if (n == name) {
+        s += seconds;
+        return;
+      }
+    steps_.emplace_back(name, seconds);
+  }
+  const std::vector<std::pair<std::string, double>>& steps() const { return steps_; }
+
+ private:
+  std::vector<std::pair<std::string, double>> steps_;
+};
+
 // The state the rounds carry: the model, its analysis, the mismatches it leaves, the
 // consistency of its parameters, and which configurations are fitted.
 struct Search {
@@ -66,7 +94,7 @@ std::vector<ShapeChoice> shape_choices(const EffectParams<double>& e, std::size_
 // One round of screen, refit, test, validate and accept on the base model `s.current`.
 // Returns whether a term was accepted (then `s` holds the new model and its analysis).
 bool run_round(ConfigurationSet& set, Search& s, DiagnosisRound& round, Diagnosis& d, const DiagnosisOptions& opt,
-               const DiagnosisProgress& say) {
+               const DiagnosisProgress& say, StepClock& clock) {
   const ResidualTotals base_tot = totals_on(s.analysis.residuals, s.fit_set);
   const double base_mae = mean_mae_on(s.analysis.residuals, s.fit_set);
   const double base_val = mean_mae_on(s.analysis.residuals, s.hold_set);
@@ -76,14 +104,18 @@ bool run_round(ConfigurationSet& set, Search& s, DiagnosisRound& round, Diagnosi
   std::size_t p_free = set.layout(base_active, s.fit_set).size();
   for (std::size_t e : base_active) p_free += moved_shapes(e, s.current.effects, opt);
 
-  const ScreenResult screen = screen_step(
-      screening_problem_of(set.subject(), set.all(), s.analysis.moments, s.current, opt.profile_shapes), s.current,
-      opt);
+  const ScreenResult screen = clock.time("screen", [&] {
+    return screen_step(
+        screening_problem_of(set.subject(), set.all(), s.analysis.moments, s.current, opt.profile_shapes), s.current,
+        opt);
+  });
   const double alpha_each = per_candidate_alpha(opt.alpha, screen.n_refit);
   // The base model's cross-validation once per round, each candidate's after its refit.
   // (Computed on first need in a second pass when the screen chose none.)
-  std::vector<double> base_cv =
-      screen.n_refit > 0 ? cross_validate(set, s.current, base_active, s.every) : std::vector<double>{};
+  std::vector<double> base_cv = screen.n_refit > 0 ? clock.time("cross_validation", [&] {
+    return cross_validate(set, s.current, base_active, s.every);
+  })
+                                                    : std::vector<double>{};
   for (const CandidateScore& sc : screen.ranked) {
     CandidateResult c;
     c.name = std::string(effect_catalogue()[sc.effect].name);
@@ -121,8 +153,9 @@ bool run_round(ConfigurationSet& set, Search& s, DiagnosisRound& round, Diagnosi
     for (std::size_t v = 0; v < starts.size() && (v == 0 || !set.stopped()); ++v) {
       ModelPoint start = s.current;
       start.effects = starts[v];
-      RefitResult fit = refit_step(set, start, free, s.fit_set, opt.local, opt.refit_restarts);
-      Analysis analysis = set.analyse(fit.point, false);
+      RefitResult fit =
+          clock.time("refit", [&] { return refit_step(set, start, free, s.fit_set, opt.local, opt.refit_restarts); });
+      Analysis analysis = clock.time("refit", [&] { return set.analyse(fit.point, false); });
       const ResidualTotals vt = totals_on(analysis.residuals, s.fit_set);
       const std::size_t vq = layout_added + moved_shapes(t.score.effect, fit.point.effects, opt);
       const NestedFTest vtest = nested_f_test(base_tot.chi2, vt.chi2, base_tot.n_eff, p_free, vq);
@@ -149,11 +182,12 @@ bool run_round(ConfigurationSet& set, Search& s, DiagnosisRound& round, Diagnosi
     c.alpha = alpha;
     c.outcome = test_outcome(test, alpha);
     if (always_validate || c.outcome == CandidateOutcome::significant) {
-      if (base_cv.empty()) base_cv = cross_validate(set, s.current, base_active, s.every);
-      // Each fold chooses the shape variant on its own training configurations.
       std::vector<std::size_t> chosen;
-      const CrossValidation cv =
-          compare_folds(base_cv, cross_validate_choosing(set, t.variants, free, s.every, &chosen));
+      const CrossValidation cv = clock.time("cross_validation", [&] {
+        if (base_cv.empty()) base_cv = cross_validate(set, s.current, base_active, s.every);
+        // Each fold chooses the shape variant on its own training configurations.
+        return compare_folds(base_cv, cross_validate_choosing(set, t.variants, free, s.every, &chosen));
+      });
       for (std::size_t f : chosen)
         if (!same_shapes(t.variants[f].effects, t.fit.point.effects, t.score.effect)) ++c.cv_folds_other_shape;
       c.cv_folds = cv.folds;
@@ -178,7 +212,7 @@ bool run_round(ConfigurationSet& set, Search& s, DiagnosisRound& round, Diagnosi
       AcceptedEffect a;
       a.name = std::string(info.name);
       a.physics = std::string(info.physics);
-      a.params = term_estimates(set, t.fit.point, free, s.fit_set, t.score.effect);
+      a.params = clock.time("uncertainty", [&] { return term_estimates(set, t.fit.point, free, s.fit_set, t.score.effect); });
       a.shapes = c.shapes;
       a.mae_before = base_mae;
       a.mae_after = c.mae;
@@ -245,6 +279,7 @@ Diagnosis diagnose(const DiagnosisInput& input, ThreadPool& pool, const Diagnosi
     held.push_back(true);
   }
   ConfigurationSet set(*input.subject, all, held, pool, solver, stop);
+  StepClock clock;
   Search s;
   for (std::size_t i = 0; i < all.size(); ++i) {
     (held[i] ? s.hold_set : s.fit_set).push_back(i);
@@ -253,7 +288,7 @@ Diagnosis diagnose(const DiagnosisInput& input, ThreadPool& pool, const Diagnosi
 
   // Locate.
   s.current = ModelPoint{input.params, {}};
-  s.analysis = set.analyse(s.current);
+  s.analysis = clock.time("locate", [&] { return set.analyse(s.current); });
   d.residuals_before = s.analysis.residuals;
   d.moment_before = s.analysis.moments;
   for (const auto& sim : s.analysis.sims) d.simulated_before.push_back(sim.mean.theta);
@@ -265,6 +300,7 @@ Diagnosis diagnose(const DiagnosisInput& input, ThreadPool& pool, const Diagnosi
     d.simulated_after = d.simulated_before;
     d.interrupted = set.stopped();
     d.seconds = elapsed();
+    d.step_seconds = clock.steps();
     return d;
   }
   d.mismatches = locate_mismatches(s.analysis.residuals, opt.alpha);
@@ -274,9 +310,10 @@ Diagnosis diagnose(const DiagnosisInput& input, ThreadPool& pool, const Diagnosi
   // Consistency of the fitted model's parameters.
   if (opt.check_consistency && !set.stopped()) {
     say("diagnosis: fitting each load and each experiment alone");
-    d.consistency_before =
-        consistency_step(set, s.current, active_effects(s.current.effects), s.fit_set, opt.alpha, opt.local,
-                                         opt.refit_restarts);
+    d.consistency_before = clock.time("consistency", [&] {
+      return consistency_step(set, s.current, active_effects(s.current.effects), s.fit_set, opt.alpha, opt.local,
+                              opt.refit_restarts);
+    });
     if (!d.consistency_before.consistent())
       say(fmt::format("diagnosis: parameters inconsistent ({} disagreement(s), {} implausible)",
                       d.consistency_before.disagreements.size(), d.consistency_before.implausible.size()));
@@ -289,18 +326,21 @@ Diagnosis diagnose(const DiagnosisInput& input, ThreadPool& pool, const Diagnosi
     round.mismatches = s.located;
     const bool held_mismatch =
         std::any_of(s.located.begin(), s.located.end(), [](const Mismatch& m) { return m.held_out; });
-    if (held_mismatch && !s.exp1_in_fit && !s.hold_set.empty() && !include_held_out(set, s, opt, say)) {
+    if (held_mismatch && !s.exp1_in_fit && !s.hold_set.empty() &&
+        !clock.time("held_out", [&] { return include_held_out(set, s, opt, say); })) {
       d.held_out_absorbed = true;
       d.rounds.push_back(round);
       break;
     }
-    const bool accepted = run_round(set, s, round, d, opt, say);
+    const bool accepted = run_round(set, s, round, d, opt, say, clock);
     d.rounds.push_back(round);
     if (!accepted) break;
     s.located = locate_mismatches(s.analysis.residuals, opt.alpha);
     if (opt.check_consistency && !set.stopped())
-      s.consistency = consistency_step(set, s.current, active_effects(s.current.effects), s.fit_set, opt.alpha, opt.local,
-                                         opt.refit_restarts);
+      s.consistency = clock.time("consistency", [&] {
+        return consistency_step(set, s.current, active_effects(s.current.effects), s.fit_set, opt.alpha, opt.local,
+                                opt.refit_restarts);
+      });
     mark_explained(d.mismatches, s.located, d.effects.back().name);
   }
   d.interrupted = set.stopped();
@@ -313,13 +353,15 @@ Diagnosis diagnose(const DiagnosisInput& input, ThreadPool& pool, const Diagnosi
 
   // Describe what remains.
   if (!s.located.empty() || !s.consistency.consistent()) {
-    const Description description = describe_step(set, d.moment_after, s.analysis.residuals, s.current);
+    const Description description =
+        clock.time("describe", [&] { return describe_step(set, d.moment_after, s.analysis.residuals, s.current); });
     for (const Mismatch& m : s.located) d.unexplained.push_back({m, description.terms, description.explained_fraction});
     d.description = description.terms;
     d.description_explained_fraction = description.explained_fraction;
   }
   d.verdict = final_verdict(!d.unexplained.empty(), s.consistency.consistent(), !d.effects.empty());
   d.seconds = elapsed();
+  d.step_seconds = clock.steps();
   return d;
 }
 

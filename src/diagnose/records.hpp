@@ -4,6 +4,7 @@
 #pragma once
 
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "armfit/effects.hpp"
@@ -217,6 +218,9 @@ struct Diagnosis {
   /// the base model followed every configuration: the search stopped there.
   bool held_out_absorbed = false;
   double seconds = 0;
+  /// Wall seconds spent in each step (locate, consistency, screen, refit, cross_validation,
+  /// held_out, describe), summed over the rounds: where a diagnosis's time goes.
+  std::vector<std::pair<std::string, double>> step_seconds;
   bool interrupted = false;
 };
 

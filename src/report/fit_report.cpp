@@ -212,6 +212,9 @@ std::string format_result_json(const FitReport& r) {
     dj.erase("seconds");
     dj["final_model"] = final_model_json(r);
     j["timing"]["diagnosis_wall_s"] = finite_or_null(r.diagnosis->seconds);
+    json steps = json::object();
+    for (const auto& [name, seconds] : r.diagnosis->step_seconds) steps[name] = finite_or_null(seconds);
+    j["timing"]["diagnosis_steps_s"] = steps;
     j["diagnosis"] = dj;
   } else {
     j["diagnosis"] = nullptr;

@@ -92,31 +92,34 @@ json check_demo(const std::string& name) {
 
 }  // namespace
 
-#define DEMO_CASE(name) \
-  TEST_CASE("demo " #name, "[demo]") { check_demo(#name); }
+#define DEMO_CASE(name, tags) \
+  TEST_CASE("demo " #name, "[demo]" tags) { check_demo(#name); }
 
-DEMO_CASE(none_P1)
-DEMO_CASE(none_P2)
-DEMO_CASE(none_P3)
-DEMO_CASE(none_P4)
-DEMO_CASE(joint_coulomb_friction)
-DEMO_CASE(joint_limit_stiffening)
-DEMO_CASE(muscle_passive_nonlinear)
-DEMO_CASE(residual_muscle_tone)
-DEMO_CASE(inertia_error)
-DEMO_CASE(gravity_moment_error)
-DEMO_CASE(orientation_offset)
-DEMO_CASE(stretch_reflex)
-DEMO_CASE(quadratic_damping)
-DEMO_CASE(angle_offset)
-DEMO_CASE(thixotropy)
-DEMO_CASE(fading_muscle_tone)
+// [sanitized]: the demos that also run under the sanitizers; between them they take every
+// path of the diagnosis (no term, a profiled shape, a per-experiment parameter) at a third of
+// the cost of all of them.
+DEMO_CASE(none_P1, "[sanitized]")
+DEMO_CASE(none_P2, "")
+DEMO_CASE(none_P3, "")
+DEMO_CASE(none_P4, "")
+DEMO_CASE(joint_coulomb_friction, "[sanitized]")
+DEMO_CASE(joint_limit_stiffening, "")
+DEMO_CASE(muscle_passive_nonlinear, "")
+DEMO_CASE(residual_muscle_tone, "")
+DEMO_CASE(inertia_error, "")
+DEMO_CASE(gravity_moment_error, "")
+DEMO_CASE(orientation_offset, "")
+DEMO_CASE(stretch_reflex, "")
+DEMO_CASE(quadratic_damping, "")
+DEMO_CASE(angle_offset, "")
+DEMO_CASE(thixotropy, "")
+DEMO_CASE(fading_muscle_tone, "")
 
 // Orientation errors differing per experiment, with the journal's protocol (experiment 1 held
 // out): besides the checks of every demo (named first, the fitted values' intervals holding
 // their truth), experiment 1's value is held at 0 and says so, the F-test counted the two
 // fitted values, and the final-model file reads back bit-exactly as the values of result.json.
-TEST_CASE("demo orientation_per_experiment", "[demo]") {
+TEST_CASE("demo orientation_per_experiment", "[demo][sanitized]") {
   const json r = check_demo("orientation_per_experiment");
   const json& d = r.at("diagnosis");
   REQUIRE(d.at("effects").size() == 1);  // then result.json's values are the final model's
