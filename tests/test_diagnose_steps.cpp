@@ -20,6 +20,7 @@
 #include "diagnose/step_screen.hpp"
 #include "diagnose/step_test.hpp"
 #include "diagnose/step_validate.hpp"
+#include "fit/objective.hpp"
 #include "report/diagnosis_report.hpp"
 #include "simulate/simulator.hpp"
 #include "table2.hpp"
@@ -247,6 +248,53 @@ TEST_CASE("step refit: from a wrong start back to the parameters that made the r
   CHECK(r.point.passive.b_arm == Approx(truth.b_arm).epsilon(0.05));
   // No term was free: none is switched on.
   CHECK(active_effects(r.point.effects).empty());
+}
+
+// The refits simulate from the trials' mean rest angle; the residuals from each trial's own.
+// Trials resting on both sides of the extension limit (experiment 2 rests at theta_lim1):
+// the mean of their simulations is not the simulation from their mean angle. With the
+// spread correction the refits' target at the parameters that made the trials is met
+// exactly, so the refit stays there; without it the same point misses by more than noise.
+TEST_CASE("spread correction: trials on both sides of a joint limit, the refit fits what the residuals test",
+          "[diagnose][steps]") {
+  const Subject s = armfit_test::subject(1);
+  ThreadPool pool(1);
+  FitTarget t;
+  t.experiment = Experiment::flexion_horizontal;
+  t.load_kg = 0;
+  t.t = uniform_grid(1.0, 200);
+  Simulator sim;
+  const double lim = s.limits.theta_lim1;
+  t.trial_theta0 = {lim - 0.06, lim - 0.01, lim + 0.04};
+  t.mean.assign(t.t.size(), 0.0);
+  t.theta0 = 0;
+  for (double th0 : t.trial_theta0) {
+    Trajectory tr;
+    REQUIRE(sim.simulate(make_model(s, truth, t.experiment, t.load_kg), th0, t.t, tr).ok());
+    for (std::size_t k = 0; k < tr.theta.size(); ++k) t.mean[k] += tr.theta[k] / 3.0;
+    t.trials.push_back(tr.theta);
+    t.theta0 += th0 / 3.0;
+  }
+  t.n_trials = 3;
+  t.sd.assign(t.t.size(), 0.0);
+  t.weight.assign(t.t.size(), 1.0 / static_cast<double>(t.t.size()));
+  ConfigurationSet set(s, {t}, {false}, pool, {}, nullptr);
+  const ModelPoint made{truth, {}};
+  Objective uncorrected(s, set.subset({0}), pool);
+  const double miss = uncorrected(truth);
+  CHECK(miss > 2e-3);  // the limit bends the mean of the three starts away from the mean start
+  // The residuals (each trial from its own angle) are zero at the same point.
+  const Analysis a = set.analyse(made, false);
+  for (double r : a.residuals[0].residual) REQUIRE(std::fabs(r) < 1e-7);
+  set.set_spread_correction(a);
+  Objective corrected(s, set.subset({0}), pool);
+  CHECK(corrected(truth) < 1e-7);
+  // A refit from there stays there; the uncorrected criterion's optimum lies elsewhere.
+  LocalRunOptions local = refit_run_options();
+  local.max_evaluations = 600;
+  const RefitResult r = refit_step(set, made, {}, {0}, local, 0);
+  CHECK(r.mae < 1e-6);
+  CHECK(r.point.passive.k_m1 == Approx(truth.k_m1).epsilon(1e-3));
 }
 
 // --- consistency: the range refit behind "implausible" ----------------------------------------

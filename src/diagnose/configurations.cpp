@@ -1,5 +1,7 @@
 #include "diagnose/configurations.hpp"
 
+#include <cmath>
+
 #include "diagnose/inverse_dynamics.hpp"
 #include "diagnose/parameter_layout.hpp"
 #include "fit/uncertainty.hpp"
@@ -30,8 +32,32 @@ void ConfigurationSet::add_moments(Analysis& a, const ModelPoint& point) const {
 
 std::vector<FitTarget> ConfigurationSet::subset(const std::vector<std::size_t>& idx) const {
   std::vector<FitTarget> out;
-  for (std::size_t i : idx) out.push_back(all_[i]);
+  for (std::size_t i : idx) {
+    out.push_back(all_[i]);
+    if (i < spread_.size() && spread_[i].size() == out.back().mean.size())
+      for (std::size_t k = 0; k < spread_[i].size(); ++k) out.back().mean[k] -= spread_[i][k];
+  }
   return out;
+}
+
+void ConfigurationSet::set_spread_correction(const Analysis& a) {
+  spread_.assign(all_.size(), {});
+  for (std::size_t i = 0; i < all_.size() && i < a.sims.size(); ++i) {
+    const TargetSimulations& s = a.sims[i];
+    const std::size_t N = s.mean.theta.size();
+    if (!s.ok || s.trials.size() < 2 || N != all_[i].mean.size()) continue;
+    std::vector<double> d(N, 0.0);
+    bool finite = true;
+    for (const Trajectory& tr : s.trials) {
+      if (tr.theta.size() != N) finite = false;
+      for (std::size_t k = 0; k < N && finite; ++k) d[k] += tr.theta[k] / static_cast<double>(s.trials.size());
+    }
+    for (std::size_t k = 0; k < N && finite; ++k) {
+      d[k] -= s.mean.theta[k];
+      finite = std::isfinite(d[k]);
+    }
+    if (finite) spread_[i] = std::move(d);
+  }
 }
 
 LinearisedFit ConfigurationSet::linearise(const ModelPoint& point, const std::vector<std::size_t>& free_effects,

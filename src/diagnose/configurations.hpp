@@ -47,8 +47,17 @@ class ConfigurationSet {
   /// The moment deviations of an analysis made without them (from its simulations).
   void add_moments(Analysis& a, const ModelPoint& point) const;
 
-  /// The configurations `idx`, in that order.
+  /// The configurations `idx`, in that order, as the refits see them: each averaged
+  /// recording less the rest-angle spread correction (set_spread_correction).
   std::vector<FitTarget> subset(const std::vector<std::size_t>& idx) const;
+  /// The refits, like the journal's fit, simulate each configuration from its trials' mean
+  /// rest angle; the residuals the diagnosis tests simulate each trial from its own. Where
+  /// the trials start on both sides of a joint limit (experiment 2 rests at theta_lim1) the
+  /// two differ by more than the noise, and a model fitted one way fails the other's test.
+  /// From `a` (simulations of every configuration, per trial and from the mean), the
+  /// correction d_i(t) = mean_j sim_ij(t) - sim_i(t) is subtracted from each averaged
+  /// recording the refits fit, so that they fit what the residuals test.
+  void set_spread_correction(const Analysis& a);
 
   /// The model at `point` (`free_effects` free, ParameterLayout) linearised over the
   /// configurations `configs` (linearised.hpp).
@@ -62,6 +71,7 @@ class ConfigurationSet {
  private:
   const Subject& subject_;
   std::vector<FitTarget> all_;
+  std::vector<std::vector<double>> spread_;  // per configuration, on its grid; empty: none
   std::vector<bool> held_out_;
   ThreadPool& pool_;
   SolverOptions solver_;

@@ -226,6 +226,7 @@ bool run_round(ConfigurationSet& set, Search& s, DiagnosisRound& round, Diagnosi
       s.current = t.fit.point;
       s.analysis = std::move(t.analysis);  // the accepted refit's simulations: not run again
       set.add_moments(s.analysis, s.current);
+      if (opt.refit_base) set.set_spread_correction(s.analysis);
       return true;
     }
     return false;
@@ -289,6 +290,25 @@ Diagnosis diagnose(const DiagnosisInput& input, ThreadPool& pool, const Diagnosi
   // Locate.
   s.current = ModelPoint{input.params, {}};
   s.analysis = clock.time("locate", [&] { return set.analyse(s.current); });
+  // The fitted model refitted to what the residuals test: each trial from its own rest angle
+  // (ConfigurationSet::set_spread_correction).
+  const auto judged = [](const Analysis& a) {
+    return std::any_of(a.residuals.begin(), a.residuals.end(), has_noise_estimate);
+  };
+  if (opt.refit_base && judged(s.analysis) && !set.stopped()) {
+    set.set_spread_correction(s.analysis);
+    say("diagnosis: refitting the model to the trials' own rest angles");
+    const RefitResult base = clock.time("base_refit", [&] {
+      return refit_step(set, s.current, active_effects(s.current.effects), s.fit_set, opt.local, opt.refit_restarts);
+    });
+    if (!base.interrupted) {
+      d.base_refitted = true;
+      d.passive_base = base.point.passive;
+      s.current = base.point;
+      s.analysis = clock.time("locate", [&] { return set.analyse(s.current); });
+      set.set_spread_correction(s.analysis);
+    }
+  }
   d.residuals_before = s.analysis.residuals;
   d.moment_before = s.analysis.moments;
   for (const auto& sim : s.analysis.sims) d.simulated_before.push_back(sim.mean.theta);

@@ -217,6 +217,10 @@ struct Diagnosis {
   /// The held-out configurations joined the fit (a mismatch there) and, refitted with them,
   /// the base model followed every configuration: the search stopped there.
   bool held_out_absorbed = false;
+  /// The fitted model refitted to the trials' own rest angles before anything was located
+  /// (DiagnosisOptions::refit_base): its passive parameters; every "before" is this model's.
+  bool base_refitted = false;
+  PassiveParams<double> passive_base{};
   double seconds = 0;
   /// Wall seconds spent in each step (locate, consistency, screen, refit, cross_validation,
   /// held_out, describe), summed over the rounds: where a diagnosis's time goes.
@@ -235,6 +239,9 @@ inline LocalRunOptions refit_run_options() {
 }
 
 struct DiagnosisOptions {
+  /// Refit the fitted model first to the trials' own rest angles (the residuals' test), and
+  /// have every refit fit that (ConfigurationSet::set_spread_correction).
+  bool refit_base = true;
   int max_effects = 3;          ///< terms accepted at most
   int refit_candidates = 3;     ///< best screened candidates refitted per round
   double refit_score_ratio = 0.2;  ///< ... if their screening score is at least this fraction of the best's

@@ -571,6 +571,7 @@ json diagnosis_json(const Diagnosis& d) {
   for (const SparseTerm& t : d.description)
     description.push_back({{"term", t.term}, {"coefficient", num(t.coefficient)}, {"share", num(t.share)}});
   j["description"] = description;
+  j["base_refit"] = d.base_refitted ? json{{"passive", passive_json(d.passive_base)}} : json();
   j["consistency_before"] = consistency_json(d.consistency_before);
   j["consistency_after"] = consistency_json(d.consistency_after);
 
@@ -632,7 +633,10 @@ std::string format_diagnosis_text(const Diagnosis& d, const std::string& subject
             : "No window of systematic disagreement: in every configuration the residuals are "
               "within the trials' scatter.\n\n");
   } else {
-    put("Windows located with the fitted model, before any added term. Size: mean |measured - "
+    put(d.base_refitted ? "Windows located with the fitted model refitted to the trials' own rest angles (each trial "
+                          "is simulated from its own, as the residuals are), before any added term. "
+                        : "Windows located with the fitted model, before any added term. ");
+    put("Size: mean |measured - "
         "simulated| over the window, in mrad and in units of the noise of the trials' mean; peak: "
         "the largest signed residual (measured - simulated); p: two-sided, corrected for the "
         "number of windows tested.\n\n");
