@@ -56,6 +56,7 @@ TEST_CASE("diagnosis: one trial per configuration gives the verdict cannot_judge
   CHECK(std::string(armfit::to_string(d.verdict)) == "cannot_judge");
   CHECK(d.mismatches.empty());
   CHECK(d.effects.empty());
+  CHECK_FALSE(d.base_refitted);  // nothing to judge, so nothing refitted
   const std::vector<std::string> summary = armfit::diagnosis_summary(d);
   REQUIRE(summary.size() == 1);
   CHECK_THAT(summary[0], Catch::StartsWith("Cannot judge: no configuration has two or more usable trials "
@@ -86,6 +87,20 @@ TEST_CASE("diagnosis: configurations with a single trial are named as not judged
   for (const std::string& line : summary)
     named = named || line == "Not judged: experiment 3 at 0 kg (fewer than two usable trials, so no noise estimate).";
   CHECK(named);
+  // The steps' wall times: the base refit and the location were run, and their sum is
+  // part of the whole diagnosis's time.
+  double sum = 0;
+  bool base = false, locate = false;
+  for (const auto& [step, seconds] : d.step_seconds) {
+    CHECK(seconds >= 0);
+    sum += seconds;
+    base = base || step == "base_refit";
+    locate = locate || step == "locate";
+  }
+  CHECK(base);
+  CHECK(locate);
+  CHECK(d.base_refitted);
+  CHECK(sum <= d.seconds);
   if (d.mismatches.empty()) {
     CHECK_THAT(summary[0], Catch::StartsWith("No missing physics found: the residuals of the 1 judged configuration are"));
     CHECK_THAT(armfit::format_diagnosis_text(d, "P1"),

@@ -570,6 +570,9 @@ TEST_CASE("diagnosis report: result.json and the results folder", "[report][diag
   a.erase("diagnosis");
   b.erase("diagnosis");
   a["timing"].erase("diagnosis_wall_s");
+  // The steps' wall times (none recorded in this hand-made diagnosis): an object.
+  CHECK(a["timing"]["diagnosis_steps_s"] == json::object());
+  a["timing"].erase("diagnosis_steps_s");
   CHECK(a == b);  // nothing else changes
 
   // write_fit_report with one fitted configuration writes the diagnosis's files.
