@@ -21,6 +21,7 @@
 #include "reference_rk4.hpp"
 #include "simulate/simulator.hpp"
 #include "table2.hpp"
+#include "tight_solver.hpp"
 
 using armfit::EffectParams;
 using armfit::LimitZone;
@@ -37,14 +38,7 @@ const double thixotropy_fade = EffectParams<double>{}["tau_thix"];
 /// The P1 synthetic truth (data/synthetic/P1.truth.yaml): limits that stop the arm.
 armfit::PassiveParams<double> p1_truth() { return {0.08, 380, 3.6, 40, 4.0, 50, 2.8}; }
 
-armfit::SolverOptions tight() {
-  armfit::SolverOptions o;
-  o.rtol = 1e-10;
-  o.atol = 1e-12;
-  o.max_steps = 2000000;
-  o.max_events = 100000;
-  return o;
-}
+using armfit_test::tight;
 
 std::vector<double> grid(double duration, double rate_hz, double t0 = 0.0) {
   std::vector<double> t;

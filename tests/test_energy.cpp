@@ -13,6 +13,7 @@
 #include "reference_rk4.hpp"
 #include "simulate/simulator.hpp"
 #include "table2.hpp"
+#include "tight_solver.hpp"
 
 namespace {
 
@@ -33,14 +34,7 @@ std::vector<double> grid(double duration, double rate_hz) {
   return t;
 }
 
-armfit::SolverOptions tight() {
-  armfit::SolverOptions o;
-  o.rtol = 1e-10;
-  o.atol = 1e-12;
-  o.max_steps = 2000000;
-  o.max_events = 100000;
-  return o;
-}
+using armfit_test::tight;
 
 struct Drift {
   double relative = 0;  ///< max |E(t) - E(0)| / max kinetic energy

@@ -15,19 +15,13 @@
 #include "simulate/simulator.hpp"
 #include "simulate/stepper.hpp"
 #include "table2.hpp"
+#include "tight_solver.hpp"
 
 using namespace armfit;
 
 namespace {
 
-SolverOptions tight() {
-  SolverOptions o;
-  o.rtol = 1e-10;
-  o.atol = 1e-12;
-  o.max_steps = 2000000;
-  o.max_events = 100000;
-  return o;
-}
+using armfit_test::tight;
 
 StepperOptions options_for(Experiment e, SolverOptions solver = tight()) {
   StepperOptions o;

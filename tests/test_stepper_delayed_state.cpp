@@ -11,19 +11,13 @@
 #include "simulate/simulator.hpp"
 #include "simulate/stepper.hpp"
 #include "table2.hpp"
+#include "tight_solver.hpp"
 
 using namespace armfit;
 
 namespace {
 
-SolverOptions tight() {
-  SolverOptions o;
-  o.rtol = 1e-10;
-  o.atol = 1e-12;
-  o.max_steps = 2000000;
-  o.max_events = 100000;
-  return o;
-}
+using armfit_test::tight;
 
 EffectParams<double> reflex(double g_r) {
   EffectParams<double> fx;
