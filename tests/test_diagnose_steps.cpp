@@ -250,6 +250,36 @@ TEST_CASE("step refit: from a wrong start back to the parameters that made the r
   CHECK(active_effects(r.point.effects).empty());
 }
 
+// refit_steps runs independent refits side by side: each result is bit-identical to the same
+// refit run alone on the set's own (two-thread) pool, in job order.
+TEST_CASE("step refit: refits side by side give the results of one after the other", "[diagnose][steps]") {
+  const Subject s = armfit_test::subject(1);
+  ThreadPool pool(2);
+  std::vector<FitTarget> all = {simulated_target(s, Experiment::flexion_horizontal, 0.0, 2, 0.001),
+                                simulated_target(s, Experiment::extension_leaned, 1.0, 2, 0.001)};
+  ConfigurationSet set(s, all, {false, false}, pool, {}, nullptr);
+  std::vector<RefitJob> jobs;
+  for (double f : {1.3, 0.8, 1.1}) {
+    auto a = truth.as_array();
+    a[1] *= f;  // k_m1
+    jobs.push_back({ModelPoint{PassiveParams<double>::from_array(a), {}}, {}});
+  }
+  jobs.push_back({ModelPoint{truth, {}}, {term_with_parameters(1)}});
+  LocalRunOptions local = refit_run_options();
+  local.max_evaluations = 300;
+  const std::vector<RefitResult> side = refit_steps(set, jobs, {0, 1}, local, 1);
+  REQUIRE(side.size() == jobs.size());
+  for (std::size_t i = 0; i < jobs.size(); ++i) {
+    const RefitResult alone = refit_step(set, jobs[i].start, jobs[i].free_effects, {0, 1}, local, 1);
+    CHECK(side[i].evaluations == alone.evaluations);
+    CHECK(side[i].mae == alone.mae);
+    const auto x = side[i].point.passive.as_array(), y = alone.point.passive.as_array();
+    for (std::size_t k = 0; k < x.size(); ++k) CHECK(x[k] == y[k]);
+    const auto e = side[i].point.effects.as_array(), f = alone.point.effects.as_array();
+    for (std::size_t k = 0; k < e.size(); ++k) CHECK(e[k] == f[k]);
+  }
+}
+
 // The refits simulate from the trials' mean rest angle; the residuals from each trial's own.
 // Trials resting on both sides of the extension limit (experiment 2 rests at theta_lim1):
 // the mean of their simulations is not the simulation from their mean angle. With the

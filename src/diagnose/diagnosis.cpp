@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <iterator>
 #include <string>
 
 #include <fmt/format.h>
@@ -126,35 +127,37 @@ bool run_round(ConfigurationSet& set, Search& s, DiagnosisRound& round, Diagnosi
   std::vector<Tried> tried(screen.ranked.size());
   // Refit candidate k, test it at `alpha`; cross-validate it always (the screen's choices) or
   // only when significant (the second pass: the folds cost a refit each).
-  const auto try_candidate = [&](std::size_t k, double alpha, bool always_validate) {
-    Tried& t = tried[k];
-    t.score = screen.ranked[k];
-    const EffectInfo& info = effect_catalogue()[t.score.effect];
-    say(fmt::format("diagnosis: refitting with {}", info.name));
-    const auto free = with_effect(base_active, t.score.effect);
-    // The profile: the screen's best `shape_refits` grid points and the fixed shapes (if the
-    // screen found them feasible) refitted; kept is the most significant, each tested with
-    // its own parameter count (ties: the lower chi2, then the screen's order). Without
-    // profiled shapes, the one start.
-    std::vector<EffectParams<double>> starts{t.score.estimate};
+  // The starts of candidate k: the profile of its shapes, the screen's best `shape_refits`
+  // grid points and the fixed shapes (if the screen found them feasible); without profiled
+  // shapes, the one start.
+  const auto starts_of = [&](std::size_t k) {
+    const CandidateScore& sc = screen.ranked[k];
+    std::vector<EffectParams<double>> starts{sc.estimate};
     const auto add_start = [&](const EffectParams<double>& e) {
       for (const EffectParams<double>& x : starts)
-        if (same_shapes(x, e, t.score.effect)) return;
+        if (same_shapes(x, e, sc.effect)) return;
       starts.push_back(e);
     };
-    for (const ShapeVariant& v : t.score.variants)
+    for (const ShapeVariant& v : sc.variants)
       if (static_cast<int>(starts.size()) < std::max(opt.shape_refits, 1)) add_start(v.estimate);
-    for (const ShapeVariant& v : t.score.variants)
-      if (fixed_shapes(v.estimate, t.score.effect)) add_start(v.estimate);
+    for (const ShapeVariant& v : sc.variants)
+      if (fixed_shapes(v.estimate, sc.effect)) add_start(v.estimate);
+    return starts;
+  };
+  // Judge candidate k from its refits `fits` (one per start): kept is the most significant,
+  // each tested with its own parameter count (ties: the lower chi2, then the screen's order);
+  // test it at `alpha`; cross-validate it always (the screen's choices) or only when
+  // significant (the second pass: the folds cost a refit each).
+  const auto judge = [&](std::size_t k, std::vector<RefitResult>& fits, double alpha, bool always_validate) {
+    Tried& t = tried[k];
+    t.score = screen.ranked[k];
+    const auto free = with_effect(base_active, t.score.effect);
     // The term's fitted parameters as the fit sees them; net of a term it contains.
     const std::size_t layout_added = set.layout(free, s.fit_set).size() - set.layout(base_active, s.fit_set).size();
     ResidualTotals tot;
     NestedFTest test;
-    for (std::size_t v = 0; v < starts.size() && (v == 0 || !set.stopped()); ++v) {
-      ModelPoint start = s.current;
-      start.effects = starts[v];
-      RefitResult fit =
-          clock.time("refit", [&] { return refit_step(set, start, free, s.fit_set, opt.local, opt.refit_restarts); });
+    for (std::size_t v = 0; v < fits.size() && (v == 0 || !set.stopped()); ++v) {
+      RefitResult& fit = fits[v];
       Analysis analysis = clock.time("refit", [&] { return set.analyse(fit.point, false); });
       const ResidualTotals vt = totals_on(analysis.residuals, s.fit_set);
       const std::size_t vq = layout_added + moved_shapes(t.score.effect, fit.point.effects, opt);
@@ -196,7 +199,34 @@ bool run_round(ConfigurationSet& set, Search& s, DiagnosisRound& round, Diagnosi
       c.cv_mae = cv.mae_term;
     }
   };
-  for (std::size_t k = 0; k < screen.n_refit && !set.stopped(); ++k) try_candidate(k, alpha_each, true);
+  // Candidates [first, last): all their refits side by side (refit_steps: the same results as
+  // one after the other), then each judged in the screen's order.
+  const auto try_candidates = [&](std::size_t first, std::size_t last, double alpha, bool always_validate) {
+    std::vector<std::size_t> count;
+    std::vector<RefitJob> jobs;
+    for (std::size_t k = first; k < last; ++k) {
+      say(fmt::format("diagnosis: refitting with {}", effect_catalogue()[screen.ranked[k].effect].name));
+      const auto free = with_effect(base_active, screen.ranked[k].effect);
+      const std::vector<EffectParams<double>> starts = starts_of(k);
+      for (const EffectParams<double>& e : starts) {
+        ModelPoint start = s.current;
+        start.effects = e;
+        jobs.push_back({start, free});
+      }
+      count.push_back(starts.size());
+    }
+    std::vector<RefitResult> fits =
+        clock.time("refit", [&] { return refit_steps(set, jobs, s.fit_set, opt.local, opt.refit_restarts); });
+    std::size_t j = 0;
+    for (std::size_t k = first; k < last; ++k) {
+      std::vector<RefitResult> own(std::make_move_iterator(fits.begin() + static_cast<long>(j)),
+                                   std::make_move_iterator(fits.begin() + static_cast<long>(j + count[k - first])));
+      j += count[k - first];
+      if (k > first && set.stopped()) break;  // interrupted: what was reached
+      judge(k, own, alpha, always_validate);
+    }
+  };
+  if (!set.stopped()) try_candidates(0, screen.n_refit, alpha_each, true);
   // The accept step over the candidates refitted so far from position `first` on; true when one was accepted.
   const auto accept_from = [&](std::size_t first) {
     for (std::size_t k : significance_order(round.candidates)) {
@@ -237,10 +267,9 @@ bool run_round(ConfigurationSet& set, Search& s, DiagnosisRound& round, Diagnosi
   // catalogue, each at alpha over every candidate of the round.
   const double alpha_all = per_candidate_alpha(opt.alpha, screen.ranked.size());
   say("diagnosis: none of the screened terms accepted; refitting the other candidates");
-  for (std::size_t k = screen.n_refit; k < screen.ranked.size() && !set.stopped(); ++k) {
-    try_candidate(k, alpha_all, false);
-    round.candidates[k].beyond_screen = true;
-  }
+  try_candidates(screen.n_refit, screen.ranked.size(), alpha_all, false);
+  for (std::size_t k = screen.n_refit; k < screen.ranked.size(); ++k)
+    if (round.candidates[k].refitted) round.candidates[k].beyond_screen = true;
   return accept_from(screen.n_refit);
 }
 

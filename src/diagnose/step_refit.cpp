@@ -1,6 +1,7 @@
 #include "diagnose/step_refit.hpp"
 
 #include <algorithm>
+#include <memory>
 
 #include "diagnose/parameter_layout.hpp"
 
@@ -8,13 +9,14 @@ namespace armfit {
 
 RefitResult refit_step(const ConfigurationSet& set, const ModelPoint& start,
                        const std::vector<std::size_t>& free_effects, const std::vector<std::size_t>& targets,
-                       const LocalRunOptions& local_options, int restarts) {
-  return refit_step(set, start, set.layout(free_effects, targets), targets, local_options, restarts);
+                       const LocalRunOptions& local_options, int restarts, ThreadPool* pool) {
+  return refit_step(set, start, set.layout(free_effects, targets), targets, local_options, restarts, pool);
 }
 
 RefitResult refit_step(const ConfigurationSet& set, const ModelPoint& start, const ParameterLayout& layout,
-                       const std::vector<std::size_t>& targets, const LocalRunOptions& local_options, int restarts) {
-  Objective objective(set.subject(), set.subset(targets), set.pool(), set.solver());
+                       const std::vector<std::size_t>& targets, const LocalRunOptions& local_options, int restarts,
+                       ThreadPool* pool) {
+  Objective objective(set.subject(), set.subset(targets), pool ? *pool : set.pool(), set.solver());
   const VectorObjective f = [&](const std::vector<double>& x) {
     const ModelPoint m = layout.unpack(x, start);
     return objective(m.passive, m.effects);
@@ -38,6 +40,24 @@ RefitResult refit_step(const ConfigurationSet& set, const ModelPoint& start, con
   r.mae = best.value;
   r.interrupted = best.interrupted;
   return r;
+}
+
+std::vector<RefitResult> refit_steps(const ConfigurationSet& set, const std::vector<RefitJob>& jobs,
+                                     const std::vector<std::size_t>& targets, const LocalRunOptions& local,
+                                     int restarts) {
+  std::vector<RefitResult> out(jobs.size());
+  if (jobs.size() == 1 || set.pool().size() == 1) {
+    for (std::size_t i = 0; i < jobs.size(); ++i)
+      out[i] = refit_step(set, jobs[i].start, jobs[i].free_effects, targets, local, restarts);
+    return out;
+  }
+  // One single-threaded pool per worker of the set's pool (each runs inline on its worker).
+  std::vector<std::unique_ptr<ThreadPool>> solo;
+  for (unsigned w = 0; w < set.pool().size(); ++w) solo.push_back(std::make_unique<ThreadPool>(1));
+  set.pool().parallel_for(jobs.size(), [&](std::size_t i, unsigned worker) {
+    out[i] = refit_step(set, jobs[i].start, jobs[i].free_effects, targets, local, restarts, solo[worker].get());
+  });
+  return out;
 }
 
 }  // namespace armfit
