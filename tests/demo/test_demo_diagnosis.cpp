@@ -6,12 +6,14 @@
 
 #include <nlohmann/json.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
 #include <string>
+#include <system_error>
 
 #include <unistd.h>
 
@@ -25,10 +27,25 @@ using nlohmann::json;
 
 namespace {
 
+// The results folders of this process, removed when it exits (a failing check's message
+// carries the verdict and the summary; `armfit_cli diagnose` rewrites the folder).
+struct RemovedAtExit {
+  std::vector<fs::path> dirs;
+  ~RemovedAtExit() {
+    for (const fs::path& d : dirs) {
+      std::error_code ec;
+      fs::remove_all(d, ec);
+    }
+  }
+};
+
 fs::path demo_out_dir(const std::string& name, const std::vector<std::string>& excluded = {}) {
+  static RemovedAtExit removed;
   // Per process: two test runs at once (a release and a sanitizer build) must not share it.
-  return fs::temp_directory_path() / ("armfit_demo_test_" + std::to_string(::getpid()) + "_" + name +
-                                      (excluded.empty() ? "" : "_excluded"));
+  const fs::path dir = fs::temp_directory_path() / ("armfit_demo_test_" + std::to_string(::getpid()) + "_" + name +
+                                                    (excluded.empty() ? "" : "_excluded"));
+  if (std::find(removed.dirs.begin(), removed.dirs.end(), dir) == removed.dirs.end()) removed.dirs.push_back(dir);
+  return dir;
 }
 
 json run_subject(const fs::path& subject_file, const fs::path& out_dir, const std::vector<std::string>& excluded) {
