@@ -17,6 +17,12 @@ namespace armfit {
 
 namespace {
 
+// What "before" is: the fitted model, refitted to each trial's rest angle when the diagnosis
+// did so (Diagnosis::base_refitted).
+std::string base_model_label(const Diagnosis& d) {
+  return d.base_refitted ? "fitted model, refitted trial by trial" : "fitted model";
+}
+
 // Colours: before in blue (the measured colour of fit.png), after in red, the noise band
 // light blue-grey, mismatch windows orange; held-out panels on grey as in fit.png.
 constexpr const char* kBeforeColour = "#2166ac";
@@ -300,7 +306,7 @@ void plot_diagnosis_residuals(const Diagnosis& d, const std::string& subject,
       "font ',11' samplen 3 width 1 spacing 1.3 maxcols {} box lc rgb '#b0b0b0'\n",
       s.y(grid_bottom + 38), per_row);
   std::string legend = fmt::format("plot NaN with lines lw 1.8 lc rgb '{}' title '{}'", kBeforeColour,
-                                   after ? "before (fitted model)" : "fitted model");
+                                   after ? fmt::format("before ({})", base_model_label(d)) : base_model_label(d));
   if (after)
     legend += fmt::format(", NaN with lines lw 1.8 lc rgb '{}' title 'after (with the accepted terms)'",
                           kAfterColour);
@@ -458,8 +464,9 @@ void plot_diagnosis_fit(const Diagnosis& d, const std::string& subject, const st
   fig.title = fmt::format("{}: measured (mean +- SD of the trials) and simulated, {}{}", subject,
                           after ? "with the accepted terms and before" : "the fitted model (no term accepted)",
                           d.interrupted ? " (interrupted)" : "");
-  fig.label = after ? "simulated with the accepted terms" : "simulated (fitted model)";
-  fig.label_alt = "simulated before (fitted model)";
+  fig.label = after ? std::string("simulated with the accepted terms") : fmt::format("simulated ({})", base_model_label(d));
+  // Also each panel's subtitle: short.
+  fig.label_alt = d.base_refitted ? "simulated before (refitted)" : "simulated before (fitted model)";
   for (std::size_t k = 0; k < d.residuals_before.size(); ++k) {
     const ConfigurationResidual& b = d.residuals_before[k];
     if (b.t.empty()) continue;
