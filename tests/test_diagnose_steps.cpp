@@ -319,7 +319,7 @@ TEST_CASE("spread correction: trials on both sides of a joint limit, the refit f
   set.set_spread_correction(a);
   Objective corrected(s, set.subset({0}), pool);
   CHECK(corrected(truth) < 1e-7);
-  // A refit from there stays there; the uncorrected criterion's optimum lies elsewhere.
+  // A refit from there stays there.
   LocalRunOptions local = refit_run_options();
   local.max_evaluations = 600;
   const RefitResult r = refit_step(set, made, {}, {0}, local, 0);

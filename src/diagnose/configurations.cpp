@@ -1,5 +1,6 @@
 #include "diagnose/configurations.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 #include "diagnose/inverse_dynamics.hpp"
@@ -45,18 +46,14 @@ void ConfigurationSet::set_spread_correction(const Analysis& a) {
   for (std::size_t i = 0; i < all_.size() && i < a.sims.size(); ++i) {
     const TargetSimulations& s = a.sims[i];
     const std::size_t N = s.mean.theta.size();
-    if (!s.ok || s.trials.size() < 2 || N != all_[i].mean.size()) continue;
+    if (!s.ok || s.trials.size() < 2 || N != all_[i].mean.size() ||
+        std::any_of(s.trials.begin(), s.trials.end(), [N](const Trajectory& tr) { return tr.theta.size() != N; }))
+      continue;
     std::vector<double> d(N, 0.0);
-    bool finite = true;
-    for (const Trajectory& tr : s.trials) {
-      if (tr.theta.size() != N) finite = false;
-      for (std::size_t k = 0; k < N && finite; ++k) d[k] += tr.theta[k] / static_cast<double>(s.trials.size());
-    }
-    for (std::size_t k = 0; k < N && finite; ++k) {
-      d[k] -= s.mean.theta[k];
-      finite = std::isfinite(d[k]);
-    }
-    if (finite) spread_[i] = std::move(d);
+    for (const Trajectory& tr : s.trials)
+      for (std::size_t k = 0; k < N; ++k) d[k] += tr.theta[k] / static_cast<double>(s.trials.size());
+    for (std::size_t k = 0; k < N; ++k) d[k] -= s.mean.theta[k];
+    if (std::all_of(d.begin(), d.end(), [](double x) { return std::isfinite(x); })) spread_[i] = std::move(d);
   }
 }
 

@@ -125,8 +125,6 @@ bool run_round(ConfigurationSet& set, Search& s, DiagnosisRound& round, Diagnosi
   }
 
   std::vector<Tried> tried(screen.ranked.size());
-  // Refit candidate k, test it at `alpha`; cross-validate it always (the screen's choices) or
-  // only when significant (the second pass: the folds cost a refit each).
   // The starts of candidate k: the profile of its shapes, the screen's best `shape_refits`
   // grid points and the fixed shapes (if the screen found them feasible); without profiled
   // shapes, the one start.
@@ -319,12 +317,11 @@ Diagnosis diagnose(const DiagnosisInput& input, ThreadPool& pool, const Diagnosi
   // Locate.
   s.current = ModelPoint{input.params, {}};
   s.analysis = clock.time("locate", [&] { return set.analyse(s.current); });
+  // Whether any configuration has a noise estimate (its trial count, not the parameters).
+  const bool judgeable = std::any_of(s.analysis.residuals.begin(), s.analysis.residuals.end(), has_noise_estimate);
   // The fitted model refitted to what the residuals test: each trial from its own rest angle
   // (ConfigurationSet::set_spread_correction).
-  const auto judged = [](const Analysis& a) {
-    return std::any_of(a.residuals.begin(), a.residuals.end(), has_noise_estimate);
-  };
-  if (opt.refit_base && judged(s.analysis) && !set.stopped()) {
+  if (opt.refit_base && judgeable && !set.stopped()) {
     set.set_spread_correction(s.analysis);
     say("diagnosis: refitting the model to the trials' own rest angles");
     const RefitResult base = clock.time("base_refit", [&] {
@@ -341,7 +338,7 @@ Diagnosis diagnose(const DiagnosisInput& input, ThreadPool& pool, const Diagnosi
   d.residuals_before = s.analysis.residuals;
   d.moment_before = s.analysis.moments;
   for (const auto& sim : s.analysis.sims) d.simulated_before.push_back(sim.mean.theta);
-  if (std::none_of(d.residuals_before.begin(), d.residuals_before.end(), has_noise_estimate)) {
+  if (!judgeable) {
     d.verdict = Verdict::cannot_judge;
     d.passive_after = s.current.passive;
     d.residuals_after = d.residuals_before;

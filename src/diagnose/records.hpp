@@ -222,8 +222,9 @@ struct Diagnosis {
   bool base_refitted = false;
   PassiveParams<double> passive_base{};
   double seconds = 0;
-  /// Wall seconds spent in each step (locate, consistency, screen, refit, cross_validation,
-  /// held_out, describe), summed over the rounds: where a diagnosis's time goes.
+  /// Wall seconds spent in each step (base_refit, locate, consistency, screen, refit,
+  /// cross_validation, uncertainty, held_out, describe), summed over the rounds: where a
+  /// diagnosis's time goes.
   std::vector<std::pair<std::string, double>> step_seconds;
   bool interrupted = false;
 };
