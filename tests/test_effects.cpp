@@ -62,6 +62,10 @@ EffectParams<double> one_effect(const std::string& name) {
   if (name == "angle_offset") e["delta"] = 0.05;
   if (name == "thixotropy") e["k_thix"] = 5;
   if (name == "fading_muscle_tone") e["F_fade1"] = e["F_fade2"] = 20;
+  if (name == "joint_centre_error") {
+    e["c_u"] = 0.04;
+    e["c_w"] = -0.03;
+  }
   if (name == "orientation_per_experiment") {
     e["phi_exp1"] = 0.1;
     e["phi_exp2"] = -0.06;
@@ -141,7 +145,7 @@ TEST_CASE("effects: with each term on, the Simulator agrees with the RK4 referen
   double worst = 0;
   for (const auto& info : armfit::effect_catalogue()) {
     const std::string name(info.name);
-    if (name == "angle_offset") continue;  // not a dynamics term
+    if (info.acts == armfit::Acts::measurement) continue;  // not a dynamics term
     const EffectParams<double> e = one_effect(name);
     REQUIRE(e.any());
     double change = 0;

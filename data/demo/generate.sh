@@ -37,3 +37,4 @@ gen orientation_offset 112
 gen angle_offset 114
 gen fading_muscle_tone 116
 gen orientation_per_experiment 117
+gen joint_centre_error 118

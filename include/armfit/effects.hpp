@@ -9,13 +9,14 @@
 //                             + (m_arm d_arm + gravity moment + m_load d_load) g G(theta + angle)
 //                             - b_arm theta' + damping terms + joint terms
 //   F_i = max(0, Hill(F_CE,i + activation terms) + passive terms)
-//   theta_measured = theta + measurement terms
+//   theta_measured = theta + measurement terms(theta)
 //
 // (see Acts in armfit/terms/term.hpp, and armfit/model.hpp for the sums).
 #pragma once
 
 #include <algorithm>
 #include <array>
+#include <cmath>
 #include <cstddef>
 #include <memory>
 #include <stdexcept>
@@ -24,6 +25,7 @@
 #include <vector>
 
 #include "armfit/parameters.hpp"
+#include "armfit/terms/dual.hpp"
 #include "armfit/terms/registry.hpp"
 
 namespace armfit {
@@ -236,10 +238,11 @@ inline bool effect_active(const EffectParams<double>& e, std::size_t effect) {
 }
 
 /// Sum of the active terms acting at `place` that depend on the parameters (and the
-/// experiment) only: inertia, gravity_moment, gravity_angle, measurement. Added to `acc` in
-/// catalogue order.
+/// experiment) only: inertia, gravity_moment, gravity_angle. Added to `acc` in catalogue
+/// order.
 template <Acts place, typename T>
 void add_constant_terms(const EffectParams<T>& e, Experiment x, T& acc) {
+  static_assert(place != Acts::measurement, "measurement terms depend on the angle: measurement_offset");
   for_each_term([&](auto slot) {
     using Term = typename decltype(slot)::type;
     if constexpr (Term::info.acts == place) {
@@ -254,12 +257,78 @@ void add_constant_terms(const EffectParams<T>& e, Experiment x, T& acc) {
   });
 }
 
-/// The offset of the measured angle in experiment x, theta_measured = theta + offset [rad].
-template <typename T>
-T measurement_offset(const EffectParams<T>& e, Experiment x) {
-  T acc = T(0);
-  add_constant_terms<Acts::measurement>(e, x, acc);
+namespace detail {
+
+/// Sum of the active measurement terms at angle theta, evaluated in the scalar type A of
+/// the angle (a dual number for the derivatives); the parameters are converted to A.
+template <typename A, typename T>
+A measurement_sum(const EffectParams<T>& e, Experiment x, const A& theta) {
+  A acc = A(0);
+  for_each_term([&](auto slot) {
+    using Slot = decltype(slot);
+    using Term = typename Slot::type;
+    if constexpr (Term::info.acts == Acts::measurement) {
+      const T* block = e.v.data() + Slot::offset;
+      if (term_on<Term>(block)) {
+        std::array<A, Slot::width> p;
+        for (std::size_t k = 0; k < Slot::width; ++k) p[k] = A(block[k]);
+        TermArgs<A> a;
+        a.p = p.data();
+        a.experiment = x;
+        a.theta = theta;
+        acc += Term::value(a);
+      }
+    }
+  });
   return acc;
+}
+
+}  // namespace detail
+
+/// The error of the measured angle at true angle theta in experiment x [rad]:
+/// theta_measured = theta + m(theta), the sum of the terms acting at Acts::measurement.
+template <typename T>
+T measurement_offset(const EffectParams<T>& e, Experiment x, const T& theta) {
+  return detail::measurement_sum<T>(e, x, theta);
+}
+
+/// Whether a measurement term is on: the measured angle is not the model's.
+inline bool measurement_active(const EffectParams<double>& e) {
+  bool on = false;
+  for_each_term([&](auto slot) {
+    using Term = typename decltype(slot)::type;
+    if constexpr (Term::info.acts == Acts::measurement) on = on || term_on<Term>(e.v.data() + slot.offset);
+  });
+  return on;
+}
+
+/// m(theta) and its first two derivatives by theta (the measured velocity is
+/// theta' (1 + m'), the measured acceleration theta'' (1 + m') + theta'^2 m'').
+struct MeasurementMap {
+  double m = 0, dm = 0, d2m = 0;
+};
+
+inline MeasurementMap measurement_map(const EffectParams<double>& e, Experiment x, double theta) {
+  using D = Dual<double>;
+  using DD = Dual<D>;
+  const DD th(D(theta, 1.0, 0.0), D(1.0), D(0.0));  // theta + eps1 + eps2, nested
+  const DD s = detail::measurement_sum<DD>(e, x, th);
+  return {s.v.v, s.v.d[0], s.d[0].d[0]};
+}
+
+/// The true angle whose measured angle is theta_m: the root of theta + m(theta) = theta_m,
+/// by fixed-point iteration theta <- theta_m - m(theta), a contraction while |m'| < 1 (the
+/// measurement terms' bounds keep |m'| <= 0.5). A constant m gives theta_m - m in one step.
+inline double true_angle(const EffectParams<double>& e, Experiment x, double theta_m) {
+  double th = theta_m - measurement_offset(e, x, theta_m);
+  for (int i = 0; i < 100; ++i) {
+    const double next = theta_m - measurement_offset(e, x, th);
+    if (next == th) break;
+    const bool converged = std::abs(next - th) <= 1e-15 * (1 + std::abs(th));
+    th = next;
+    if (converged) break;
+  }
+  return th;
 }
 
 /// The delay of the delayed state the active terms read [s]; 0 if none needs it. Terms

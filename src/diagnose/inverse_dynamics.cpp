@@ -2,6 +2,7 @@
 
 #include <Eigen/Dense>
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <limits>
 
@@ -60,22 +61,31 @@ std::vector<double> missing_torque(const ArmModel<double>& m, double theta_rest,
                                    const std::vector<double>& t, const SmoothedTrajectory& s) {
   const std::size_t N = t.size();
   std::vector<double> g(N);
-  const double delta = measurement_offset(m.effects, m.experiment);
+  const Experiment x = m.experiment;
+  // The measured state to the model's: theta_m = theta + m(theta), so theta_m' = theta' (1 + m')
+  // and theta_m'' = theta'' (1 + m') + theta'^2 m'' (exact for a constant m: m' = m'' = 0).
+  const auto model_state = [&](double th_m, double om_m, double al_m) {
+    const double th = true_angle(m.effects, x, th_m);
+    const MeasurementMap mm = measurement_map(m.effects, x, th);
+    const double om = om_m / (1 + mm.dm);
+    return std::array<double, 3>{th, om, (al_m - mm.d2m * om * om) / (1 + mm.dm)};
+  };
   const double lag = delayed_state_lag(m.effects);
   const double J = effective_inertia(m);
   for (std::size_t k = 0; k < N; ++k) {
     EffectInputs<double> in;
     in.t = t[k] - t.front();
-    in.theta_rest = theta_rest - delta;
+    in.theta_rest = true_angle(m.effects, x, theta_rest);
     if (lag > 0) {
       const double td = t[k] - lag;
       if (td >= t.front()) {
-        const double th_d = interpolate(t, s.theta, td) - delta, om_d = interpolate(t, s.omega, td);
+        const auto d = model_state(interpolate(t, s.theta, td), interpolate(t, s.omega, td), 0);
+        const double th_d = d[0], om_d = d[1];
         in.v_delayed = {biceps_path(m.arm, th_d).dl * om_d, triceps_path(m.arm, th_d).dl * om_d};
       }
     }
-    const double th = s.theta[k] - delta, om = s.omega[k];
-    g[k] = J * s.alpha[k] - torque_terms_from_state(m, th, om, ActiveForces<double>{}, in).total();
+    const auto [th, om, al] = model_state(s.theta[k], s.omega[k], s.alpha[k]);
+    g[k] = J * al - torque_terms_from_state(m, th, om, ActiveForces<double>{}, in).total();
   }
   return g;
 }

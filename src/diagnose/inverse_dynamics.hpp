@@ -25,7 +25,8 @@ struct SmoothedTrajectory {
 SmoothedTrajectory smooth_derivatives(const std::vector<double>& t, const std::vector<double>& y,
                                       double half_window_s = 0.05);
 
-/// g(t) = J (1 + c_J) theta'' - total torque at (theta - delta, theta'), with the inputs of the
+/// g(t) = J (1 + c_J) theta'' - total torque at the model's state (the measured angle, velocity
+/// and acceleration mapped back through the measurement terms, theta_m = theta + m(theta)), with the inputs of the
 /// candidate terms (time since release, rest angle, delayed lengthening velocities) taken from
 /// the trajectory itself [N m]. Zero for a trajectory of the model.
 std::vector<double> missing_torque(const ArmModel<double>& model, double theta_rest,

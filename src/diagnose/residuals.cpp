@@ -35,14 +35,14 @@ std::vector<TargetSimulations> TrialSimulator::run(const std::vector<FitTarget>&
     const FitTarget& t = targets[job.target];
     const ArmModel<double> model =
         make_model(subject_, point.passive, t.experiment, t.load_kg, point.effects);
-    const double delta = measurement_offset(point.effects, t.experiment);
     const double theta0 = job.trial < 0 ? t.theta0 : t.trial_theta0[static_cast<std::size_t>(job.trial)];
     Trajectory& traj = job.trial < 0 ? out[job.target].mean
                                      : out[job.target].trials[static_cast<std::size_t>(job.trial)];
-    const SimResult r = simulators_[worker].simulate(model, theta0 - delta, t.t, traj);
+    const SimResult r =
+        simulators_[worker].simulate(model, true_angle(point.effects, t.experiment, theta0), t.t, traj);
     ok[k] = r.ok();
-    if (delta != 0)
-      for (double& th : traj.theta) th += delta;
+    if (measurement_active(point.effects))
+      for (double& th : traj.theta) th += measurement_offset(point.effects, t.experiment, th);
   });
   for (std::size_t k = 0; k < jobs.size(); ++k)
     if (!ok[k]) out[jobs[k].target].ok = false;
@@ -78,9 +78,8 @@ ConfigurationResidual configuration_residual(const Subject& subject, const FitTa
   c.mae = configuration_mae(target, sims.mean.theta);
   const ArmModel<double> model =
       make_model(subject, point.passive, target.experiment, target.load_kg, point.effects);
-  const double delta = measurement_offset(point.effects, target.experiment);
   for (std::size_t k = 0; k < N; ++k) {
-    const double th = sims.mean.theta[k] - delta, om = sims.mean.omega[k];
+    const double th = true_angle(point.effects, target.experiment, sims.mean.theta[k]), om = sims.mean.omega[k];
     c.zone[k] = th > model.limits.theta_lim1 ? 1 : th < model.limits.theta_lim2 ? 2 : 0;
     const TorqueTerms<double> tt = torque_terms_from_state(model, th, om);
     c.taut[k] = static_cast<unsigned char>((tt.F1 > 0 ? 1 : 0) | (tt.F2 > 0 ? 2 : 0));

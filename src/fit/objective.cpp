@@ -95,10 +95,9 @@ double Objective::evaluate(const PassiveParams<double>& p, const EffectParams<do
     const FitTarget& t = targets_[i];
     ConfigurationFit& r = out[i];
     const ArmModel<double> model = make_model(subject_, p, t.experiment, t.load_kg, e);
-    const double delta = measurement_offset(e, t.experiment);
-    r.sim = simulators_[worker].simulate(model, t.theta0 - delta, t.t, r.trajectory);
-    if (delta != 0)
-      for (double& th : r.trajectory.theta) th += delta;
+    r.sim = simulators_[worker].simulate(model, true_angle(e, t.experiment, t.theta0), t.t, r.trajectory);
+    if (measurement_active(e))
+      for (double& th : r.trajectory.theta) th += measurement_offset(e, t.experiment, th);
     r.mae = r.sim.ok() ? configuration_mae(t, r.trajectory.theta) : failed_simulation_mae;
   });
   double total = 0;  // in target order: independent of the thread count

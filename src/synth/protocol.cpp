@@ -254,7 +254,6 @@ GeneratedTrial make_trial(Simulator& sim, const Subject& s, const SyntheticTruth
     }
   }
   const ArmModel<double> model = make_model(s, truth.params, e, rec.plan.load_kg, truth.effects);
-  const double marker_offset = measurement_offset(truth.effects, e);
   ActiveForceFunction active;
   if (is_not_relaxed(truth, e, trial) && truth.not_relaxed->force > 0) {
     rec.not_relaxed = true;
@@ -290,7 +289,7 @@ GeneratedTrial make_trial(Simulator& sim, const Subject& s, const SyntheticTruth
   for (std::size_t i = 0; i < N; ++i) {
     const double t = out.time[i];
     // Measurement terms: the skin markers show the true angle + their offset.
-    const std::array<Point3, 8> arm = arm_markers_at(e, opt.geometry, out.theta[i] + marker_offset);
+    const std::array<Point3, 8> arm = arm_markers_at(e, opt.geometry, out.theta[i] + measurement_offset(truth.effects, e, out.theta[i]));
     for (std::size_t k = 0; k < arm_marker_count; ++k)
       for (int a = 0; a < 3; ++a) m.xyz[k][i][a] = arm[k][a] + drift[k][a].at(t);
     const double dt = t - t_r;

@@ -131,6 +131,7 @@ DEMO_CASE(quadratic_damping, "")
 DEMO_CASE(angle_offset, "")
 DEMO_CASE(thixotropy, "")
 DEMO_CASE(fading_muscle_tone, "")
+DEMO_CASE(joint_centre_error, "")
 
 // Orientation errors differing per experiment, with the journal's protocol (experiment 1 held
 // out): besides the checks of every demo (named first, the fitted values' intervals holding

@@ -61,7 +61,7 @@ double max_difference(const armfit::Subject& subject, const armfit::ModelParams&
   REQUIRE(e);
   // The two lines of armfit_cli simulate: the file's values, the model with its terms.
   const armfit::ArmModel<double> model = armfit::make_model(subject, params.passive, *e, load, params.effects);
-  REQUIRE(armfit::measurement_offset(params.effects, *e) == 0);  // simulate writes the joint's angle
+  REQUIRE_FALSE(armfit::measurement_active(params.effects));  // simulate writes the joint's angle
   armfit::Simulator sim;
   armfit::Trajectory traj;
   REQUIRE(sim.simulate(model, theta0, c.t, traj).ok());

@@ -25,12 +25,16 @@ MECHANISMS = {
     "velocity_squared_damping": ("quadratic_damping", (0.003, 0.06), False, "N m s^2/rad^2"),
     "angle_offset": ("angle_offset", (0.005, 0.08), True, "rad"),
     "thixotropy": ("thixotropy", (0.3, 8.0), False, "N m/rad"),
+    "elbow_centre_error": ("joint_centre_error", (2.0, 15.0), False, "mm"),
     # outside armfit's catalogue
     "band_friction": (None, (0.05, 0.3), False, "N m"),
     "transient_damping": (None, (0.1, 1.0), False, "N m s/rad"),
 }
 
 CATALOGUE_MECHANISMS = [m for m, v in MECHANISMS.items() if v[0] is not None]
+# Mechanisms added after the harness's first plans: the plan draws them last, so that a seed
+# gives the earlier mechanisms and the clean draws the protocols it always gave.
+ADDED_LATER = ["elbow_centre_error"]
 OUTSIDE_MECHANISMS = [m for m, v in MECHANISMS.items() if v[0] is None]
 
 
@@ -44,7 +48,8 @@ def draw(mechanism, rng, phys, u=None):
     effect's truth record (a JSON-able dict). mechanism "none": nothing hidden."""
     if mechanism == "none":
         return {"mechanism": "none", "expected": None, "magnitude": 0.0, "u": None,
-                "shape": {}, "equivalent": {}, "exact": False, "wrist_offset_angle": 0.0}
+                "shape": {}, "equivalent": {}, "exact": False, "wrist_offset_angle": 0.0,
+                "elbow_centre_shift_m": [0.0, 0.0]}
     expected, (lo, hi), signed, unit = MECHANISMS[mechanism]
     if u is None:
         u = float(rng.uniform())
@@ -55,6 +60,7 @@ def draw(mechanism, rng, phys, u=None):
     value = sign * mag
     shape, equivalent, exact = {}, {}, False
     wrist = 0.0
+    elbow = (0.0, 0.0)
     if mechanism == "stiction":
         ratio = float(rng.uniform(1.2, 2.0))
         phys.tau_k, phys.tau_s = mag, ratio * mag
@@ -119,6 +125,15 @@ def draw(mechanism, rng, phys, u=None):
         phys.tau_thix = float(rng.uniform(0.08, 0.6))
         shape = {"fade_s": phys.tau_thix}
         equivalent = {"k_thix": mag, "tau_thix": phys.tau_thix}
+    elif mechanism == "elbow_centre_error":
+        # Both epicondyle markers off the rotation axis by the same vector in the arm's plane
+        # (a systematic palpation error), fixed in the upper arm; the measured elbow centre is
+        # their mean, so eq. 18's angle errs with the angle. armfit's term is the first-order
+        # expansion with r = 0.8; this generator's r is L_wrist / L_upper of the subject.
+        direction = float(rng.uniform(0.0, 2.0 * math.pi))
+        elbow = (1e-3 * mag * math.cos(direction), 1e-3 * mag * math.sin(direction))
+        shape = {"direction_rad": direction, "e_u_mm": 1e3 * elbow[0], "e_w_mm": 1e3 * elbow[1],
+                 "how": "both epicondyle markers shifted in the arm's plane (upper-arm frame)"}
     elif mechanism == "band_friction":
         phys.tau_band = mag
         phys.band_centre = float(rng.uniform(1.7, 2.4))
@@ -133,4 +148,4 @@ def draw(mechanism, rng, phys, u=None):
         raise ValueError(f"unknown mechanism {mechanism!r}")
     return {"mechanism": mechanism, "expected": expected, "magnitude": value, "unit": unit,
             "u": u, "shape": shape, "equivalent": equivalent, "exact": exact,
-            "wrist_offset_angle": wrist}
+            "wrist_offset_angle": wrist, "elbow_centre_shift_m": list(elbow)}

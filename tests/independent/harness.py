@@ -43,18 +43,25 @@ def plan(draws, clean, seed):
     bottom) and its share of the clean draws."""
     rng = np.random.default_rng(seed)
     by_mech = {}
-    for mech in effects.CATALOGUE_MECHANISMS + effects.OUTSIDE_MECHANISMS:
+
+    def draw_mechanism(mech):
         by_mech[mech] = []
         for j in range(draws):
             u = (j + float(rng.uniform())) / draws
             subj = SUBJECTS[int(rng.integers(4))]
             s = int(rng.integers(1, 10 ** 6))
             by_mech[mech].append((f"{mech}_{subj}_s{s}", mech, subj, s, u))
+
+    for mech in effects.CATALOGUE_MECHANISMS + effects.OUTSIDE_MECHANISMS:
+        if mech not in effects.ADDED_LATER:
+            draw_mechanism(mech)
     cleans = []
     for j in range(clean):
         subj = SUBJECTS[int(rng.integers(4))]
         s = int(rng.integers(1, 10 ** 6))
         cleans.append((f"none_{subj}_s{s}", "none", subj, s, None))
+    for mech in effects.ADDED_LATER:
+        draw_mechanism(mech)
     order = sorted(range(draws), key=lambda j: (j != draws // 2, -j))  # middle, top, ..., bottom
     out = []
     for r, j in enumerate(order):

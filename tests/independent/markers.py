@@ -46,7 +46,7 @@ def frames_fore(theta, psi):
 class ArmGeometry:
     """Nominal marker offsets of one subject, and its placement errors."""
 
-    def __init__(self, l_arm, height, placement, wrist_offset_angle=0.0):
+    def __init__(self, l_arm, height, placement, wrist_offset_angle=0.0, elbow_centre_shift=(0.0, 0.0)):
         self.L_upper = 0.186 * height        # elbow to shoulder centre (anthropometric ratio)
         self.L_wrist = l_arm - 0.08          # elbow to wrist centre: knuckle minus hand
         self.l_arm = l_arm
@@ -55,6 +55,9 @@ class ArmGeometry:
         # both styloid markers shifted along +n by L_wrist tan(delta), so the measured
         # forearm vector is rotated by delta away from the upper arm.
         self.wrist_shift = self.L_wrist * np.tan(wrist_offset_angle)
+        # A systematic error of both epicondyle markers along u and w (elbow_centre_error
+        # mechanism): the measured elbow centre is off the rotation axis.
+        self.elbow_shift = np.asarray(elbow_centre_shift, dtype=float)
 
     def positions(self, elbow, psi, theta):
         """Noise-free positions of the eight arm markers for angles theta (N,): dict of (N, 3)."""
@@ -78,8 +81,8 @@ class ArmGeometry:
             "ShoTop": upper(np.array([self.L_upper + 0.04, 0.0, 0.01]), "ShoTop"),
             "ShoFro": upper(np.array([self.L_upper - 0.02, 0.045, 0.0]), "ShoFro"),
             "ShoRea": upper(np.array([self.L_upper - 0.02, -0.045, 0.0]), "ShoRea"),
-            "ElbOut": upper(np.array([0.0, 0.0, 0.035]), "ElbOut"),
-            "ElbIn": upper(np.array([0.0, 0.0, -0.030]), "ElbIn"),
+            "ElbOut": upper(np.array([self.elbow_shift[0], self.elbow_shift[1], 0.035]), "ElbOut"),
+            "ElbIn": upper(np.array([self.elbow_shift[0], self.elbow_shift[1], -0.030]), "ElbIn"),
             "WriA": fore(np.full(N, self.L_wrist), np.full(N, 0.022 + self.wrist_shift), 0.0, "WriA"),
             "WriB": fore(np.full(N, self.L_wrist), np.full(N, -0.022 + self.wrist_shift), 0.0, "WriB"),
             "Hand": fore(np.full(N, self.l_arm - 0.01), np.zeros(N), 0.03, "Hand"),

@@ -95,7 +95,12 @@ def generate(seed, mechanism, subject, out_dir, truth_path, u=None, name=None, i
                     block_vanishes=False)
     real["ideal"] = ideal
     placement = {m: master.normal(0.0, real["placement_sd_m"], 3) for m in markers.ARM_MARKERS}
-    geom = markers.ArmGeometry(body["l_arm"], body["height"], placement, eff["wrist_offset_angle"])
+    geom = markers.ArmGeometry(body["l_arm"], body["height"], placement, eff["wrist_offset_angle"],
+                               eff["elbow_centre_shift_m"])
+    if mechanism == "elbow_centre_error":  # armfit's c = e / L_w (its r = L_w / L_s is not this one's)
+        eff["equivalent"] = {"c_u": eff["elbow_centre_shift_m"][0] / geom.L_wrist,
+                             "c_w": eff["elbow_centre_shift_m"][1] / geom.L_wrist}
+        eff["shape"]["r_ws"] = geom.L_wrist / geom.L_upper
     elbows = {1: np.array([master.uniform(-0.05, 0.05), master.uniform(-0.05, 0.05), master.uniform(0.95, 1.1)]),
               2: np.array([master.uniform(-0.05, 0.05), master.uniform(-0.05, 0.05), master.uniform(1.1, 1.25)]),
               3: np.array([master.uniform(-0.05, 0.05), master.uniform(-0.05, 0.05), master.uniform(1.0, 1.15)])}

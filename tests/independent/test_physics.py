@@ -165,6 +165,28 @@ def test_marker_angle_recovers_theta_and_offset(experiment):
     assert np.max(np.abs(f_z - expected)) < 1e-12
 
 
+@pytest.mark.parametrize("experiment", [1, 2, 3])
+def test_shifted_elbow_centre_errs_with_the_angle(experiment):
+    # Both epicondyle markers shifted by e in the upper arm: to first order the measured angle
+    # is theta + e_w / L_upper + (e_u sin(theta) - e_w cos(theta)) / L_wrist (the shoulder
+    # markers average to the shoulder centre at L_upper along u).
+    body = TABLE2["P3"]
+    zero = {m: np.zeros(3) for m in markers.ARM_MARKERS}
+    theta = np.linspace(0.4, 2.9, 60)
+    elbow = np.array([0.0, 0.0, 1.1])
+    worst = []
+    for mm in (8.0, 4.0):
+        e_u, e_w = 1e-3 * mm * np.cos(2.0), 1e-3 * mm * np.sin(2.0)
+        g = markers.ArmGeometry(body["l_arm"], body["height"], zero, elbow_centre_shift=(e_u, e_w))
+        measured = markers.elbow_angle(g.positions(elbow, PSI[experiment], theta))
+        first = theta + e_w / g.L_upper + (e_u * np.sin(theta) - e_w * np.cos(theta)) / g.L_wrist
+        assert np.max(np.abs(measured - theta)) > 0.5e-3 * mm / g.L_wrist
+        worst.append(np.max(np.abs(measured - first)))
+    # What the expansion leaves out is second order: a quarter at half the shift.
+    assert worst[0] < 3 * (8e-3 / 0.25) ** 2
+    assert worst[1] / worst[0] == pytest.approx(0.25, abs=0.06)
+
+
 def test_block_drop_is_continuous_and_reaches_full_acceleration():
     p = {"accel": 20.0, "ramp": 0.004}
     tau = np.linspace(0, 0.05, 5001)

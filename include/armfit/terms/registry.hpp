@@ -14,6 +14,7 @@
 #include "armfit/terms/fading_muscle_tone.hpp"
 #include "armfit/terms/gravity_moment_error.hpp"
 #include "armfit/terms/inertia_error.hpp"
+#include "armfit/terms/joint_centre_error.hpp"
 #include "armfit/terms/joint_coulomb_friction.hpp"
 #include "armfit/terms/joint_limit_stiffening.hpp"
 #include "armfit/terms/muscle_passive_nonlinear.hpp"
@@ -35,7 +36,7 @@ using Registry = TermList<terms::JointCoulombFriction, terms::JointLimitStiffeni
                           terms::ResidualMuscleTone, terms::InertiaError, terms::GravityMomentError,
                           terms::OrientationOffset, terms::StretchReflex, terms::QuadraticDamping,
                           terms::AngleOffset, terms::Thixotropy, terms::FadingMuscleTone,
-                          terms::OrientationPerExperiment>;
+                          terms::OrientationPerExperiment, terms::JointCentreError>;
 
 /// Term `Wide` contains term `Narrow`: Wide's per-experiment parameter WideParam, equal in
 /// every experiment to Narrow's parameter NarrowParam, is the same model. The two are never

@@ -33,7 +33,7 @@ enum class Acts {
   joint_damping,      ///< torque of theta' summed with -b_arm theta' [N m]; (theta, theta')
   limit_torque,       ///< torque inside a limit zone, added to eq. 8 or 9 [N m]; (depth, theta')
   joint_torque,       ///< any other elbow torque, after the limit terms [N m]; (theta, theta')
-  measurement,        ///< offset of the measured angle, theta_measured = theta + sum [rad]; no state
+  measurement,        ///< error of the measured angle, theta_measured = theta + sum(theta) [rad]; TermArgs::theta only
 };
 
 /// What a term depends on besides its place's state variables (bit flags).
