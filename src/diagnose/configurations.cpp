@@ -59,8 +59,12 @@ void ConfigurationSet::set_spread_correction(const Analysis& a) {
 
 LinearisedFit ConfigurationSet::linearise(const ModelPoint& point, const std::vector<std::size_t>& free_effects,
                                           const std::vector<std::size_t>& configs) const {
+  return linearise(point, layout(free_effects, configs), configs);
+}
+
+LinearisedFit ConfigurationSet::linearise(const ModelPoint& point, const ParameterLayout& layout,
+                                          const std::vector<std::size_t>& configs) const {
   Objective objective(subject_, subset(configs), pool_, solver_);
-  const ParameterLayout layout = this->layout(free_effects, configs);
   std::vector<ConfigurationFit> scratch;
   const SampleFunction simulate = [&](const std::vector<double>& x, std::vector<double>& out) {
     const ModelPoint m = layout.unpack(x, point);

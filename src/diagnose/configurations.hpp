@@ -63,6 +63,9 @@ class ConfigurationSet {
   /// configurations `configs` (linearised.hpp).
   LinearisedFit linearise(const ModelPoint& point, const std::vector<std::size_t>& free_effects,
                           const std::vector<std::size_t>& configs) const;
+  /// The same over the parameters of `layout`.
+  LinearisedFit linearise(const ModelPoint& point, const ParameterLayout& layout,
+                          const std::vector<std::size_t>& configs) const;
 
   /// The free parameters of `free_effects` fitted to the configurations `configs`: a
   /// per-experiment parameter only for the experiments among them (ParameterLayout).

@@ -197,14 +197,21 @@ bool run_round(ConfigurationSet& set, Search& s, DiagnosisRound& round, Diagnosi
       c.cv_mae = cv.mae_term;
     }
   };
-  // Candidates [first, last): all their refits side by side (refit_steps: the same results as
-  // one after the other), then each judged in the screen's order.
-  const auto try_candidates = [&](std::size_t first, std::size_t last, double alpha, bool always_validate) {
+  // The refits of candidates `ks` (one job per start, from `from` when given: continuing
+  // earlier refits), all side by side (refit_steps: the same results as one after the other),
+  // returned per candidate.
+  const auto refit_candidates = [&](const std::vector<std::size_t>& ks, const LocalRunOptions& local, int restarts,
+                                    const std::vector<std::vector<RefitResult>>* from) {
     std::vector<std::size_t> count;
     std::vector<RefitJob> jobs;
-    for (std::size_t k = first; k < last; ++k) {
-      say(fmt::format("diagnosis: refitting with {}", effect_catalogue()[screen.ranked[k].effect].name));
+    for (std::size_t i = 0; i < ks.size(); ++i) {
+      const std::size_t k = ks[i];
       const auto free = with_effect(base_active, screen.ranked[k].effect);
+      if (from) {
+        for (const RefitResult& r : (*from)[i]) jobs.push_back({r.point, free});
+        count.push_back((*from)[i].size());
+        continue;
+      }
       const std::vector<EffectParams<double>> starts = starts_of(k);
       for (const EffectParams<double>& e : starts) {
         ModelPoint start = s.current;
@@ -214,14 +221,69 @@ bool run_round(ConfigurationSet& set, Search& s, DiagnosisRound& round, Diagnosi
       count.push_back(starts.size());
     }
     std::vector<RefitResult> fits =
-        clock.time("refit", [&] { return refit_steps(set, jobs, s.fit_set, opt.local, opt.refit_restarts); });
+        clock.time("refit", [&] { return refit_steps(set, jobs, s.fit_set, local, restarts); });
+    std::vector<std::vector<RefitResult>> out;
     std::size_t j = 0;
+    for (std::size_t n : count) {
+      out.emplace_back(std::make_move_iterator(fits.begin() + static_cast<long>(j)),
+                       std::make_move_iterator(fits.begin() + static_cast<long>(j + n)));
+      j += n;
+    }
+    return out;
+  };
+  const auto say_refitting = [&](std::size_t k) {
+    say(fmt::format("diagnosis: refitting with {}", effect_catalogue()[screen.ranked[k].effect].name));
+  };
+  // Candidates [first, last) refitted to convergence, then each judged in the screen's order.
+  const auto try_candidates = [&](std::size_t first, std::size_t last, double alpha, bool always_validate) {
+    std::vector<std::size_t> ks;
     for (std::size_t k = first; k < last; ++k) {
-      std::vector<RefitResult> own(std::make_move_iterator(fits.begin() + static_cast<long>(j)),
-                                   std::make_move_iterator(fits.begin() + static_cast<long>(j + count[k - first])));
-      j += count[k - first];
-      if (k > first && set.stopped()) break;  // interrupted: what was reached
-      judge(k, own, alpha, always_validate);
+      say_refitting(k);
+      ks.push_back(k);
+    }
+    std::vector<std::vector<RefitResult>> fits = refit_candidates(ks, opt.local, opt.refit_restarts, nullptr);
+    for (std::size_t i = 0; i < ks.size(); ++i) {
+      if (i > 0 && set.stopped()) break;  // interrupted: what was reached
+      judge(ks[i], fits[i], alpha, always_validate);
+    }
+  };
+  // The same by successive halving: one short run each, the quick_kept of lowest MAE
+  // continued to convergence, the others judged from their short runs.
+  const auto try_candidates_halving = [&](std::size_t first, std::size_t last, double alpha, bool always_validate) {
+    std::vector<std::size_t> ks;
+    for (std::size_t k = first; k < last; ++k) ks.push_back(k);
+    say(fmt::format("diagnosis: short refits of {} candidates", ks.size()));
+    LocalRunOptions quick = opt.local;
+    quick.max_evaluations = opt.quick_evaluations;
+    std::vector<std::vector<RefitResult>> fits = refit_candidates(ks, quick, 0, nullptr);
+    if (set.stopped()) return;
+    const auto best_mae = [&](std::size_t i) {
+      double m = fits[i].front().mae;
+      for (const RefitResult& r : fits[i]) m = std::min(m, r.mae);
+      return m;
+    };
+    std::vector<std::size_t> order(ks.size());
+    for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
+    std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return best_mae(a) < best_mae(b); });
+    order.resize(std::min(order.size(), static_cast<std::size_t>(std::max(opt.quick_kept, 1))));
+    std::sort(order.begin(), order.end());
+    std::vector<std::size_t> kept_ks;
+    std::vector<std::vector<RefitResult>> kept_from;
+    for (std::size_t i : order) {
+      say_refitting(ks[i]);
+      kept_ks.push_back(ks[i]);
+      kept_from.push_back(std::move(fits[i]));
+    }
+    std::vector<std::vector<RefitResult>> full = refit_candidates(kept_ks, opt.local, opt.refit_restarts, &kept_from);
+    for (std::size_t i = 0, n = 0; i < ks.size(); ++i) {
+      if (i > 0 && set.stopped()) break;  // interrupted: what was reached
+      const bool kept = n < order.size() && order[n] == i;
+      if (kept) {
+        judge(ks[i], full[n++], alpha, always_validate);
+      } else {
+        round.candidates[ks[i]].quick_refit = true;
+        judge(ks[i], fits[i], alpha, always_validate);
+      }
     }
   };
   if (!set.stopped()) try_candidates(0, screen.n_refit, alpha_each, true);
@@ -265,7 +327,11 @@ bool run_round(ConfigurationSet& set, Search& s, DiagnosisRound& round, Diagnosi
   // catalogue, each at alpha over every candidate of the round.
   const double alpha_all = per_candidate_alpha(opt.alpha, screen.ranked.size());
   say("diagnosis: none of the screened terms accepted; refitting the other candidates");
-  try_candidates(screen.n_refit, screen.ranked.size(), alpha_all, false);
+  const std::size_t rest = screen.ranked.size() - screen.n_refit;
+  if (opt.quick_evaluations > 0 && rest > static_cast<std::size_t>(std::max(opt.quick_kept, 1)))
+    try_candidates_halving(screen.n_refit, screen.ranked.size(), alpha_all, false);
+  else
+    try_candidates(screen.n_refit, screen.ranked.size(), alpha_all, false);
   for (std::size_t k = screen.n_refit; k < screen.ranked.size(); ++k)
     if (round.candidates[k].refitted) round.candidates[k].beyond_screen = true;
   return accept_from(screen.n_refit);

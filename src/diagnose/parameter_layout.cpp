@@ -46,6 +46,17 @@ ParameterLayout::ParameterLayout(const std::vector<std::size_t>& effects, const 
   }
 }
 
+void ParameterLayout::add_shapes(const std::vector<EffectParameterInfo>& shapes) {
+  for (const EffectParameterInfo& p : shapes) {
+    effect_params.push_back(p.index);
+    lo.push_back(p.lower);
+    hi.push_back(p.upper);
+    scale.push_back(p.scale);
+    names.emplace_back(p.name);
+    units.emplace_back(p.unit);
+  }
+}
+
 std::vector<double> ParameterLayout::pack(const ModelPoint& m) const {
   const auto a = m.passive.as_array();
   std::vector<double> x(a.begin(), a.end());

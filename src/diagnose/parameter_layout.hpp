@@ -36,6 +36,10 @@ struct ParameterLayout {
   explicit ParameterLayout(const std::vector<std::size_t>& effects,
                            const std::vector<Experiment>& experiments = every_experiment());
 
+  /// Frees the shape parameters `shapes` too (after the others, within their bounds): for a
+  /// linearisation whose uncertainties allow for the shape a grid chose.
+  void add_shapes(const std::vector<EffectParameterInfo>& shapes);
+
   /// Number of free parameters.
   std::size_t size() const { return names.size(); }
 

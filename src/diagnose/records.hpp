@@ -132,6 +132,10 @@ struct CandidateResult {
   /// Refitted in the round's second pass: none of the screen's choices was accepted, so the
   /// rest of the catalogue was refitted too (DiagnosisOptions::refit_beyond_screen).
   bool beyond_screen = false;
+  /// Judged from a short refit (DiagnosisOptions::quick_evaluations): in the second pass, its
+  /// short refit was not among the DiagnosisOptions::quick_kept best, so it was not refitted
+  /// to convergence.
+  bool quick_refit = false;
   /// Its profiled shapes at the refit kept (the lowest chi2 of those refitted); the number
   /// of grid points (variants) the screen scored and the refit tried; and the folds of the
   /// cross-validation whose training configurations chose another variant than all of them did.
@@ -252,6 +256,12 @@ struct DiagnosisOptions {
   /// bent to absorb (a 4-deg angle offset, a limit reached earlier) can rank low there and
   /// still be the one term whose refit explains the recordings.
   bool refit_beyond_screen = true;
+  /// The second pass by successive halving: every candidate refitted by one short run of
+  /// this many evaluations, then the `quick_kept` of lowest MAE refitted to convergence
+  /// (continuing from their short runs) and the others judged from their short runs.
+  /// 0: every candidate refitted to convergence.
+  std::size_t quick_evaluations = 300;
+  int quick_kept = 3;
   double alpha = 0.05;          ///< family-wise level of each test
   double window_s = 2.0;        ///< analysis window after release [s]
   LocalRunOptions local = refit_run_options();  ///< optimiser runs of the refits

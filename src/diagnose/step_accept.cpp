@@ -5,6 +5,7 @@
 #include <limits>
 
 #include "diagnose/parameter_layout.hpp"
+#include "diagnose/shape_grid.hpp"
 
 namespace armfit {
 
@@ -79,10 +80,11 @@ EffectEvidence evidence_of(const CandidateResult& c, const ResidualTotals& base,
 std::vector<EffectParameterEstimate> term_estimates(const ConfigurationSet& set, const ModelPoint& point,
                                                     const std::vector<std::size_t>& free_effects,
                                                     const std::vector<std::size_t>& targets, std::size_t effect) {
-  const LinearisedFit lin = set.linearise(point, free_effects, targets);
+  ParameterLayout layout = set.layout(free_effects, targets);
+  layout.add_shapes(profiled_shapes(effect));
+  const LinearisedFit lin = set.linearise(point, layout, targets);
   std::vector<std::size_t> every(targets.size());
   for (std::size_t i = 0; i < every.size(); ++i) every[i] = i;
-  const ParameterLayout layout = set.layout(free_effects, targets);
   const std::vector<EffectParameterEstimate> all =
       layout.with_intervals(lin.x(), lin.subset_uncertainty(every, lin.x()).se);
   std::vector<EffectParameterEstimate> out;

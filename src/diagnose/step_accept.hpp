@@ -51,8 +51,11 @@ EffectEvidence evidence_of(const CandidateResult& c, const ResidualTotals& base,
 
 /// The estimates of the parameters of the catalogue term `effect` at `point` (`free_effects`
 /// free), with standard errors and 95 % intervals from the sensitivity of the configurations
-/// `targets` (fit/uncertainty.hpp). A per-experiment value of an experiment not among
-/// `targets` is listed as held (EffectParameterEstimate::held), not estimated.
+/// `targets` (fit/uncertainty.hpp). The term's profiled shapes are free columns of that
+/// linearisation: a grid chose them, so the intervals allow for their uncertainty (an
+/// amplitude correlated with a shape the grid only brackets gets the wider interval).
+/// A per-experiment value of an experiment not among `targets` is listed as held
+/// (EffectParameterEstimate::held), not estimated.
 std::vector<EffectParameterEstimate> term_estimates(const ConfigurationSet& set, const ModelPoint& point,
                                                     const std::vector<std::size_t>& free_effects,
                                                     const std::vector<std::size_t>& targets, std::size_t effect);

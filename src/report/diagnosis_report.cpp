@@ -156,6 +156,7 @@ json candidate_json(const CandidateResult& c) {
           {"cv_folds", c.cv_folds},
           {"cv_folds_improved", c.cv_folds_improved},
           {"beyond_screen", c.beyond_screen},
+          {"quick_refit", c.quick_refit},
           {"shapes", shapes_json(c.shapes)},
           {"shape_variants_screened", c.shape_variants_screened},
           {"shape_variants_refitted", c.shape_variants_refitted},
@@ -743,7 +744,8 @@ std::string format_diagnosis_text(const Diagnosis& d, const std::string& subject
                         c.refitted ? g3(c.f_statistic) : "-", c.refitted ? p_text(c.p_value) : "-",
                         c.refitted ? mrad(c.validation_mae) : "-",
                         c.cv_folds > 0 ? mae_change(c.cv_mae_base, c.cv_mae) : "-", c.accepted ? "yes" : "no",
-                        cell(candidate_reason(c) + (c.beyond_screen ? " (refitted beyond the screen)" : ""))));
+                        cell(candidate_reason(c) + (c.beyond_screen ? " (refitted beyond the screen)" : "") +
+                             (c.quick_refit ? " (short refit only)" : ""))));
       put("\n");
     }
   }

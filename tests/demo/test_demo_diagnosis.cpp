@@ -48,9 +48,11 @@ fs::path demo_out_dir(const std::string& name, const std::vector<std::string>& e
   return dir;
 }
 
-json run_subject(const fs::path& subject_file, const fs::path& out_dir, const std::vector<std::string>& excluded) {
+json run_subject(const fs::path& subject_file, const fs::path& out_dir, const std::vector<std::string>& excluded,
+                 std::size_t quick_evaluations = armfit::DiagnosisOptions{}.quick_evaluations) {
   armfit::SubjectRunOptions o;
   o.diagnosis.excluded_terms = excluded;
+  o.diagnosis.quick_evaluations = quick_evaluations;
   o.subject_file = subject_file;
   o.out_dir = out_dir;
   o.surfaces = false;
@@ -229,4 +231,40 @@ TEST_CASE("demo joint_coulomb_friction with friction outside the catalogue", "[d
     for (const json& t : u.at("description"))
       if (t.at("term") == "sign(theta')" && t.at("coefficient").get<double>() < 0) friction_like = true;
   CHECK(friction_like);
+}
+
+// The second pass by successive halving (short runs for all, convergence for the best three)
+// against refitting every candidate to convergence, on a demo whose term the second pass
+// finds (the screen ranks a measurement term low): the same term, each value inside the
+// other's 95 % interval, and the candidates not continued marked as judged from a short run.
+TEST_CASE("demo joint_centre_error: successive halving accepts what full refits of every candidate accept", "[demo]") {
+  const fs::path subject = fs::path(ARMFIT_SOURCE_DIR) / "data" / "demo" / "joint_centre_error.yaml";
+  const json halving = run_subject(subject, demo_out_dir("joint_centre_error_halving"), {});
+  const json full = run_subject(subject, demo_out_dir("joint_centre_error_full"), {}, 0);
+  const json& a = halving.at("diagnosis");
+  const json& b = full.at("diagnosis");
+  INFO(a.at("summary").dump(1) << "\n" << b.at("summary").dump(1));
+  REQUIRE(!a.at("effects").empty());
+  REQUIRE(!b.at("effects").empty());
+  CHECK(a.at("effects").at(0).at("name") == "joint_centre_error");
+  CHECK(b.at("effects").at(0).at("name") == "joint_centre_error");
+  const json& pa = a.at("effects").at(0).at("parameters");
+  const json& pb = b.at("effects").at(0).at("parameters");
+  REQUIRE(pa.size() == pb.size());
+  for (std::size_t j = 0; j < pa.size(); ++j) {
+    INFO(pa.at(j).dump() << " vs " << pb.at(j).dump());
+    CHECK(pa.at(j).at("ci95").at(0).get<double>() <= pb.at(j).at("value").get<double>());
+    CHECK(pb.at(j).at("value").get<double>() <= pa.at(j).at("ci95").at(1).get<double>());
+    CHECK(pb.at(j).at("ci95").at(0).get<double>() <= pa.at(j).at("value").get<double>());
+    CHECK(pa.at(j).at("value").get<double>() <= pb.at(j).at("ci95").at(1).get<double>());
+  }
+  int quick_a = 0, quick_b = 0, beyond = 0;
+  for (const json& c : a.at("rounds").at(0).at("candidates")) {
+    quick_a += c.at("quick_refit").get<bool>();
+    beyond += c.at("beyond_screen").get<bool>();
+  }
+  for (const json& c : b.at("rounds").at(0).at("candidates")) quick_b += c.at("quick_refit").get<bool>();
+  CHECK(beyond > 3);
+  CHECK(quick_a == beyond - 3);  // all but the three continued
+  CHECK(quick_b == 0);
 }
