@@ -350,7 +350,6 @@ bool include_held_out(ConfigurationSet& set, Search& s, const DiagnosisOptions& 
       refit_step(set, s.current, active_effects(s.current.effects), s.fit_set, opt.local, opt.refit_restarts);
   s.current = base.point;
   s.analysis = set.analyse(s.current);
-  if (opt.refit_base) set.set_spread_correction(s.analysis);  // as after an accepted term: the base moved
   s.located = locate_mismatches(s.analysis.residuals, opt.alpha);
   return !(s.located.empty() && s.consistency.consistent());
 }
