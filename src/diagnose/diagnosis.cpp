@@ -197,93 +197,62 @@ bool run_round(ConfigurationSet& set, Search& s, DiagnosisRound& round, Diagnosi
       c.cv_mae = cv.mae_term;
     }
   };
-  // The refits of candidates `ks` (one job per start, from `from` when given: continuing
-  // earlier refits), all side by side (refit_steps: the same results as one after the other),
-  // returned per candidate.
-  const auto refit_candidates = [&](const std::vector<std::size_t>& ks, const LocalRunOptions& local, int restarts,
-                                    const std::vector<std::vector<RefitResult>>* from) {
-    std::vector<std::size_t> count;
+  // Candidate k's refit jobs: one per start.
+  const auto jobs_of = [&](std::size_t k) {
+    const auto free = with_effect(base_active, screen.ranked[k].effect);
     std::vector<RefitJob> jobs;
-    for (std::size_t i = 0; i < ks.size(); ++i) {
-      const std::size_t k = ks[i];
-      const auto free = with_effect(base_active, screen.ranked[k].effect);
-      if (from) {
-        for (const RefitResult& r : (*from)[i]) jobs.push_back({r.point, free});
-        count.push_back((*from)[i].size());
-        continue;
-      }
-      const std::vector<EffectParams<double>> starts = starts_of(k);
-      for (const EffectParams<double>& e : starts) {
-        ModelPoint start = s.current;
-        start.effects = e;
-        jobs.push_back({start, free});
-      }
-      count.push_back(starts.size());
+    for (const EffectParams<double>& e : starts_of(k)) {
+      ModelPoint start = s.current;
+      start.effects = e;
+      jobs.push_back({start, free});
     }
-    std::vector<RefitResult> fits =
-        clock.time("refit", [&] { return refit_steps(set, jobs, s.fit_set, local, restarts); });
-    std::vector<std::vector<RefitResult>> out;
-    std::size_t j = 0;
-    for (std::size_t n : count) {
-      out.emplace_back(std::make_move_iterator(fits.begin() + static_cast<long>(j)),
-                       std::make_move_iterator(fits.begin() + static_cast<long>(j + n)));
-      j += n;
-    }
-    return out;
+    return jobs;
+  };
+  const auto refit = [&](const std::vector<std::vector<RefitJob>>& groups, const LocalRunOptions& local, int restarts) {
+    return clock.time("refit", [&] { return refit_groups(set, groups, s.fit_set, local, restarts); });
   };
   const auto say_refitting = [&](std::size_t k) {
     say(fmt::format("diagnosis: refitting with {}", effect_catalogue()[screen.ranked[k].effect].name));
   };
-  // Candidates [first, last) refitted to convergence, then each judged in the screen's order.
+  // Candidates [first, last) refitted to convergence, all side by side (refit_steps: the same
+  // results as one after the other), then each judged in the screen's order.
   const auto try_candidates = [&](std::size_t first, std::size_t last, double alpha, bool always_validate) {
-    std::vector<std::size_t> ks;
+    std::vector<std::vector<RefitJob>> groups;
     for (std::size_t k = first; k < last; ++k) {
       say_refitting(k);
-      ks.push_back(k);
+      groups.push_back(jobs_of(k));
     }
-    std::vector<std::vector<RefitResult>> fits = refit_candidates(ks, opt.local, opt.refit_restarts, nullptr);
-    for (std::size_t i = 0; i < ks.size(); ++i) {
-      if (i > 0 && set.stopped()) break;  // interrupted: what was reached
-      judge(ks[i], fits[i], alpha, always_validate);
+    std::vector<std::vector<RefitResult>> fits = refit(groups, opt.local, opt.refit_restarts);
+    for (std::size_t k = first; k < last; ++k) {
+      if (k > first && set.stopped()) break;  // interrupted: what was reached
+      judge(k, fits[k - first], alpha, always_validate);
     }
   };
   // The same by successive halving: one short run each, the quick_kept of lowest MAE
-  // continued to convergence, the others judged from their short runs.
+  // continued to convergence from where their short runs ended, the others judged from
+  // their short runs.
   const auto try_candidates_halving = [&](std::size_t first, std::size_t last, double alpha, bool always_validate) {
-    std::vector<std::size_t> ks;
-    for (std::size_t k = first; k < last; ++k) ks.push_back(k);
-    say(fmt::format("diagnosis: short refits of {} candidates", ks.size()));
+    say(fmt::format("diagnosis: short refits of {} candidates", last - first));
+    std::vector<std::vector<RefitJob>> groups;
+    for (std::size_t k = first; k < last; ++k) groups.push_back(jobs_of(k));
     LocalRunOptions quick = opt.local;
     quick.max_evaluations = opt.quick_evaluations;
-    std::vector<std::vector<RefitResult>> fits = refit_candidates(ks, quick, 0, nullptr);
+    std::vector<std::vector<RefitResult>> fits = refit(groups, quick, 0);
     if (set.stopped()) return;
-    const auto best_mae = [&](std::size_t i) {
-      double m = fits[i].front().mae;
-      for (const RefitResult& r : fits[i]) m = std::min(m, r.mae);
-      return m;
-    };
-    std::vector<std::size_t> order(ks.size());
-    for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
-    std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return best_mae(a) < best_mae(b); });
-    order.resize(std::min(order.size(), static_cast<std::size_t>(std::max(opt.quick_kept, 1))));
-    std::sort(order.begin(), order.end());
-    std::vector<std::size_t> kept_ks;
-    std::vector<std::vector<RefitResult>> kept_from;
-    for (std::size_t i : order) {
-      say_refitting(ks[i]);
-      kept_ks.push_back(ks[i]);
-      kept_from.push_back(std::move(fits[i]));
+    const std::vector<std::size_t> kept =
+        lowest_mae_groups(fits, static_cast<std::size_t>(std::max(opt.quick_kept, 1)));
+    std::vector<std::vector<RefitJob>> continued;
+    for (std::size_t i : kept) {
+      say_refitting(first + i);
+      continued.emplace_back();
+      for (std::size_t v = 0; v < fits[i].size(); ++v) continued.back().push_back({fits[i][v].point, groups[i][v].free_effects});
     }
-    std::vector<std::vector<RefitResult>> full = refit_candidates(kept_ks, opt.local, opt.refit_restarts, &kept_from);
-    for (std::size_t i = 0, n = 0; i < ks.size(); ++i) {
+    std::vector<std::vector<RefitResult>> full = refit(continued, opt.local, opt.refit_restarts);
+    for (std::size_t i = 0; i < kept.size(); ++i) fits[kept[i]] = std::move(full[i]);
+    for (std::size_t i = 0; i < fits.size(); ++i) {
       if (i > 0 && set.stopped()) break;  // interrupted: what was reached
-      const bool kept = n < order.size() && order[n] == i;
-      if (kept) {
-        judge(ks[i], full[n++], alpha, always_validate);
-      } else {
-        round.candidates[ks[i]].quick_refit = true;
-        judge(ks[i], fits[i], alpha, always_validate);
-      }
+      round.candidates[first + i].quick_refit = std::find(kept.begin(), kept.end(), i) == kept.end();
+      judge(first + i, fits[i], alpha, always_validate);
     }
   };
   if (!set.stopped()) try_candidates(0, screen.n_refit, alpha_each, true);

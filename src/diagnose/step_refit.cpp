@@ -1,6 +1,8 @@
 #include "diagnose/step_refit.hpp"
 
 #include <algorithm>
+#include <iterator>
+#include <limits>
 #include <memory>
 
 #include "diagnose/parameter_layout.hpp"
@@ -58,6 +60,36 @@ std::vector<RefitResult> refit_steps(const ConfigurationSet& set, const std::vec
     out[i] = refit_step(set, jobs[i].start, jobs[i].free_effects, targets, local, restarts, solo[worker].get());
   });
   return out;
+}
+
+std::vector<std::vector<RefitResult>> refit_groups(const ConfigurationSet& set,
+                                                   const std::vector<std::vector<RefitJob>>& groups,
+                                                   const std::vector<std::size_t>& targets,
+                                                   const LocalRunOptions& local, int restarts) {
+  std::vector<RefitJob> jobs;
+  for (const auto& g : groups) jobs.insert(jobs.end(), g.begin(), g.end());
+  std::vector<RefitResult> fits = refit_steps(set, jobs, targets, local, restarts);
+  std::vector<std::vector<RefitResult>> out;
+  auto it = fits.begin();
+  for (const auto& g : groups) {
+    out.emplace_back(std::make_move_iterator(it), std::make_move_iterator(it + static_cast<long>(g.size())));
+    it += static_cast<long>(g.size());
+  }
+  return out;
+}
+
+std::vector<std::size_t> lowest_mae_groups(const std::vector<std::vector<RefitResult>>& groups, std::size_t kept) {
+  const auto best = [&](std::size_t i) {
+    double m = std::numeric_limits<double>::infinity();
+    for (const RefitResult& r : groups[i]) m = std::min(m, r.mae);
+    return m;
+  };
+  std::vector<std::size_t> order(groups.size());
+  for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
+  std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return best(a) < best(b); });
+  order.resize(std::min(order.size(), kept));
+  std::sort(order.begin(), order.end());
+  return order;
 }
 
 }  // namespace armfit

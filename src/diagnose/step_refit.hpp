@@ -50,4 +50,15 @@ std::vector<RefitResult> refit_steps(const ConfigurationSet& set, const std::vec
                                      const std::vector<std::size_t>& targets, const LocalRunOptions& local,
                                      int restarts);
 
+/// refit_steps over groups of jobs (one group per candidate, one job per start), all side by
+/// side; the results per group, in order.
+std::vector<std::vector<RefitResult>> refit_groups(const ConfigurationSet& set,
+                                                   const std::vector<std::vector<RefitJob>>& groups,
+                                                   const std::vector<std::size_t>& targets,
+                                                   const LocalRunOptions& local, int restarts);
+
+/// Successive halving's choice: the `kept` groups whose lowest MAE is lowest (ties: the
+/// earlier group), in group order.
+std::vector<std::size_t> lowest_mae_groups(const std::vector<std::vector<RefitResult>>& groups, std::size_t kept);
+
 }  // namespace armfit
