@@ -896,7 +896,14 @@ std::string format_model_params_yaml(const ModelParams& m, const std::string& su
         for (std::size_t j = 0; j < experiment_slots; ++j) value += fmt::format("{}{}", j ? ", " : "", v[p.index + j]);
         value += "]";
       }
-      const std::string unit = p.fitted ? std::string(p.unit) : fmt::format("{} (held fixed by the fit)", p.unit);
+      std::string unit(p.unit);
+      if (profiled(p)) {
+        std::string grid;
+        for (std::size_t g = 0; g < p.grid_size; ++g) grid += fmt::format("{}{}", g ? ", " : "", p.grid[g]);
+        unit += fmt::format(" (chosen by the diagnosis from {}; held fixed by a fit)", grid);
+      } else if (!p.fitted) {
+        unit += " (held fixed by the fit)";
+      }
       out += param_line(p.name, value, unit, 18);
     }
   }
