@@ -248,7 +248,7 @@ struct DiagnosisOptions {
   /// have every refit fit that (ConfigurationSet::set_spread_correction).
   bool refit_base = true;
   int max_effects = 3;          ///< terms accepted at most
-  int refit_candidates = 3;     ///< best screened candidates refitted per round
+  int refit_candidates = 4;     ///< best screened candidates refitted per round (3 until the catalogue had 14 terms)
   double refit_score_ratio = 0.2;  ///< ... if their screening score is at least this fraction of the best's
   /// When none of the screen's choices is accepted, refit every other candidate too, each
   /// tested at alpha over the number of candidates of the round. The screen is linear in
