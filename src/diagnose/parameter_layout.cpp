@@ -36,25 +36,22 @@ ParameterLayout::ParameterLayout(const std::vector<std::size_t>& effects, const 
         held_names.emplace_back(p.name);
         continue;
       }
-      effect_params.push_back(p.index);
-      lo.push_back(p.lower);
-      hi.push_back(p.upper);
-      scale.push_back(p.scale);
-      names.emplace_back(p.name);
-      units.emplace_back(p.unit);
+      add_free(p);
     }
   }
 }
 
+void ParameterLayout::add_free(const EffectParameterInfo& p) {
+  effect_params.push_back(p.index);
+  lo.push_back(p.lower);
+  hi.push_back(p.upper);
+  scale.push_back(p.scale);
+  names.emplace_back(p.name);
+  units.emplace_back(p.unit);
+}
+
 void ParameterLayout::add_shapes(const std::vector<EffectParameterInfo>& shapes) {
-  for (const EffectParameterInfo& p : shapes) {
-    effect_params.push_back(p.index);
-    lo.push_back(p.lower);
-    hi.push_back(p.upper);
-    scale.push_back(p.scale);
-    names.emplace_back(p.name);
-    units.emplace_back(p.unit);
-  }
+  for (const EffectParameterInfo& p : shapes) add_free(p);
 }
 
 std::vector<double> ParameterLayout::pack(const ModelPoint& m) const {

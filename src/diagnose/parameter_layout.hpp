@@ -52,6 +52,9 @@ struct ParameterLayout {
   /// the bounds).
   std::vector<EffectParameterEstimate> with_intervals(const std::vector<double>& x,
                                                       const std::vector<double>& se) const;
+
+ private:
+  void add_free(const EffectParameterInfo& p);
 };
 
 /// The catalogue terms active in `e` (effect_active), in catalogue order.
