@@ -201,8 +201,12 @@ TEST_CASE("step screen: the term whose signature is exactly dM ranks first", "[d
     CHECK(r.ranked[1].score < 0.1);
     // The others explain random fractions, below 0.2 of the best: only the target is refitted.
     CHECK(r.n_refit == 1);
+    // Without the ratio cut: the best refit_candidates of those scoring above 1e-3.
     o.refit_score_ratio = 0;
-    CHECK(screen_step(p, {}, o).n_refit == static_cast<std::size_t>(o.refit_candidates));
+    std::size_t scoring = 0;
+    for (const CandidateScore& c : r.ranked) scoring += c.score > 1e-3 ? 1 : 0;
+    REQUIRE(scoring >= 3);
+    CHECK(screen_step(p, {}, o).n_refit == std::min(scoring, static_cast<std::size_t>(o.refit_candidates)));
 
     // Excluded by name, the target is not ranked at all.
     o.excluded_terms = {std::string(effect_catalogue()[target].name)};
