@@ -302,6 +302,13 @@ inline bool measurement_active(const EffectParams<double>& e) {
   return on;
 }
 
+/// A simulated trajectory's angles turned into measured ones, theta + m(theta) (nothing to do
+/// while no measurement term is on).
+inline void add_measurement(const EffectParams<double>& e, Experiment x, std::vector<double>& theta) {
+  if (!measurement_active(e)) return;
+  for (double& th : theta) th += measurement_offset(e, x, th);
+}
+
 /// m(theta) and its first two derivatives by theta (the measured velocity is
 /// theta' (1 + m'), the measured acceleration theta'' (1 + m') + theta'^2 m'').
 struct MeasurementMap {

@@ -72,10 +72,11 @@ std::vector<double> missing_torque(const ArmModel<double>& m, double theta_rest,
   };
   const double lag = delayed_state_lag(m.effects);
   const double J = effective_inertia(m);
+  const double model_rest = true_angle(m.effects, x, theta_rest);
   for (std::size_t k = 0; k < N; ++k) {
     EffectInputs<double> in;
     in.t = t[k] - t.front();
-    in.theta_rest = true_angle(m.effects, x, theta_rest);
+    in.theta_rest = model_rest;
     if (lag > 0) {
       const double td = t[k] - lag;
       if (td >= t.front()) {

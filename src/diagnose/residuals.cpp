@@ -41,8 +41,7 @@ std::vector<TargetSimulations> TrialSimulator::run(const std::vector<FitTarget>&
     const SimResult r =
         simulators_[worker].simulate(model, true_angle(point.effects, t.experiment, theta0), t.t, traj);
     ok[k] = r.ok();
-    if (measurement_active(point.effects))
-      for (double& th : traj.theta) th += measurement_offset(point.effects, t.experiment, th);
+    add_measurement(point.effects, t.experiment, traj.theta);
   });
   for (std::size_t k = 0; k < jobs.size(); ++k)
     if (!ok[k]) out[jobs[k].target].ok = false;

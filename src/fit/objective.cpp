@@ -96,8 +96,7 @@ double Objective::evaluate(const PassiveParams<double>& p, const EffectParams<do
     ConfigurationFit& r = out[i];
     const ArmModel<double> model = make_model(subject_, p, t.experiment, t.load_kg, e);
     r.sim = simulators_[worker].simulate(model, true_angle(e, t.experiment, t.theta0), t.t, r.trajectory);
-    if (measurement_active(e))
-      for (double& th : r.trajectory.theta) th += measurement_offset(e, t.experiment, th);
+    add_measurement(e, t.experiment, r.trajectory.theta);
     r.mae = r.sim.ok() ? configuration_mae(t, r.trajectory.theta) : failed_simulation_mae;
   });
   double total = 0;  // in target order: independent of the thread count
