@@ -33,7 +33,36 @@ include(GNUInstallDirs)
 
 # Dependencies: Debian 12 packages only (see README).
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
-find_package(SUNDIALS 6 REQUIRED)
+# CVODE: the optimised build of Debian's own source that .ci/install-deps makes
+# (.ci/build-sundials) when present, else the system package, which is -O0 code.
+set(ARMFIT_SUNDIALS_ROOT "${PROJECT_SOURCE_DIR}/.deps/sundials" CACHE PATH
+    "Prefix of an optimised SUNDIALS build (made by .ci/build-sundials); the system package when absent")
+set(ARMFIT_SUNDIALS_STAMP "${ARMFIT_SUNDIALS_ROOT}/armfit-sundials-build.txt")
+# SUNDIALS_DIR is set each time (a cache entry from an earlier configure would otherwise win).
+if(EXISTS "${ARMFIT_SUNDIALS_STAMP}")
+  set(SUNDIALS_DIR "${ARMFIT_SUNDIALS_ROOT}/lib/cmake/sundials" CACHE PATH "SUNDIALS' CMake package" FORCE)
+  find_package(SUNDIALS 6 REQUIRED CONFIG NO_DEFAULT_PATH)
+  file(STRINGS "${ARMFIT_SUNDIALS_STAMP}" _stamp LIMIT_COUNT 1)
+  string(REPLACE "debian-source " "" _stamp "${_stamp}")
+  set(ARMFIT_SUNDIALS_BUILD "optimised build of Debian source ${_stamp}")
+  set(ARMFIT_SUNDIALS_KIND static)
+  message(STATUS "armfit: CVODE ${SUNDIALS_VERSION}, ${ARMFIT_SUNDIALS_BUILD} (${ARMFIT_SUNDIALS_ROOT})")
+else()
+  if(SUNDIALS_DIR MATCHES "^${ARMFIT_SUNDIALS_ROOT}")
+    unset(SUNDIALS_DIR CACHE)
+  endif()
+  find_package(SUNDIALS 6 REQUIRED)
+  set(ARMFIT_SUNDIALS_BUILD "Debian package, unoptimised")
+  set(ARMFIT_SUNDIALS_KIND shared)
+  message(WARNING "armfit: using the system CVODE (libsundials-dev), which Debian 12 builds without "
+    "optimisation: simulation is about 1.7x slower (2-s simulation 238 us against 138 us, full P1 fit "
+    "3.2 s against 1.9 s; docs/cvode-build.md). Run .ci/install-deps (or .ci/build-sundials) to "
+    "build the optimised one into ${ARMFIT_SUNDIALS_ROOT}, then configure again.")
+endif()
+set(ARMFIT_SUNDIALS_LIBRARIES)
+foreach(_lib cvode nvecserial sunlinsoldense sunmatrixdense sunnonlinsolfixedpoint sunnonlinsolnewton)
+  list(APPEND ARMFIT_SUNDIALS_LIBRARIES SUNDIALS::${_lib}_${ARMFIT_SUNDIALS_KIND})
+endforeach()
 find_package(yaml-cpp REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(fmt REQUIRED)
@@ -73,13 +102,13 @@ set_target_properties(armfit_engine PROPERTIES EXPORT_NAME engine OUTPUT_NAME ar
 target_include_directories(armfit_engine PUBLIC
   $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/src>)
 target_link_libraries(armfit_engine
-  PUBLIC armfit::dynamics Threads::Threads
-  PRIVATE ${ARMFIT_NLOPT} Eigen3::Eigen $<BUILD_INTERFACE:armfit_warnings> SUNDIALS::cvode_shared SUNDIALS::nvecserial_shared
-          SUNDIALS::sunlinsoldense_shared SUNDIALS::sunmatrixdense_shared
-          SUNDIALS::sunnonlinsolfixedpoint_shared SUNDIALS::sunnonlinsolnewton_shared
+  # SUNDIALS public: engine headers (simulate/sundials_fixed2.hpp) include its headers, which
+  # must be those of the library linked (an optimised build's, not /usr/include's).
+  PUBLIC armfit::dynamics Threads::Threads ${ARMFIT_SUNDIALS_LIBRARIES}
+  PRIVATE ${ARMFIT_NLOPT} Eigen3::Eigen $<BUILD_INTERFACE:armfit_warnings>
           yaml-cpp nlohmann_json::nlohmann_json fmt::fmt)
 target_compile_definitions(armfit_engine PRIVATE ARMFIT_VERSION="${PROJECT_VERSION}"
-  ARMFIT_YAML_CPP_VERSION="${yaml-cpp_VERSION}")
+  ARMFIT_YAML_CPP_VERSION="${yaml-cpp_VERSION}" ARMFIT_SUNDIALS_BUILD="${ARMFIT_SUNDIALS_BUILD}")
 
 if(ARMFIT_BUILD_APPS)
   add_subdirectory(apps)
@@ -124,6 +153,9 @@ install(FILES ${PROJECT_BINARY_DIR}/armfitConfig.cmake ${PROJECT_BINARY_DIR}/arm
 
 # pkg-config files: armfit-dynamics (headers) and armfit (the static engine and what it links).
 set(ARMFIT_PC_SUNDIALS_LIBS "")
+if(ARMFIT_SUNDIALS_KIND STREQUAL "static")
+  set(ARMFIT_PC_SUNDIALS_LIBS "-L${ARMFIT_SUNDIALS_ROOT}/lib")
+endif()
 foreach(lib cvode nvecserial sunlinsoldense sunmatrixdense sunnonlinsolfixedpoint sunnonlinsolnewton)
   string(APPEND ARMFIT_PC_SUNDIALS_LIBS " -lsundials_${lib}")
 endforeach()

@@ -118,9 +118,9 @@ std::string unit_of(std::size_t i) { return std::string(passive_parameters[i].un
 std::string armfit_version() {
   int maj = 0, min = 0, bug = 0;
   nlopt_version(&maj, &min, &bug);
-  return fmt::format("armfit {}; SUNDIALS {}; NLopt {}.{}.{}; yaml-cpp {}; Eigen {}.{}.{}; fmt {}; "
+  return fmt::format("armfit {}; SUNDIALS {} ({}); NLopt {}.{}.{}; yaml-cpp {}; Eigen {}.{}.{}; fmt {}; "
                      "nlohmann_json {}.{}.{}",
-                     ARMFIT_VERSION, SUNDIALS_VERSION, maj, min, bug, ARMFIT_YAML_CPP_VERSION,
+                     ARMFIT_VERSION, SUNDIALS_VERSION, ARMFIT_SUNDIALS_BUILD, maj, min, bug, ARMFIT_YAML_CPP_VERSION,
                      EIGEN_WORLD_VERSION, EIGEN_MAJOR_VERSION, EIGEN_MINOR_VERSION, FMT_VERSION,
                      NLOHMANN_JSON_VERSION_MAJOR, NLOHMANN_JSON_VERSION_MINOR, NLOHMANN_JSON_VERSION_PATCH);
 }
