@@ -21,9 +21,11 @@
 #include "bench_diagnose.hpp"
 #include "bench_stepper.hpp"
 #include "bench_fit.hpp"
+#include "bench_scaling.hpp"
 #include "commands.hpp"
 #include "exit_codes.hpp"
 #include "pipeline/pipeline.hpp"
+#include "report/fit_report.hpp"
 #include "simulate/simulator.hpp"
 
 namespace armfit_cli {
@@ -104,6 +106,9 @@ void add_bench_options(CLI::App& app, BenchCommandOptions& o) {
   app.add_option("--draw-seed", o.diagnosis.seed, "--diagnose: seed of the draws")->capture_default_str();
   app.add_option("--only", o.diagnosis.only, "--diagnose: one catalogue term (or none) alone");
   app.add_option("--table", o.diagnosis.table_file, "--diagnose: also write the Markdown tables to this file");
+  app.add_flag("--scaling", o.scaling,
+               "Only the scaling benchmark: fit and diagnosis time against the number of trials, of fitted "
+               "configurations and the recording length (1x, 2x, 4x; generated P1 protocols, a few minutes)");
   app.add_flag("--stepper", o.stepper,
                "Only the stepper benchmarks: a 1-ms control step with stimulation and activation, a 10-s "
                "closed loop at 1 kHz, the continuous 4-state mode against the held mode, and the stepped free "
@@ -112,6 +117,12 @@ void add_bench_options(CLI::App& app, BenchCommandOptions& o) {
 
 int run_bench_command(const BenchCommandOptions& o) {
   if (o.stepper) return armfit_bench::run_stepper_benchmarks(o.subject_file, o.params_file);
+  if (o.scaling) {
+    fmt::print("armfit_bench {} | {} | {} hardware threads | {}\n", today(), cpu_model(),
+               std::thread::hardware_concurrency(), armfit::sundials_build());
+    armfit_bench::run_scaling_benchmark({});
+    return exit_ok;
+  }
   if (o.diagnose) {
     fmt::print("armfit_bench {} | {} | {} hardware threads\n", today(), cpu_model(), std::thread::hardware_concurrency());
     armfit_bench::run_diagnose_benchmark(o.diagnosis);
@@ -123,8 +134,8 @@ int run_bench_command(const BenchCommandOptions& o) {
   const armfit::PassiveParams<double> params = armfit::load_params(o.params_file);
   const std::vector<double> grid = armfit::uniform_grid(2.0, 200.0);
 
-  fmt::print("armfit_bench {} | {} | {} hardware threads | {}\n", today(), cpu_model(),
-             std::thread::hardware_concurrency(), o.subject_file);
+  fmt::print("armfit_bench {} | {} | {} hardware threads | {} | {}\n", today(), cpu_model(),
+             std::thread::hardware_concurrency(), o.subject_file, armfit::sundials_build());
   fmt::print("2-s simulations at 200 Hz, rtol {:g}, atol {:g}, median of {} batches x {} runs\n\n", o.rtol,
              o.atol, o.batches, o.reps);
 

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "io/subject_file.hpp"
+#include "limit_integrator.hpp"
 #include "pipeline/pipeline.hpp"
 #include "synth/protocol.hpp"
 #include "synth/truth_file.hpp"
@@ -47,6 +48,43 @@ armfit::Recordings generated_recordings(const std::string& name, std::uint64_t s
   return armfit::recordings_from_protocol(subject, p, armfit::recordings_window(subject.fit));
 }
 
+// The objective of the fit computed by the limit integrator (limit_integrator.hpp): the same
+// targets, models and weighted MAE, one thread.
+class LimitObjective {
+ public:
+  LimitObjective(const armfit::Subject& subject, const std::vector<armfit::FitTarget>& targets)
+      : subject_(subject), targets_(targets), theta_(targets.size()) {}
+
+  double operator()(const armfit::PassiveParams<double>& p) {
+    double total = 0;
+    for (std::size_t i = 0; i < targets_.size(); ++i) {
+      const armfit::FitTarget& t = targets_[i];
+      const armfit::ArmModel<double> model = armfit::make_model(subject_, p, t.experiment, t.load_kg);
+      const LimitResult r = dp_.simulate(model, t.theta0, t.t, theta_[i]);
+      total += r.ok ? armfit::configuration_mae(t, theta_[i]) : armfit::failed_simulation_mae;
+    }
+    return total / static_cast<double>(targets_.size());
+  }
+
+  // The largest |theta| difference between the limit's trajectories and the objective's.
+  double max_difference(armfit::Objective& objective, const armfit::PassiveParams<double>& p) {
+    (*this)(p);
+    std::vector<armfit::ConfigurationFit> fits;
+    objective.evaluate(p, fits);
+    double d = 0;
+    for (std::size_t i = 0; i < targets_.size(); ++i)
+      for (std::size_t k = 0; k < theta_[i].size(); ++k)
+        d = std::max(d, std::abs(theta_[i][k] - fits[i].trajectory.theta[k]));
+    return d;
+  }
+
+ private:
+  const armfit::Subject& subject_;
+  const std::vector<armfit::FitTarget>& targets_;
+  std::vector<std::vector<double>> theta_;
+  DormandPrinceLimit dp_{armfit::SolverOptions{}.rtol, armfit::SolverOptions{}.atol};
+};
+
 }  // namespace
 
 void run_fit_benchmarks(const FitBenchOptions& o) {
@@ -64,22 +102,35 @@ void run_fit_benchmarks(const FitBenchOptions& o) {
   fmt::print("objective evaluation of {} ({} configurations), median of {} batches x {} evaluations\n",
              loaded.subject.name, targets.fitted.size(), o.batches, o.reps);
   armfit::FitProblem problem1(loaded.subject, targets, 1), problem2(loaded.subject, targets, 2);
-  std::vector<double> t1, t2;
+  LimitObjective limit(loaded.subject, targets.fitted);
+  std::vector<double> t1, t2, tl;
   problem1.objective(p);
   problem2.objective(p);
+  limit(p);
   for (int b = 0; b < o.batches; ++b) {
-    for (int which = 0; which < 2; ++which) {
-      armfit::Objective& obj = which == 0 ? problem1.objective : problem2.objective;
+    for (int which = 0; which < 3; ++which) {
       const auto start = clock_type::now();
-      for (int i = 0; i < o.reps; ++i) obj(p);
-      (which == 0 ? t1 : t2).push_back(seconds_since(start) * 1e6 / o.reps);
+      if (which < 2) {
+        armfit::Objective& obj = which == 0 ? problem1.objective : problem2.objective;
+        for (int i = 0; i < o.reps; ++i) obj(p);
+      } else {
+        for (int i = 0; i < o.reps; ++i) limit(p);
+      }
+      (which == 0 ? t1 : which == 1 ? t2 : tl).push_back(seconds_since(start) * 1e6 / o.reps);
     }
   }
-  const double m1 = median(t1), m2 = median(t2);
+  const double m1 = median(t1), m2 = median(t2), ml = median(tl);
   fmt::print("  1 thread : {:8.1f} us per evaluation, {:7.0f} simulations/s\n", m1,
              static_cast<double>(targets.fitted.size()) / m1 * 1e6);
   fmt::print("  2 threads: {:8.1f} us per evaluation, {:7.0f} simulations/s, speedup {:.2f}\n", m2,
              static_cast<double>(targets.fitted.size()) / m2 * 1e6, m1 / m2);
+  {
+    const double d = limit.max_difference(problem1.objective, p);
+    fmt::print("  limit (Dormand-Prince 5(4), exact switches, no library, 1 thread): {:8.1f} us per evaluation, "
+               "MAE {:.6g} vs {:.6g} rad, largest |theta difference| {:.1e} rad\n",
+               ml, limit(p), problem1.objective(p), d);
+    fmt::print("  2 threads / limit: {:.2f} (target <= 1.3); 1 thread / limit: {:.2f}\n", m2 / ml, m1 / ml);
+  }
   const armfit::PoolOverhead po = armfit::measure_pool_overhead(2, 6, 150.0, 200);
   fmt::print("  pool alone (6 busy tasks of 150 us): {:.1f} us vs {:.1f} us inline, overhead {:.1f} us per call, "
              "worker share {:.2f}\n\n",

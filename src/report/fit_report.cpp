@@ -115,6 +115,8 @@ std::string unit_of(std::size_t i) { return std::string(passive_parameters[i].un
 
 }  // namespace
 
+std::string sundials_build() { return fmt::format("SUNDIALS {} ({})", SUNDIALS_VERSION, ARMFIT_SUNDIALS_BUILD); }
+
 std::string armfit_version() {
   int maj = 0, min = 0, bug = 0;
   nlopt_version(&maj, &min, &bug);

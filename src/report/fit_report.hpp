@@ -57,6 +57,10 @@ struct FitReport {
 /// The versions of armfit and the libraries it was built with, for result.json.
 std::string armfit_version();
 
+/// The CVODE armfit was built with: "SUNDIALS 6.4.1 (optimised build of Debian source
+/// 6.4.1+dfsg1-3)" or "... (Debian package, unoptimised)" (CMakeLists.txt, docs/cvode-build.md).
+std::string sundials_build();
+
 /// result.json as text (also used by the tests). With a diagnosis it has the object
 /// "diagnosis" (report/diagnosis_report.hpp; its wall time moved to timing.diagnosis_wall_s so
 /// that everything outside "timing" is reproducible), otherwise "diagnosis": null.
