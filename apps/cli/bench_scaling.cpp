@@ -66,17 +66,12 @@ armfit::TargetSet scaled_targets(armfit::LoadedSubject& subject, const armfit::S
   return all;
 }
 
-}  // namespace
-
-void run_scaling_benchmark(const ScalingBenchOptions& o) {
-  const armfit::LoadedSubject base = armfit::load_subject("data/P1.yaml");
-  const armfit::SyntheticTruth truth = armfit::load_truth("data/synthetic/P1.truth.yaml");
-  fmt::print("cost against the study's size: generated P1 protocols (default truth, seeds from {}), {} threads;\n"
-             "fit: both stages from the physiological and zero seeds; diagnosis: armfit's default options\n\n",
-             o.seed, o.threads);
+// One table: the journal's protocol, then each dimension at 2x and 4x.
+void scaling_table(const armfit::LoadedSubject& base, const armfit::SyntheticTruth& truth,
+                   const ScalingBenchOptions& o) {
   fmt::print("| varied | factor | fitted configurations | trials fitted | window [s] | simulated s per evaluation "
-             "| evaluations | fit [s] | diagnosis [s] | verdict |\n");
-  fmt::print("|---|---|---|---|---|---|---|---|---|---|\n");
+             "| evaluations | fit [s] | per evaluation [ms] | diagnosis [s] | verdict, first term |\n");
+  fmt::print("|---|---|---|---|---|---|---|---|---|---|---|\n");
   struct Case {
     const char* varied;
     int factor;
@@ -102,9 +97,25 @@ void run_scaling_benchmark(const ScalingBenchOptions& o) {
     const auto start = clock_type::now();
     const armfit::Diagnosis d = armfit::diagnose_fit(problem, fit.outcome.params, armfit::DiagnosisOptions{});
     const double diagnosis_s = seconds_since(start);
-    fmt::print("| {} | {}x | {} | {} | {:g} | {:.0f} | {} | {:.2f} | {:.2f} | {} |\n", c.varied, c.factor, n_configs,
-               trials, c.window, simulated_s, evaluations, fit.wall_s, diagnosis_s, armfit::to_string(d.verdict));
+    fmt::print("| {} | {}x | {} | {} | {:g} | {:.0f} | {} | {:.2f} | {:.2f} | {:.2f} | {}, {} |\n", c.varied, c.factor,
+               n_configs, trials, c.window, simulated_s, evaluations, fit.wall_s,
+               1e3 * fit.wall_s / static_cast<double>(evaluations), diagnosis_s, armfit::to_string(d.verdict),
+               d.effects.empty() ? "none" : d.effects.front().name);
     std::fflush(stdout);
+  }
+}
+
+}  // namespace
+
+void run_scaling_benchmark(const ScalingBenchOptions& o) {
+  const armfit::LoadedSubject base = armfit::load_subject("data/P1.yaml");
+  fmt::print("cost against the study's size: generated P1 protocols (seeds from {}), {} threads; fit: both "
+             "stages from the physiological and zero seeds; diagnosis: armfit's default options\n",
+             o.seed, o.threads);
+  for (const char* truth_file : {"data/synthetic/P1.truth.yaml", "data/demo/truth/stretch_reflex.truth.yaml"}) {
+    const armfit::SyntheticTruth truth = armfit::load_truth(truth_file);
+    fmt::print("\n{} ({})\n\n", truth_file, truth.effect_names.empty() ? "no hidden term" : "hidden: " + truth.effect_names.front());
+    scaling_table(base, truth, o);
   }
 }
 

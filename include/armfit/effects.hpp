@@ -84,14 +84,35 @@ struct EffectParams {
   bool any() const;
 };
 
+namespace detail {
+/// Number of slots of Term's amplitudes (a per-experiment amplitude has one per experiment).
+template <typename Term>
+constexpr std::size_t amplitude_slot_count() {
+  std::size_t n = 0;
+  for (std::size_t k = 0; k < Term::params.size(); ++k)
+    if (Term::params[k].kind == ParamKind::amplitude) n += slot_width(Term::params[k]);
+  return n;
+}
+/// The positions of Term's amplitude slots in its block, in parameter order.
+template <typename Term>
+constexpr std::array<std::size_t, amplitude_slot_count<Term>()> amplitude_slots() {
+  std::array<std::size_t, amplitude_slot_count<Term>()> s{};
+  std::size_t n = 0;
+  for (std::size_t k = 0; k < Term::params.size(); ++k)
+    if (Term::params[k].kind == ParamKind::amplitude)
+      for (std::size_t j = 0; j < slot_width(Term::params[k]); ++j) s[n++] = slot_of(Term::params, k) + j;
+  return s;
+}
+}  // namespace detail
+
 /// Whether the term whose block starts at `block` is on: one of its amplitudes non-zero.
+/// The amplitudes' positions are worked out at compile time: the model asks this for every
+/// term at every right-hand side (a loop over the descriptors was 15 % of a simulation).
 template <typename Term, typename T>
 bool term_on(const T* block) {
-  for (std::size_t k = 0; k < Term::params.size(); ++k) {
-    if (Term::params[k].kind != ParamKind::amplitude) continue;
-    for (std::size_t j = 0; j < slot_width(Term::params[k]); ++j)
-      if (block[slot_of(Term::params, k) + j] != T(0)) return true;
-  }
+  static constexpr auto slots = detail::amplitude_slots<Term>();
+  for (std::size_t i : slots)
+    if (block[i] != T(0)) return true;
   return false;
 }
 
