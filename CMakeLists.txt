@@ -12,6 +12,7 @@ option(ARMFIT_BUILD_TESTS "Build the test suite" ON)
 option(ARMFIT_BUILD_APPS "Build armfit_cli and armfit_bench" ON)
 option(ARMFIT_SANITIZE "Build everything with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(ARMFIT_BUILD_FUZZERS "Build the libFuzzer targets in tests/fuzz/ (needs clang)" OFF)
+option(ARMFIT_PYTHON "Build the Python module (python/) when Python 3 and pybind11 are found" ON)
 
 # Sanitizers (the "asan" preset): every in-tree target, the apps and the tests. Debian's
 # SUNDIALS, NLopt and yaml-cpp are not instrumented, which ASan tolerates (their own memory
@@ -112,6 +113,19 @@ target_compile_definitions(armfit_engine PRIVATE ARMFIT_VERSION="${PROJECT_VERSI
 
 if(ARMFIT_BUILD_APPS)
   add_subdirectory(apps)
+endif()
+
+# The Python module (python/): not in the sanitizer and fuzz builds, whose instrumented code
+# an uninstrumented interpreter cannot load.
+if(ARMFIT_PYTHON AND NOT ARMFIT_SANITIZE AND NOT ARMFIT_BUILD_FUZZERS)
+  find_package(Python3 COMPONENTS Interpreter Development.Module)
+  find_package(pybind11 2.6 CONFIG QUIET)
+  if(Python3_FOUND AND pybind11_FOUND)
+    add_subdirectory(python)
+  else()
+    message(STATUS "armfit: the Python module is not built (Python 3 development files: ${Python3_FOUND}, "
+                   "pybind11: ${pybind11_FOUND}; Debian: python3-dev pybind11-dev)")
+  endif()
 endif()
 
 if(ARMFIT_BUILD_TESTS)

@@ -2,7 +2,10 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <chrono>
+#include <filesystem>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -66,6 +69,19 @@ armfit::TargetSet scaled_targets(armfit::LoadedSubject& subject, const armfit::S
   return all;
 }
 
+// The first demo truth (data/demo/truth/, in name order) of subject P1 that hides a term: a
+// diagnosis that names something, the costly case.
+std::string hidden_term_truth() {
+  std::vector<std::filesystem::path> files;
+  for (const auto& e : std::filesystem::directory_iterator("data/demo/truth")) files.push_back(e.path());
+  std::sort(files.begin(), files.end());
+  for (const std::filesystem::path& f : files) {
+    const armfit::SyntheticTruth t = armfit::load_truth(f);
+    if (t.subject == "P1" && !t.effect_names.empty()) return f.string();
+  }
+  throw std::runtime_error("no demo truth of P1 with a hidden term in data/demo/truth/");
+}
+
 // One table: the journal's protocol, then each dimension at 2x and 4x.
 void scaling_table(const armfit::LoadedSubject& base, const armfit::SyntheticTruth& truth,
                    const ScalingBenchOptions& o) {
@@ -112,7 +128,7 @@ void run_scaling_benchmark(const ScalingBenchOptions& o) {
   fmt::print("cost against the study's size: generated P1 protocols (seeds from {}), {} threads; fit: both "
              "stages from the physiological and zero seeds; diagnosis: armfit's default options\n",
              o.seed, o.threads);
-  for (const char* truth_file : {"data/synthetic/P1.truth.yaml", "data/demo/truth/stretch_reflex.truth.yaml"}) {
+  for (const std::string& truth_file : {std::string("data/synthetic/P1.truth.yaml"), hidden_term_truth()}) {
     const armfit::SyntheticTruth truth = armfit::load_truth(truth_file);
     fmt::print("\n{} ({})\n\n", truth_file, truth.effect_names.empty() ? "no hidden term" : "hidden: " + truth.effect_names.front());
     scaling_table(base, truth, o);

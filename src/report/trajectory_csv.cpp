@@ -9,16 +9,32 @@ namespace {
 double tidy(double v) { return v == 0.0 ? 0.0 : v; }
 }  // namespace
 
-std::string format_simulation_csv(const ArmModel<double>& model, const Trajectory& traj) {
-  fmt::memory_buffer out;
-  fmt::format_to(std::back_inserter(out), "{}\n", simulation_csv_header);
+std::array<std::vector<double>, simulation_column_count> simulation_columns(const ArmModel<double>& model,
+                                                                             const Trajectory& traj) {
+  std::array<std::vector<double>, simulation_column_count> c;
+  for (auto& v : c) v.resize(traj.t.size());
   for (std::size_t i = 0; i < traj.t.size(); ++i) {
     const double th = traj.theta[i], om = traj.omega[i];
     const TorqueTerms<double> tt = torque_terms_from_state(model, th, om);
-    fmt::format_to(std::back_inserter(out), "{},{},{},{},{},{},{},{},{},{},{},{}\n", traj.t[i], th, om,
-                   tidy(tt.total() / model.J), tidy(tt.F1), tidy(tt.F2), tidy(tt.biceps),
-                   tidy(tt.triceps), tidy(tt.lim1), tidy(tt.lim2), tidy(tt.gravity),
-                   tidy(tt.joint_damping));
+    const double row[simulation_column_count] = {traj.t[i],          th,
+                                                 om,                 tidy(tt.total() / model.J),
+                                                 tidy(tt.F1),        tidy(tt.F2),
+                                                 tidy(tt.biceps),    tidy(tt.triceps),
+                                                 tidy(tt.lim1),      tidy(tt.lim2),
+                                                 tidy(tt.gravity),   tidy(tt.joint_damping)};
+    for (std::size_t k = 0; k < simulation_column_count; ++k) c[k][i] = row[k];
+  }
+  return c;
+}
+
+std::string format_simulation_csv(const ArmModel<double>& model, const Trajectory& traj) {
+  const auto c = simulation_columns(model, traj);
+  fmt::memory_buffer out;
+  fmt::format_to(std::back_inserter(out), "{}\n", simulation_csv_header);
+  for (std::size_t i = 0; i < traj.t.size(); ++i) {
+    for (std::size_t k = 0; k < simulation_column_count; ++k)
+      fmt::format_to(std::back_inserter(out), k == 0 ? "{}" : ",{}", c[k][i]);
+    out.push_back('\n');
   }
   return fmt::to_string(out);
 }

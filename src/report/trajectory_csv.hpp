@@ -1,7 +1,10 @@
-// CSV of a simulated trajectory with the forces and torque terms behind it.
+// A simulated trajectory with the forces and torque terms behind it: as columns (the Python
+// module's simulate) and as the CSV of `armfit_cli simulate`.
 #pragma once
 
+#include <array>
 #include <string>
+#include <vector>
 
 #include "armfit/model.hpp"
 #include "../simulate/simulator.hpp"
@@ -12,9 +15,17 @@ namespace armfit {
 inline constexpr const char* simulation_csv_header =
     "t,theta,omega,alpha,F1,F2,tau_biceps,tau_triceps,tau_lim1,tau_lim2,tau_gravity,tau_damping";
 
-/// One line per sample: t [s], theta [rad], omega [rad/s], alpha = theta'' [rad/s^2], muscle
-/// tensions F1, F2 [N] and the torque terms [N m] of the equation of motion, evaluated at the
-/// sampled state as the paper writes them (torque_terms_from_state). Full double precision.
+/// Number of columns of simulation_columns and the CSV.
+inline constexpr std::size_t simulation_column_count = 12;
+
+/// The columns, named as in simulation_csv_header: t [s], theta [rad], omega [rad/s],
+/// alpha = theta'' [rad/s^2], muscle tensions F1, F2 [N] and the torque terms [N m] of the
+/// equation of motion, evaluated at each sampled state as the paper writes them
+/// (torque_terms_from_state); a slack muscle's torque is 0, not -0.
+std::array<std::vector<double>, simulation_column_count> simulation_columns(const ArmModel<double>& model,
+                                                                             const Trajectory& traj);
+
+/// One line per sample of simulation_columns, full double precision (shortest round trip).
 std::string format_simulation_csv(const ArmModel<double>& model, const Trajectory& traj);
 
 }  // namespace armfit

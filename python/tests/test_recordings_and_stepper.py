@@ -1,0 +1,58 @@
+# read_recordings() against an independent average of its own trials; the Stepper against
+# simulate(); interruption by Ctrl-C keeps the best point reached.
+import _thread
+import math
+import threading
+
+import numpy as np
+import pytest
+
+import armfit
+
+
+def test_averages_are_the_mean_of_the_used_trials(root):
+    rec = armfit.read_recordings(armfit.load_subject(root / "data/P1.yaml"))
+    assert len(rec["trials"]) == 48
+    assert all(t["reason"] for t in rec["trials"])
+    for a in rec["averages"]:
+        used = [t for t in rec["trials"] if t["used"] and t["experiment"] == a["experiment"] and t["load"] == a["load"]]
+        assert len(used) == a["n_trials"] > 0
+        n = len(a["t"])
+        stack = np.array([t["theta"][:n] for t in used])
+        finite = np.all(np.isfinite(stack), axis=0)
+        np.testing.assert_allclose(a["mean"][finite], stack[:, finite].mean(axis=0), rtol=0, atol=1e-12)
+        assert a["theta0"] == pytest.approx(np.mean([t["theta0"] for t in used]), abs=1e-12)
+
+
+def test_stepper_free_fall_matches_simulate(root):
+    subject = armfit.load_subject(root / "data/P1.yaml")
+    params = armfit.load_params(root / "data/P1.table3.yaml")
+    sim = armfit.simulate(subject, params, experiment=1, theta0=math.pi / 2, duration=0.5, rate=1000)
+    st = armfit.Stepper(str(root / "data/P1.yaml"), str(root / "data/P1.table3.yaml"), upper_arm_angle=0.0,
+                        load=0.0, experiment=1)
+    assert st.state["theta"] == pytest.approx(math.pi / 2)
+    worst = 0.0
+    for k in range(1, 501):
+        out = st.step(0.001, "force", 0.0, 0.0)
+        worst = max(worst, abs(out["theta"] - sim["theta"][k]))
+    assert out["t"] == pytest.approx(0.5)
+    assert worst < 1e-4  # both at rtol 1e-6; the stepper restarts CVODE every millisecond
+    with pytest.raises(ValueError, match="command kind"):
+        st.step(0.001, "volts", 0.0, 0.0)
+
+
+def test_ctrl_c_stops_the_fit_and_keeps_the_best_point(root):
+    subject = armfit.load_subject(root / "data/P1.yaml")
+    started = threading.Event()
+
+    def progress(stage, run, evaluations, best):
+        if evaluations >= 200 and not started.is_set():
+            started.set()
+            threading.Timer(0.05, _thread.interrupt_main).start()
+
+    with pytest.raises(armfit.FitInterrupted) as e:
+        armfit.fit(subject, threads=2, progress=progress)
+    assert isinstance(e.value, KeyboardInterrupt)
+    r = e.value.result
+    assert r.interrupted and set(r.params) == {"b_arm", "b_lim", "b_m1", "b_m2", "k_lim", "k_m1", "k_m2"}
+    assert math.isfinite(r.mae) and r.diagnosis is None
