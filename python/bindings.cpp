@@ -115,12 +115,15 @@ py::dict simulate(const PySubject& s, const PyParams& p, int experiment, double 
   const armfit::ArmModel<double> model = armfit::make_model(subject, p.params.passive, e, load, p.params.effects);
   std::array<std::vector<double>, armfit::simulation_column_count> columns;
   armfit::SimResult r;
+  double engine_us = 0;
   {
     py::gil_scoped_release release;
+    const auto start = std::chrono::steady_clock::now();
     thread_local armfit::Simulator sim;  // reused: after the first call a simulation allocates little
     armfit::Trajectory traj;
     r = sim.simulate(model, theta0, armfit::uniform_grid(duration, rate), traj);
     if (r.ok()) columns = armfit::simulation_columns(model, traj);
+    engine_us = std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - start).count();
   }
   if (!r.ok())
     throw std::runtime_error(std::string("simulation failed (") + armfit::to_string(r.status) + "): " + r.message);
@@ -131,6 +134,7 @@ py::dict simulate(const PySubject& s, const PyParams& p, int experiment, double 
   for (std::size_t k = 0; k < names.size(); ++k) out[names[k]] = array_of(std::move(columns[k]));
   out["steps"] = r.steps;
   out["events"] = r.events;
+  out["engine_us"] = engine_us;  // the simulation and its columns, for the overhead benchmark
   return out;
 }
 
@@ -387,6 +391,23 @@ PYBIND11_MODULE(_armfit, m) {
             return step_output(o);
           },
           py::arg("dt"), py::arg("kind"), py::arg("biceps"), py::arg("triceps"))
+      .def(
+          "step_law",
+          [](armfit::Stepper& s, double dt, const py::function& law) {
+            // A continuous law, called inside the integration (so the GIL stays held); what it
+            // raises is stored by the stepper, the step rolled back, and re-raised here.
+            const armfit::Controller c = [&law](double t, const armfit::StepperState& st) {
+              const py::tuple r = law(t, st.theta, st.omega, st.activation[0], st.activation[1]);
+              if (r.size() != 3) throw py::value_error("a law returns (kind, biceps, triceps)");
+              return command_of(r[0].cast<std::string>(), r[1].cast<double>(), r[2].cast<double>());
+            };
+            const armfit::StepOutput o = s.step(dt, c);
+            if (!o.sim.ok())
+              throw std::runtime_error(std::string("step failed (") + armfit::to_string(o.sim.status) +
+                                       "): " + o.sim.message);
+            return step_output(o);
+          },
+          py::arg("dt"), py::arg("law"))
       .def("set_state",
            [](armfit::Stepper& s, double t, double theta, double omega, double a1, double a2) {
              armfit::StepperState st;

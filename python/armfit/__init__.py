@@ -115,7 +115,8 @@ def simulate(subject: Subject, params: Params, experiment: int, load: float = 0.
     Returns a dict of NumPy arrays (read-only views of the engine's, no copy): t [s], theta
     [rad], omega [rad/s], alpha [rad/s^2], F1, F2 (muscle tensions, N) and the torque terms
     tau_biceps, tau_triceps, tau_lim1, tau_lim2, tau_gravity, tau_damping [N m]; with the
-    solver's "steps" and switching "events". frame=True returns a pandas DataFrame of the
+    solver's "steps", the switching "events" and "engine_us", the engine's time for this
+    call [us] (simulation and columns, without the Python layer). frame=True returns a pandas DataFrame of the
     arrays instead (pandas is needed then, not otherwise)."""
     raw = _armfit.simulate(subject, params, int(experiment), float(load),
                            math.nan if theta0 is None else float(theta0), float(duration), float(rate))
@@ -126,6 +127,7 @@ def simulate(subject: Subject, params: Params, experiment: int, load: float = 0.
         return pd.DataFrame(out)
     out["steps"] = raw["steps"]
     out["events"] = raw["events"]
+    out["engine_us"] = raw["engine_us"]
     return out
 
 

@@ -49,6 +49,11 @@ class Stepper:
         """Advances dt [s] holding a command: kind 'force' (contractile forces [N]),
         'intensity' (stimulation in [0, 1]) or 'pulse_width' ([us]). Returns the state at
         the end (t, theta, omega, activation) with forces [N] and torques [N m]."""
+    def step_law(self, dt: float,
+                 law: Callable[[float, float, float, float, float], Tuple[str, float, float]]) -> Dict[str, Any]:
+        """Advances dt [s] under a continuous law (t, theta, omega, a_biceps, a_triceps) ->
+        (kind, biceps, triceps), called inside the integration; stimulation kinds integrate
+        the activations. An exception of the law leaves the state as before the step."""
     def set_state(self, t: float, theta: float, omega: float, a_biceps: float, a_triceps: float) -> None: ...
     @property
     def state(self) -> Dict[str, Any]: ...

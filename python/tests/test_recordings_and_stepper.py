@@ -41,6 +41,29 @@ def test_stepper_free_fall_matches_simulate(root):
         st.step(0.001, "volts", 0.0, 0.0)
 
 
+def test_a_continuous_law_drives_the_stepper_and_its_exception_rolls_back(root):
+    st = armfit.Stepper(str(root / "data/P1.yaml"), str(root / "data/P1.table3.yaml"), upper_arm_angle=0.0,
+                        load=0.0, experiment=1)
+    target = 1.2
+
+    def pd_law(t, theta, omega, a1, a2):  # stimulate the biceps when the elbow is too open
+        return ("intensity", min(1.0, max(0.0, 2.0 * (theta - target) + 0.2 * omega)), 0.0)
+
+    for _ in range(2000):
+        out = st.step_law(0.001, pd_law)
+    assert out["t"] == pytest.approx(2.0)
+    assert 0.0 < out["activation"][0] <= 1.0 and out["activation"][1] == 0.0
+    assert abs(out["theta"] - target) < abs(math.pi / 2 - target)  # pulled towards the target
+    before = st.state
+
+    def broken(t, theta, omega, a1, a2):
+        raise ZeroDivisionError("law failed")
+
+    with pytest.raises(ZeroDivisionError, match="law failed"):
+        st.step_law(0.001, broken)
+    assert st.state == before
+
+
 def test_ctrl_c_stops_the_fit_and_keeps_the_best_point(root):
     subject = armfit.load_subject(root / "data/P1.yaml")
     started = threading.Event()

@@ -11,7 +11,9 @@ function(run)
   message("${out}")
 endfunction()
 set(prefix ${WORK_DIR}/prefix)
-run(${CMAKE_COMMAND} --install ${ARMFIT_BINARY_DIR} --prefix ${prefix})
+# The C++ package only (component Unspecified): not the Python module, which goes to the
+# interpreter's site-packages.
+run(${CMAKE_COMMAND} --install ${ARMFIT_BINARY_DIR} --prefix ${prefix} --component Unspecified)
 
 # No generic folder beside armfit/ in the installed include tree.
 file(GLOB top RELATIVE ${prefix}/include ${prefix}/include/*)
