@@ -115,6 +115,10 @@ if(ARMFIT_BUILD_APPS)
   add_subdirectory(apps)
 endif()
 
+if(ARMFIT_BUILD_TESTS)
+  enable_testing()  # before python/, which adds its pytest tests
+endif()
+
 # The Python module (python/): not in the sanitizer and fuzz builds, whose instrumented code
 # an uninstrumented interpreter cannot load.
 if(ARMFIT_PYTHON AND NOT ARMFIT_SANITIZE AND NOT ARMFIT_BUILD_FUZZERS)
@@ -129,7 +133,6 @@ if(ARMFIT_PYTHON AND NOT ARMFIT_SANITIZE AND NOT ARMFIT_BUILD_FUZZERS)
 endif()
 
 if(ARMFIT_BUILD_TESTS)
-  enable_testing()
   add_subdirectory(tests)
 endif()
 
