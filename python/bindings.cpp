@@ -5,10 +5,10 @@
 // the buffer protocol, so numpy.asarray() views them without a copy (this works with any
 // NumPy, and pybind11's own numpy.h of Debian 12 predates NumPy 2's ABI).
 //
-// Long calls (fit, diagnosis, recordings) release the GIL and run on a thread of their own;
-// the calling thread waits with the GIL held in short slices, delivers progress to the Python
-// callback and checks for signals, so Ctrl-C stops the fit as in the CLI (the best point
-// reached is kept) and raises armfit.FitInterrupted, a KeyboardInterrupt carrying it.
+// Long calls (fit, diagnosis, recordings) release the GIL. During fit() a SIGINT handler of
+// armfit's own stops the fit as in the CLI (the best point reached is kept); the package
+// raises armfit.FitInterrupted, a KeyboardInterrupt carrying it. Progress reaches the Python
+// callback at most 20 times a second (the fit's thread takes the GIL for it).
 #include <pybind11/functional.h>
 #include <pybind11/pybind11.h>
 #include <pybind11/stl.h>
@@ -16,13 +16,10 @@
 #include <atomic>
 #include <chrono>
 #include <cmath>
-#include <condition_variable>
-#include <deque>
-#include <exception>
+#include <csignal>
+#include <signal.h>  // sigaction
 #include <memory>
-#include <mutex>
 #include <string>
-#include <thread>
 #include <vector>
 
 #include "armfit/model.hpp"
@@ -147,72 +144,78 @@ struct Progress {
   double best;
 };
 
-// Runs work(stop, report) on a new thread while this one (holding the GIL between slices)
-// delivers reported progress to `callback` and checks for signals. Returns whether a signal
-// (Ctrl-C) stopped it; an exception of the work or of the callback is rethrown after the
-// worker has finished.
+// SIGINT during a long call: a handler of armfit's own sets the call's stop flag, as the CLI's
+// does (the work ends cleanly at the best point reached); Python's handler is put back after.
+class SigintToStop {
+ public:
+  explicit SigintToStop(std::atomic<bool>& stop) {
+    flag_ = &stop;
+    fired_ = 0;
+    struct sigaction sa {};
+    sa.sa_handler = &SigintToStop::handler;
+    sigemptyset(&sa.sa_mask);
+    sa.sa_flags = SA_RESTART;
+    installed_ = sigaction(SIGINT, &sa, &old_) == 0;
+  }
+  ~SigintToStop() {
+    if (installed_) sigaction(SIGINT, &old_, nullptr);
+    flag_ = nullptr;
+  }
+  SigintToStop(const SigintToStop&) = delete;
+  SigintToStop& operator=(const SigintToStop&) = delete;
+  bool fired() const { return fired_ != 0; }
+
+ private:
+  static void handler(int) {
+    fired_ = 1;
+    if (flag_) flag_->store(true);
+  }
+  static inline std::atomic<bool>* flag_ = nullptr;
+  static inline volatile std::sig_atomic_t fired_ = 0;
+  struct sigaction old_ {};
+  bool installed_ = false;
+};
+
+// Runs work(stop, report) on this thread with the GIL released. report(progress), which the
+// work calls at every step, takes the GIL at most 20 times a second to call `callback` with
+// the latest progress and to let Python run its pending signal handlers (another thread's
+// _thread.interrupt_main, say). Ctrl-C (SIGINT) sets the stop flag directly. Returns whether
+// an interrupt stopped the work; an exception of the callback stops it too and is re-raised.
 template <class Work>
 bool run_interruptible(Work&& work, const py::object& callback) {
   std::atomic<bool> stop{false};
-  std::mutex m;
-  std::condition_variable cv;
-  std::deque<Progress> queue;
-  bool done = false;
-  std::exception_ptr error;
-  auto report = [&](const Progress& p) {
-    std::lock_guard<std::mutex> lock(m);
-    if (queue.size() < 1000) queue.push_back(p);
-    cv.notify_one();
-  };
-  std::thread worker([&] {
-    try {
-      work(stop, report);
-    } catch (...) {
-      error = std::current_exception();
-    }
-    std::lock_guard<std::mutex> lock(m);
-    done = true;
-    cv.notify_one();
-  });
   bool interrupted = false;
   py::object callback_error;  // null until the callback raises
-  for (;;) {
-    std::deque<Progress> batch;
-    bool finished = false;
-    {
-      py::gil_scoped_release release;
-      std::unique_lock<std::mutex> lock(m);
-      cv.wait_for(lock, std::chrono::milliseconds(50), [&] { return done || !queue.empty(); });
-      batch.swap(queue);
-      finished = done;
-    }
-    if (!callback.is_none() && !callback_error) {
-      for (const Progress& p : batch) {
-        try {
-          callback(p.stage, p.run, p.evaluations, p.best);
-        } catch (py::error_already_set& e) {
-          stop = true;
-          if (e.matches(PyExc_KeyboardInterrupt)) {
-            interrupted = true;  // Ctrl-C while the callback ran
-          } else {
-            callback_error = py::reinterpret_borrow<py::object>(e.value());
-          }
-          break;
-        }
+  auto last = std::chrono::steady_clock::now();
+  auto report = [&](const Progress& p) {
+    const auto now = std::chrono::steady_clock::now();
+    if (now - last < std::chrono::milliseconds(50) || stop) return;
+    last = now;
+    py::gil_scoped_acquire gil;
+    if (!callback.is_none()) {
+      try {
+        callback(p.stage, p.run, p.evaluations, p.best);
+      } catch (py::error_already_set& e) {
+        stop = true;
+        if (e.matches(PyExc_KeyboardInterrupt))
+          interrupted = true;  // an interrupt while the callback ran
+        else
+          callback_error = py::reinterpret_borrow<py::object>(e.value());
+        return;
       }
     }
-    if (finished) break;
-    if (!interrupted && PyErr_CheckSignals() != 0) {
+    if (PyErr_CheckSignals() != 0) {
       PyErr_Clear();
       interrupted = true;
       stop = true;
     }
-  }
+  };
   {
+    SigintToStop sigint(stop);
     py::gil_scoped_release release;
-    worker.join();
+    work(stop, report);
+    interrupted = interrupted || sigint.fired();
   }
-  if (error) std::rethrow_exception(error);
   if (callback_error) {
     PyErr_SetObject(reinterpret_cast<PyObject*>(Py_TYPE(callback_error.ptr())), callback_error.ptr());
     throw py::error_already_set();

@@ -2,7 +2,10 @@
 # simulate(); interruption by Ctrl-C keeps the best point reached.
 import _thread
 import math
+import os
+import signal
 import threading
+import time
 
 import numpy as np
 import pytest
@@ -64,18 +67,24 @@ def test_a_continuous_law_drives_the_stepper_and_its_exception_rolls_back(root):
     assert st.state == before
 
 
-def test_ctrl_c_stops_the_fit_and_keeps_the_best_point(root):
+@pytest.mark.parametrize("how", ["SIGINT", "interrupt_main"])
+def test_ctrl_c_stops_the_fit_and_keeps_the_best_point(root, how):
     subject = armfit.load_subject(root / "data/P1.yaml")
     started = threading.Event()
+    interrupt = (lambda: os.kill(os.getpid(), signal.SIGINT)) if how == "SIGINT" else _thread.interrupt_main
 
     def progress(stage, run, evaluations, best):
         if evaluations >= 200 and not started.is_set():
             started.set()
-            threading.Timer(0.05, _thread.interrupt_main).start()
+            threading.Timer(0.05, interrupt).start()
 
+    t0 = time.monotonic()
     with pytest.raises(armfit.FitInterrupted) as e:
         armfit.fit(subject, threads=2, progress=progress)
     assert isinstance(e.value, KeyboardInterrupt)
+    assert time.monotonic() - t0 < 30
     r = e.value.result
     assert r.interrupted and set(r.params) == {"b_arm", "b_lim", "b_m1", "b_m2", "k_lim", "k_m1", "k_m2"}
     assert math.isfinite(r.mae) and r.diagnosis is None
+    # Python's own SIGINT handling is back: a later Ctrl-C raises KeyboardInterrupt as usual.
+    assert signal.getsignal(signal.SIGINT) is signal.default_int_handler
