@@ -2,8 +2,11 @@
 # (armfit/*.py, *.pyi), assembled in <build>/python/armfit so that PYTHONPATH=<build>/python
 # imports it; `cmake --install` puts it into the interpreter's site-packages (or, under
 # scikit-build-core, `pip install .`, into the wheel).
-pybind11_add_module(_armfit MODULE bindings.cpp)
+# NO_EXTRAS: no link-time optimisation (the engine is not LTO-built, and gcc's serial LTRANS
+# warning would greet every build); symbols hidden as pybind11 recommends.
+pybind11_add_module(_armfit MODULE NO_EXTRAS bindings.cpp)
 target_link_libraries(_armfit PRIVATE armfit::engine armfit_warnings)
+set_target_properties(_armfit PROPERTIES CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON)
 set(ARMFIT_PYTHON_PACKAGE_DIR ${PROJECT_BINARY_DIR}/python/armfit)
 set_target_properties(_armfit PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${ARMFIT_PYTHON_PACKAGE_DIR})
 
