@@ -71,7 +71,7 @@ def load_params(path: str | os.PathLike) -> Params:
 
 def _from_dict(kind: str, data: Mapping[str, Any], base: str | os.PathLike, loader: Callable[[str], Any]) -> Any:
     # JSON is YAML: the dict goes through the same reader (and checks) as a file, written one
-    # key per line so that a message's line points at the key; paths resolve against `base`.
+    # key per line (into `base`, a temporary folder) so that a message's line points at the key.
     text = json.dumps(data, indent=1, allow_nan=False)
     fd, name = tempfile.mkstemp(prefix=f".armfit-{kind}-", suffix=".yaml", dir=os.fspath(base))
     try:
@@ -89,8 +89,19 @@ def _from_dict(kind: str, data: Mapping[str, Any], base: str | os.PathLike, load
 
 def subject_from_dict(data: Mapping[str, Any], base: str | os.PathLike = ".") -> Subject:
     """A subject from a dict with the subject file's keys (see data/P1.yaml); recording files
-    are relative to `base`. Raises InputError (file "<subject dict>")."""
-    return _from_dict("subject", data, base, _armfit.load_subject)
+    and fit.earlier_fit are relative to `base`. Raises InputError (file "<subject dict>")."""
+    data = json.loads(json.dumps(data))  # a deep copy of plain values
+
+    def absolute(f):
+        return f if not isinstance(f, str) or os.path.isabs(f) else os.path.join(os.fspath(base), f)
+
+    for entry in data.get("recordings") or []:
+        if isinstance(entry, dict) and "file" in entry:
+            entry["file"] = absolute(entry["file"])
+    fit_section = data.get("fit")
+    if isinstance(fit_section, dict) and "earlier_fit" in fit_section:
+        fit_section["earlier_fit"] = absolute(fit_section["earlier_fit"])
+    return _from_dict("subject", data, tempfile.gettempdir(), _armfit.load_subject)
 
 
 def params_from_dict(data: Mapping[str, Any]) -> Params:
