@@ -124,11 +124,9 @@ py::dict simulate(const PySubject& s, const PyParams& p, int experiment, double 
   }
   if (!r.ok())
     throw std::runtime_error(std::string("simulation failed (") + armfit::to_string(r.status) + "): " + r.message);
-  static const std::array<const char*, armfit::simulation_column_count> names = {
-      "t", "theta", "omega", "alpha", "F1", "F2", "tau_biceps", "tau_triceps", "tau_lim1", "tau_lim2",
-      "tau_gravity", "tau_damping"};
   py::dict out;
-  for (std::size_t k = 0; k < names.size(); ++k) out[names[k]] = array_of(std::move(columns[k]));
+  for (std::size_t k = 0; k < columns.size(); ++k)
+    out[armfit::simulation_column_names[k]] = array_of(std::move(columns[k]));
   out["steps"] = r.steps;
   out["events"] = r.events;
   out["engine_us"] = engine_us;  // the simulation and its columns, for the overhead benchmark

@@ -111,8 +111,8 @@ def params_from_dict(data: Mapping[str, Any]) -> Params:
     return _from_dict("params", data, tempfile.gettempdir(), _armfit.load_params)
 
 
-_SIMULATION_COLUMNS = ("t", "theta", "omega", "alpha", "F1", "F2", "tau_biceps", "tau_triceps", "tau_lim1",
-                       "tau_lim2", "tau_gravity", "tau_damping")
+# The engine's counters beside its columns (the columns are the CSV's, in its order).
+_SIMULATION_COUNTERS = ("steps", "events", "engine_us")
 
 
 def simulate(subject: Subject, params: Params, experiment: int, load: float = 0.0, theta0: Optional[float] = None,
@@ -131,14 +131,12 @@ def simulate(subject: Subject, params: Params, experiment: int, load: float = 0.
     arrays instead (pandas is needed then, not otherwise)."""
     raw = _armfit.simulate(subject, params, int(experiment), float(load),
                            math.nan if theta0 is None else float(theta0), float(duration), float(rate))
-    out = {k: np.asarray(raw[k]) for k in _SIMULATION_COLUMNS}
+    out = {k: np.asarray(v) for k, v in raw.items() if k not in _SIMULATION_COUNTERS}
     if frame:
         import pandas as pd  # optional dependency
 
         return pd.DataFrame(out)
-    out["steps"] = raw["steps"]
-    out["events"] = raw["events"]
-    out["engine_us"] = raw["engine_us"]
+    out.update({k: raw[k] for k in _SIMULATION_COUNTERS})
     return out
 
 

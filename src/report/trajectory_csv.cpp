@@ -1,6 +1,7 @@
 #include "report/trajectory_csv.hpp"
 
 #include <fmt/format.h>
+#include <fmt/ranges.h>
 
 namespace armfit {
 
@@ -30,7 +31,7 @@ std::array<std::vector<double>, simulation_column_count> simulation_columns(cons
 std::string format_simulation_csv(const ArmModel<double>& model, const Trajectory& traj) {
   const auto c = simulation_columns(model, traj);
   fmt::memory_buffer out;
-  fmt::format_to(std::back_inserter(out), "{}\n", simulation_csv_header);
+  fmt::format_to(std::back_inserter(out), "{}\n", fmt::join(simulation_column_names, ","));
   for (std::size_t i = 0; i < traj.t.size(); ++i) {
     for (std::size_t k = 0; k < simulation_column_count; ++k)
       fmt::format_to(std::back_inserter(out), k == 0 ? "{}" : ",{}", c[k][i]);

@@ -11,14 +11,16 @@
 
 namespace armfit {
 
-/// Header of the simulation CSV, in column order.
-inline constexpr const char* simulation_csv_header =
-    "t,theta,omega,alpha,F1,F2,tau_biceps,tau_triceps,tau_lim1,tau_lim2,tau_gravity,tau_damping";
+/// Names of the columns of simulation_columns, in order: the CSV's header, the Python
+/// module's keys.
+inline constexpr std::array<const char*, 12> simulation_column_names = {
+    "t", "theta", "omega", "alpha", "F1", "F2", "tau_biceps", "tau_triceps", "tau_lim1", "tau_lim2",
+    "tau_gravity", "tau_damping"};
 
 /// Number of columns of simulation_columns and the CSV.
-inline constexpr std::size_t simulation_column_count = 12;
+inline constexpr std::size_t simulation_column_count = simulation_column_names.size();
 
-/// The columns, named as in simulation_csv_header: t [s], theta [rad], omega [rad/s],
+/// The columns, named by simulation_column_names: t [s], theta [rad], omega [rad/s],
 /// alpha = theta'' [rad/s^2], muscle tensions F1, F2 [N] and the torque terms [N m] of the
 /// equation of motion, evaluated at each sampled state as the paper writes them
 /// (torque_terms_from_state); a slack muscle's torque is 0, not -0.
