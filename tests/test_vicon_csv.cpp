@@ -418,9 +418,12 @@ TEST_CASE("angle csv: every bad input is rejected with its own message", "[recor
       {"empty.csv", "empty.csv: file is empty"},
       {"latin1.csv", "latin1.csv:1: invalid UTF-8 (byte 0xb0 in column 10)"},
       {"only_comments.csv", "only_comments.csv: no header line \"t,theta\" (only comments)"},
-      {"no_header.csv", "no_header.csv:1: missing header: expected \"t,theta\" before the first sample, got \"-0.005,1.57\""},
-      {"other_header.csv", "other_header.csv:1: expected the header \"t,theta\", got \"time,angle\""},
-      {"header_extra_column.csv", "header_extra_column.csv:1: expected the header \"t,theta\", got \"t,theta,omega\""},
+      {"no_header.csv", "no_header.csv:1: missing header: expected a header naming the time and angle columns (e.g. "
+                        "\"t,theta\") before the first sample, got \"-0.005,1.57\""},
+      {"no_angle_column.csv", "no_angle_column.csv:1: no angle column among \"time\", \"value\" (name it in the subject "
+                              "file: columns: {time: NAME, angle: NAME})"},
+      {"two_angle_columns.csv", "two_angle_columns.csv:1: 2 columns could be the angle: \"theta\", \"angle_deg\" (name "
+                                "one in the subject file: columns: {angle: NAME})"},
       {"header_only.csv", "header_only.csv:1: no samples after the header (at least 2 are needed)"},
       {"one_sample.csv", "one_sample.csv:2: only 1 sample (at least 2 are needed)"},
       {"non_numeric.csv", "non_numeric.csv:4: theta: expected a number, got \"abc\""},
@@ -436,7 +439,7 @@ TEST_CASE("angle csv: every bad input is rejected with its own message", "[recor
       {"no_release.csv", "no_release.csv:4: t: no sample at or after t = 0 (the release); the last is t = -0.005"},
       {"rate_too_high.csv",
        "rate_too_high.csv:3: t: samples 1e-08 s apart are a rate of 100000000 Hz, outside 1 to 100000 Hz (is t in seconds?)"},
-      {"degrees.csv", "degrees.csv:3: theta: \"90\" is not an elbow angle in radians (|theta| > 2 pi; degrees?)"},
+      {"degrees.csv", "degrees.csv:3: theta: \"90\" is not an elbow angle in radians (|theta| > 2 pi; degrees? then name the column theta_deg or set columns.angle_unit: deg in the subject file)"},
       {"comment_after_header.csv", "comment_after_header.csv:4: a '#' comment line is allowed only before the header"},
       {"does_not_exist.csv", "does_not_exist.csv: file not found"},
       {"", "bad: is a directory, not a file"},
@@ -461,5 +464,56 @@ TEST_CASE("angle csv: every bad input is rejected with its own message", "[recor
   for (const std::string& name : directory_names(bad_dir)) {
     INFO(name);
     CHECK(covered.count(name) == 1);
+  }
+}
+
+TEST_CASE("angle CSV: named time and angle columns with their units") {
+  const fs::path good = vicon_dir / "angle" / "good";
+  SECTION("time,angle: seconds and radians, the file's own clock") {
+    const armfit::AngleRecording a = armfit::read_angle_csv(good / "time_angle.csv");
+    CHECK_FALSE(a.release_at_zero);
+    CHECK(a.time_column == "time");
+    CHECK(a.angle_column == "angle");
+    REQUIRE(a.t.size() >= 2);
+    CHECK(a.t[0] == -0.005);
+    CHECK(a.theta[0] == 1.57);
+  }
+  SECTION("an extra column is not read") {
+    const armfit::AngleRecording a = armfit::read_angle_csv(good / "extra_column.csv");
+    CHECK(a.angle_column == "theta");
+    CHECK(a.theta[1] == 1.57);
+  }
+  SECTION("time_ms,elbow_deg: milliseconds and degrees converted") {
+    const armfit::AngleRecording a = armfit::read_angle_csv(good / "ms_deg.csv");
+    CHECK(a.time_unit_s == 1e-3);
+    CHECK(a.angle_unit_rad == M_PI / 180);
+    REQUIRE(a.t.size() == 3);
+    CHECK(a.t[1] == 5 * 1e-3);
+    CHECK(a.theta[2] == 89.9 * (M_PI / 180));
+    CHECK(a.rate_hz == Approx(200).epsilon(1e-12));
+  }
+  SECTION("unit spellings in brackets, and the subject file's choice over the names") {
+    const std::string text = "Sample,Time (ms),Elbow [deg],Wrist [deg]\n1,0,90,1\n2,10,91,1\n3,20,92,1\n";
+    const armfit::AngleRecording a = armfit::parse_angle_csv(text, "imu.csv");
+    CHECK(a.time_column == "Time (ms)");
+    CHECK(a.angle_column == "Elbow [deg]");
+    CHECK(a.t[2] == 20 * 1e-3);
+    CHECK(a.theta[1] == 91 * (M_PI / 180));
+    // The subject file's column and unit win over the names.
+    armfit::AngleColumns c;
+    c.angle = "Wrist [deg]";
+    c.angle_unit_rad = 1.0;
+    const armfit::AngleRecording w = armfit::parse_angle_csv(text, "imu.csv", c);
+    CHECK(w.theta[0] == 1.0);
+    c.angle = "Knee";
+    CHECK_THROWS_WITH(armfit::parse_angle_csv(text, "imu.csv", c),
+                      Catch::Contains("imu.csv:1: no column \"Knee\" (the subject file's columns.angle) among"));
+  }
+  SECTION("t_ms,theta: the format's own header with a unit is not the legacy contract") {
+    const armfit::AngleRecording a = armfit::parse_angle_csv("t_ms,theta\n100,1.5\n105,1.5\n", "a.csv");
+    CHECK_FALSE(a.release_at_zero);
+    CHECK(a.t[0] == 100 * 1e-3);
+    CHECK(armfit::looks_like_angle_csv("t_ms,theta\n1,2\n"));
+    CHECK_FALSE(armfit::looks_like_angle_csv("Trajectories\n200\n"));
   }
 }

@@ -465,9 +465,91 @@ Experiment read_experiment(const MapReader& entry, const YAML::Node& n,
   entry.fail(n, key, fmt::format("unknown experiment {} (expected 1, 2 or 3)", n.Scalar()));
 }
 
+/// `release:` (an entry's, or the top-level default): a method name (automatic, trigger,
+/// motion, file_zero) or a map {time: SECONDS} | {event: LABEL} | {analog: CHANNEL[, threshold: LEVEL]}.
+ReleaseSpec read_release(const MapReader& map, const YAML::Node& n, std::string_view key) {
+  ReleaseSpec r;
+  r.line = line_of(n);
+  constexpr std::string_view forms =
+      "automatic, trigger, motion, file_zero, {time: SECONDS}, {event: LABEL} or {analog: CHANNEL, threshold: LEVEL}";
+  if (n.IsScalar()) {
+    const std::string& v = n.Scalar();
+    for (ReleaseMethod m : {ReleaseMethod::automatic, ReleaseMethod::trigger, ReleaseMethod::motion,
+                            ReleaseMethod::file_zero}) {
+      if (v == to_string(m)) {
+        r.method = m;
+        return r;
+      }
+    }
+    if (v == "time" || v == "event" || v == "analog")
+      map.fail(n, key, fmt::format("{} needs its value: write {{{}: ...}}", v, v));
+    map.fail(n, key, fmt::format("unknown release method {} (expected {})", quote_text(v), forms));
+  }
+  if (!n.IsMap()) map.fail(n, key, fmt::format("expected {}, got {}", forms, describe(n)));
+  const MapReader m = map.as_section(n, key);
+  m.check_keys({"time", "event", "analog", "threshold"});
+  int given = 0;
+  for (const char* k : {"time", "event", "analog"}) given += m.optional(k).IsDefined() ? 1 : 0;
+  if (given != 1) map.fail(n, key, fmt::format("expected exactly one of time, event, analog, got {}", given));
+  if (const YAML::Node t = m.optional("time"); t.IsDefined()) {
+    r.method = ReleaseMethod::time;
+    r.time_s = m.number(t, "time");
+  } else if (const YAML::Node e = m.optional("event"); e.IsDefined()) {
+    r.method = ReleaseMethod::event;
+    if (!e.IsScalar()) m.fail(e, "event", fmt::format("expected an event label, got {}", describe(e)));
+    r.event = e.Scalar();
+  } else {
+    const YAML::Node a = m.optional("analog");
+    r.method = ReleaseMethod::analog;
+    if (!a.IsScalar() || is_blank(a.Scalar()))
+      m.fail(a, "analog", fmt::format("expected an analog channel's label, got {}", describe(a)));
+    r.channel = a.Scalar();
+  }
+  if (const YAML::Node th = m.optional("threshold"); th.IsDefined()) {
+    if (r.method != ReleaseMethod::analog) m.fail(th, "threshold", "a threshold belongs to {analog: CHANNEL}");
+    r.threshold = m.number(th, "threshold");
+  }
+  return r;
+}
+
+/// An entry's `columns:` {time: NAME, angle: NAME, time_unit: s|ms|us, angle_unit: rad|deg}.
+AngleColumns read_columns(const MapReader& entry, const YAML::Node& n) {
+  AngleColumns c;
+  c.line = line_of(n);
+  if (!n.IsMap())
+    entry.fail(n, "columns",
+               fmt::format("expected a map {{time: NAME, angle: NAME, time_unit: s|ms, angle_unit: rad|deg}}, got {}",
+                           describe(n)));
+  const MapReader m = entry.as_section(n, "columns");
+  m.check_keys({"time", "angle", "time_unit", "angle_unit"});
+  for (const char* k : {"time", "angle"}) {
+    const YAML::Node v = m.optional(k);
+    if (!v.IsDefined()) continue;
+    if (!v.IsScalar() || is_blank(v.Scalar()))
+      m.fail(v, k, fmt::format("expected the column's name in the file's header, got {}", describe(v)));
+    (std::string_view(k) == "time" ? c.time : c.angle) = v.Scalar();
+  }
+  if (const YAML::Node u = m.optional("time_unit"); u.IsDefined()) {
+    const std::string v = u.IsScalar() ? u.Scalar() : "";
+    if (v == "s") c.time_unit_s = 1.0;
+    else if (v == "ms") c.time_unit_s = 1e-3;
+    else if (v == "us") c.time_unit_s = 1e-6;
+    else m.fail(u, "time_unit", fmt::format("expected s, ms or us, got {}", describe(u)));
+  }
+  if (const YAML::Node u = m.optional("angle_unit"); u.IsDefined()) {
+    const std::string v = u.IsScalar() ? u.Scalar() : "";
+    if (v == "rad") c.angle_unit_rad = 1.0;
+    else if (v == "deg") c.angle_unit_rad = M_PI / 180;
+    else m.fail(u, "angle_unit", fmt::format("expected rad or deg, got {}", describe(u)));
+  }
+  return c;
+}
+
 /// `recordings:`, paths resolved against the subject file's folder. The files are not opened.
 std::vector<RecordingEntry> read_recordings(const MapReader& top, const fs::path& subject_file) {
   std::vector<RecordingEntry> out;
+  ReleaseSpec default_release;
+  if (const YAML::Node d = top.optional("release"); d.IsDefined()) default_release = read_release(top, d, "release");
   const YAML::Node list = top.optional("recordings");
   if (!list.IsDefined()) return out;
   constexpr std::string_view entry_form = "{file: PATH, experiment: 1|2|3, load: KG}";
@@ -488,7 +570,7 @@ std::vector<RecordingEntry> read_recordings(const MapReader& top, const fs::path
                        fmt::format("expected a map {}, got {}", entry_form, describe(item)));
     }
     const MapReader entry(top.file(), item, path);
-    entry.check_keys({"file", "experiment", "load", "exclude", "note"});
+    entry.check_keys({"file", "experiment", "load", "exclude", "note", "release", "columns"});
     RecordingEntry r;
     r.line = line_of(item);
 
@@ -521,6 +603,9 @@ std::vector<RecordingEntry> read_recordings(const MapReader& top, const fs::path
 
     if (const YAML::Node x = entry.optional("exclude"); x.IsDefined()) r.exclude = read_boolean(entry, x, "exclude");
     r.note = entry.text("note", "");
+    r.release = default_release;
+    if (const YAML::Node x = entry.optional("release"); x.IsDefined()) r.release = read_release(entry, x, "release");
+    if (const YAML::Node x = entry.optional("columns"); x.IsDefined()) r.columns = read_columns(entry, x);
 
     if (const auto it = first_of.find(r.file); it != first_of.end()) {
       const RecordingEntry& first = out[it->second];
@@ -736,7 +821,7 @@ std::string yaml_quoted(const std::string& s) {
 LoadedSubject load_subject(const std::filesystem::path& file) {
   const std::string name = file.string();
   const MapReader top(name, read_yaml_map_file(file), "");
-  top.check_keys({"subject", "body", "arm", "limits", "model", "markers", "recordings", "fit"});
+  top.check_keys({"subject", "body", "arm", "limits", "model", "markers", "release", "recordings", "fit"});
 
   LoadedSubject out;
   out.file = file;

@@ -11,10 +11,14 @@
 //   limits: {theta_lim1: 2.618, theta_lim2: 0.873}
 //   model: {muscle_torque_sign: consistent, gravity: 9.81}    # optional, both keys optional
 //   markers: {WriA: RadStyl, WriB: UlnStyl}                   # optional
+//   release: motion                                            # optional default for every entry
 //   recordings:                                                # optional
 //     - {file: trials/exp2_0kg_1.csv, experiment: 2, load: 0}
 //     - {file: trials/exp2_0kg_2.csv, experiment: 2, load: 0, exclude: true,
 //        note: "biceps not relaxed"}
+//     - {file: trials/exp3_1kg.c3d, experiment: 3, load: 1, release: {event: Release}}
+//     - {file: gonio/exp3_2kg.csv, experiment: 3, load: 2, release: {time: 3.215},
+//        columns: {time: Time, angle: Elbow, time_unit: ms, angle_unit: deg}}
 //   fit:                                                       # optional, every key optional
 //     experiments: [2, 3]          # fitted experiments (1, 2, 3), non-empty, distinct
 //     loads: [0, 1, 2]             # fitted hand loads [kg], >= 0, non-empty, distinct
@@ -36,7 +40,13 @@
 // trial); experiment: 1, 2 or 3 (journal sec. 4.2-4.4); load: hand load [kg], >= 0; exclude
 // (optional): true forces the trial out, false forces it in, absent leaves it to the automatic
 // quality control; only true and false (also True/TRUE/False/FALSE, YAML 1.2) are booleans,
-// YAML 1.1's yes/no/on/off are rejected; note (optional): free text. A file may be listed only
+// YAML 1.1's yes/no/on/off are rejected; note (optional): free text; release (optional, else
+// the top-level release:, else automatic): how the release is found, a method name
+// (automatic, trigger, motion, file_zero) or {time: SECONDS on the file's clock},
+// {event: LABEL}, {analog: CHANNEL, threshold: LEVEL} (io/recording_entry.hpp ReleaseSpec,
+// recordings/release_method.hpp); columns (optional): the time and angle columns of an angle
+// CSV or MOT/STO file and their units (time_unit s|ms|us, angle_unit rad|deg), when the names
+// do not say them (recordings/angle_csv.hpp). A file may be listed only
 // once: compared after resolving ("a.csv" and "./a.csv" are the same) and, for a file that
 // exists, by identity (device and inode), so that an absolute path, a symbolic link, a hard
 // link or "a/../x.csv" cannot count one recording twice; the message names both entries. A

@@ -1,5 +1,6 @@
 // Marker trajectories of one motion-capture trial, as read from (or written to) a Vicon
-// Nexus CSV export.
+// Nexus CSV export, a C3D file or an OpenSim TRC file, with the file's events and analog
+// channels (C3D) that a release may be read from.
 #pragma once
 
 #include <array>
@@ -13,6 +14,23 @@ namespace armfit {
 /// A 3-D marker position in the lab frame [m]. A gap (marker not seen) is all NaN.
 using Point3 = std::array<double, 3>;
 
+/// An event of the file (C3D EVENT group): a label at a time on the file's clock, frame 1 at
+/// 0 s (io/recording_entry.hpp ReleaseSpec).
+struct FileEvent {
+  std::string label;
+  std::string context;  ///< "Left", "Right", "General", or empty
+  double time_s = 0;    ///< [s] on the file's clock
+};
+
+/// An analog channel of the file (C3D ANALOG group), scaled to its unit.
+struct AnalogChannel {
+  std::string name;
+  std::string unit;       ///< as the file gives it ("V", "N"), may be empty
+  double rate_hz = 0;     ///< [Hz], > 0
+  double t0_s = 0;        ///< time of sample 0 on the file's clock [s]
+  std::vector<double> v;  ///< samples, in `unit`
+};
+
 /// The markers of one trial, each sampled at every frame.
 struct MarkerData {
   std::string file;                       ///< where it came from, for messages
@@ -22,6 +40,8 @@ struct MarkerData {
   std::vector<long> frame;                ///< frame numbers, strictly increasing
   std::vector<int> line;                  ///< 1-based file line of each frame (0 if generated)
   std::vector<std::vector<Point3>> xyz;   ///< xyz[marker][frame] [m]; NaN where a gap
+  std::vector<FileEvent> events;          ///< the file's events (C3D); empty for CSV and TRC
+  std::vector<AnalogChannel> analog;      ///< the file's analog channels (C3D); empty for CSV and TRC
 
   std::size_t frames() const { return frame.size(); }
   /// Index of a marker by name (without prefix), or nothing.

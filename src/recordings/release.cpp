@@ -74,7 +74,7 @@ Release detect_release_in_height(const std::vector<double>& t, const std::vector
       if (!std::isnan(z[k])) first.push_back(z[k]);
   }
   if (first.empty()) {
-    r.reason = "trigger markers missing (never seen in the trial)";
+    r.reason = fmt::format("{} missing (never seen in the trial)", o.markers);
     return r;
   }
   const double z_prov = median_of(first);
@@ -84,9 +84,9 @@ Release detect_release_in_height(const std::vector<double>& t, const std::vector
     double lowest = z_prov;
     for (std::size_t k = 0; k < n; ++k)
       if (!std::isnan(z[k])) lowest = std::min(lowest, z[k]);
-    r.reason = fmt::format(
-        "trigger block never moved down more than {:.0f} mm (for {} frames; largest drop {:.1f} mm)",
-        o.coarse_drop_m * 1e3, o.sustain_frames, (z_prov - lowest) * 1e3);
+    r.reason = fmt::format("{} never {} more than {:.0f} {} (for {} frames; largest {} {:.1f} {})", o.what, o.moved,
+                           o.coarse_drop_m * o.unit, o.unit_name, o.sustain_frames, o.change,
+                           (z_prov - lowest) * o.unit, o.unit_name);
     return r;
   }
 
@@ -168,9 +168,8 @@ Release detect_release_in_height(const std::vector<double>& t, const std::vector
       if (t[k] > tr) ++after;
     }
     if (after < 3) {
-      r.reason = fmt::format(
-          "trigger markers missing around the release (fewer than 3 samples in the {} frames "
-          "after the onset)", o.fit_after);
+      r.reason = fmt::format("{} missing around the release (fewer than 3 samples in the {} frames after the onset)",
+                             o.markers, o.fit_after);
       return r;
     }
     // Scan t_r over +-3 frames at 1/50 frame, then golden-section refinement.
@@ -208,11 +207,12 @@ Release detect_release_in_height(const std::vector<double>& t, const std::vector
     best = profile(ft, fD, tr);
   }
   if (!(best.a > 0)) {
-    r.reason = "trigger block movement does not fit a downward pull";
+    r.reason = fmt::format("the {}'s movement does not fit a start from rest with constant acceleration", o.what);
     return r;
   }
 
   r.found = true;
+  r.method = ReleaseMethod::trigger;
   r.t = tr;
   r.accel = best.a;
   r.fit_rms = std::sqrt(std::max(0.0, best.sse) / static_cast<double>(ft.size()));
@@ -238,6 +238,8 @@ Release detect_release(const MarkerData& data, const MarkerNameMap& names,
                            names.in_file("TrigA"), names.in_file("TrigB"));
     return r;
   }
+  std::string source;
+  for (std::size_t c : cols) source += (source.empty() ? "" : ", ") + data.names[c];
   const std::size_t n = data.frames();
   std::vector<double> t(n);
   for (std::size_t k = 0; k < n; ++k)
@@ -290,6 +292,138 @@ Release detect_release(const MarkerData& data, const MarkerNameMap& names,
     const Release r2 = detect_release_in_height(t, height(), o);
     if (r2.found) r = r2;
   }
+  r.source = source;
+  return r;
+}
+
+ReleaseOptions motion_release_options() {
+  ReleaseOptions o;
+  constexpr double deg = M_PI / 180;
+  o.coarse_drop_m = 3 * deg;
+  o.min_drop_m = 0.1 * deg;
+  o.noise_floor_m = 1e-4;
+  o.what = "forearm";
+  o.moved = "moved from rest";
+  o.change = "departure";
+  o.markers = "elbow angle";
+  o.unit = 1 / deg;
+  o.unit_name = "deg";
+  return o;
+}
+
+Release detect_release_from_motion(const std::vector<double>& t, const std::vector<double>& theta,
+                                   const ReleaseOptions& o) {
+  Release r;
+  r.method = ReleaseMethod::motion;
+  r.source = "forearm motion";
+  const std::size_t n = std::min(t.size(), theta.size());
+  // Direction: the sign of the first sustained departure from the provisional rest level.
+  std::vector<double> first;
+  for (std::size_t k = 0; k < n && (t[k] - t[0] <= 0.25 || first.size() < 5); ++k)
+    if (std::isfinite(theta[k])) first.push_back(theta[k]);
+  if (first.empty()) {
+    r.reason = "no elbow angle in the trial (every frame a gap)";
+    return r;
+  }
+  const double rest = median_of(first);
+  double sign = 0;
+  int run = 0, run_sign = 0;
+  for (std::size_t k = 0; k < n && sign == 0; ++k) {
+    if (!std::isfinite(theta[k])) continue;
+    const double d = theta[k] - rest;
+    const int s = d > o.coarse_drop_m ? 1 : d < -o.coarse_drop_m ? -1 : 0;
+    if (s != 0 && s == run_sign) {
+      if (++run >= o.sustain_frames) sign = s;
+    } else {
+      run_sign = s;
+      run = s != 0 ? 1 : 0;
+      if (run >= o.sustain_frames) sign = s;
+    }
+  }
+  if (sign == 0) sign = 1;  // no departure: steps 2-5 say so, with the largest one
+  // Downward departure: z = -sign (theta - rest).
+  std::vector<double> z(n);
+  for (std::size_t k = 0; k < n; ++k) z[k] = -sign * (theta[k] - rest);
+  Release m = detect_release_in_height(std::vector<double>(t.begin(), t.begin() + static_cast<std::ptrdiff_t>(n)), z, o);
+  m.method = r.method;
+  m.source = sign > 0 ? "forearm motion (flexing)" : "forearm motion (extending)";
+  if (!m.found) m.source = r.source;
+  return m;
+}
+
+Release detect_release_in_analog(const std::vector<double>& t, const std::vector<double>& v,
+                                 std::optional<double> threshold, const std::string& channel, int sustain) {
+  Release r;
+  r.method = ReleaseMethod::analog;
+  r.source = fmt::format("analog channel {}", channel);
+  const std::size_t n = std::min(t.size(), v.size());
+  std::vector<std::size_t> valid;
+  for (std::size_t k = 0; k < n; ++k)
+    if (std::isfinite(v[k])) valid.push_back(k);
+  if (valid.size() < static_cast<std::size_t>(2 * sustain + 2)) {
+    r.reason = fmt::format("analog channel {} has {} valid samples, too few for a release", channel, valid.size());
+    return r;
+  }
+  // The largest step: the largest difference of the medians of `w` samples before and after.
+  const std::size_t w = static_cast<std::size_t>(std::max(sustain, 3));
+  if (!threshold) {
+    double best = 0;
+    std::size_t at = 0;
+    // Running means over w samples (medians at every sample would cost n w log w).
+    std::vector<double> c(valid.size() + 1, 0.0);
+    for (std::size_t i = 0; i < valid.size(); ++i) c[i + 1] = c[i] + v[valid[i]];
+    for (std::size_t i = w; i + w <= valid.size(); ++i) {
+      const double d = (c[i + w] - c[i]) / static_cast<double>(w) - (c[i] - c[i - w]) / static_cast<double>(w);
+      if (std::fabs(d) > std::fabs(best)) {
+        best = d;
+        at = i;
+      }
+    }
+    if (best == 0) {
+      r.reason = fmt::format("analog channel {} is constant: no release in it", channel);
+      return r;
+    }
+    std::vector<double> pre, post;
+    for (std::size_t i = 0; i < at; ++i) pre.push_back(v[valid[i]]);
+    for (std::size_t i = at; i < valid.size() && i < at + 4 * w; ++i) post.push_back(v[valid[i]]);
+    threshold = 0.5 * (median_of(pre) + median_of(post));
+  }
+  const double thr = *threshold;
+  std::vector<double> first;
+  for (std::size_t i = 0; i < valid.size() && first.size() < w; ++i) first.push_back(v[valid[i]]);
+  const double start = median_of(first);
+  if (start == thr) {
+    r.reason = fmt::format("analog channel {} starts at the level {:g}: no crossing to look for", channel, thr);
+    return r;
+  }
+  const bool rising = start < thr;
+  const auto beyond = [&](double x) { return rising ? x > thr : x < thr; };
+  const std::size_t L = static_cast<std::size_t>(sustain);
+  for (std::size_t i = 1; i + L <= valid.size(); ++i) {
+    bool ok = !beyond(v[valid[i - 1]]);
+    for (std::size_t j = 0; j < L && ok; ++j) ok = beyond(v[valid[i + j]]);
+    if (!ok) continue;
+    const std::size_t a = valid[i - 1], b = valid[i];
+    const double f = (thr - v[a]) / (v[b] - v[a]);
+    r.found = true;
+    r.t = t[a] + f * (t[b] - t[a]);
+    r.frame = a;
+    r.onset_frame = b;
+    std::vector<double> pre;
+    for (std::size_t k = 0; k < i; ++k) pre.push_back(v[valid[k]]);
+    const double z0 = median_of(pre);
+    for (double& x : pre) x = std::fabs(x - z0);
+    const double sd = 1.4826 * median_of(pre);
+    r.rest_z = z0;
+    r.noise_sd = sd;
+    std::vector<double> post;
+    for (std::size_t k = i; k < valid.size() && k < i + 4 * w; ++k) post.push_back(v[valid[k]]);
+    const double step = std::fabs(median_of(post) - z0);
+    r.clarity = sd > 0 ? step / sd : std::numeric_limits<double>::infinity();
+    r.source = fmt::format("analog channel {} {} {:g}", channel, rising ? "rising through" : "falling through", thr);
+    return r;
+  }
+  r.reason = fmt::format("analog channel {} never crossed {:g} for {} samples", channel, thr, sustain);
   return r;
 }
 

@@ -31,11 +31,13 @@
 #pragma once
 
 #include <cstddef>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include "marker_data.hpp"
 #include "../io/marker_names.hpp"
+#include "../io/recording_entry.hpp"
 
 namespace armfit {
 
@@ -49,10 +51,24 @@ struct ReleaseOptions {
   int fit_after = 15;             ///< frames after t_r in the fit (15 = 75 ms at 200 Hz)
   int clarity_frames = 10;        ///< frames over which the clarity drop is measured
   double noise_floor_m = 1e-5;    ///< sigma used when the measured noise is smaller [m]
+  // How messages name the signal: "trigger block never moved down more than 5 mm".
+  std::string what = "trigger block";  ///< the moving thing
+  std::string moved = "moved down";    ///< its motion
+  std::string change = "drop";         ///< the largest change seen, when too small
+  std::string markers = "trigger markers";  ///< what is missing when the signal is
+  double unit = 1e3;                   ///< message unit per signal unit (mm per m)
+  std::string unit_name = "mm";
 };
+
+/// The thresholds of the detection from the forearm's own motion (detect_release_from_motion),
+/// in radians where ReleaseOptions says metres: a departure of 3 deg sustained for 5 frames
+/// (coarse), then 5 rest-noise SDs or at least 0.1 deg (onset); noise floor 1e-4 rad.
+ReleaseOptions motion_release_options();
 
 struct Release {
   bool found = false;
+  ReleaseMethod method = ReleaseMethod::trigger;  ///< how it was found (never automatic)
+  std::string source;       ///< what it was read from: "TrigA, TrigB", "event Release", ...
   double t = 0;             ///< release time, s from the first frame (sub-frame precision)
   std::size_t frame = 0;    ///< index (into MarkerData::frame) of the last frame before t
   /// Fitted drop over the `clarity_frames` frames after the release, (a/2)(10/rate)^2,
@@ -79,5 +95,26 @@ Release detect_release_in_height(const std::vector<double>& t, const std::vector
 /// elbow_angle_trace: (frame - frame[0]) / rate.
 Release detect_release(const MarkerData& data, const MarkerNameMap& names,
                        const ReleaseOptions& options = {});
+
+/// The release from the forearm's own motion: the elbow angle theta (NaN = gap) at times t
+/// [s] leaves its rest value under gravity with a constant angular acceleration at first,
+/// theta(t) = theta0 +- (a/2) (t - t_r)^2, the profile steps 2-5 fit to the height signal.
+/// The direction (flexion or extension) is that of the first sustained departure beyond the
+/// coarse threshold; the signal is then turned so that the departure is downward and steps
+/// 2-5 run on it unchanged, with `options` in radians (motion_release_options()). rest_z,
+/// noise_sd and accel are then in rad and rad/s^2, clarity the fitted departure over
+/// clarity_frames in rest-noise SDs. method motion, source "forearm motion".
+Release detect_release_from_motion(const std::vector<double>& t, const std::vector<double>& theta,
+                                   const ReleaseOptions& options = motion_release_options());
+
+/// The release from an analog channel sampled at times t [s] (a switch opening, a force
+/// sensor unloading): the first crossing of `threshold` after which the channel stays on the
+/// far side for `sustain` samples, located between the two samples by linear interpolation.
+/// Without a threshold: halfway between the level before the largest step of the channel
+/// (median of the samples before it) and the level after it. clarity: the step divided by the
+/// rest noise SD (1.4826 MAD of the samples before the crossing). method analog.
+Release detect_release_in_analog(const std::vector<double>& t, const std::vector<double>& v,
+                                 std::optional<double> threshold, const std::string& channel,
+                                 int sustain = 5);
 
 }  // namespace armfit

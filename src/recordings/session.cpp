@@ -8,27 +8,12 @@
 #include <set>
 
 #include "io/input_error.hpp"
-#include "recordings/angle_csv.hpp"
 #include "recordings/coverage.hpp"
-#include "recordings/vicon_csv.hpp"
+#include "recordings/recording_file.hpp"
 
 namespace armfit {
 
 namespace {
-
-// A plain angle recording starts (after optional '#' comments and blank lines) with the
-// header t,theta. Decided on the bytes already read: the file is opened once, by the bounded
-// reader (opening it a second time to peek would read a FIFO or /dev/zero without bound).
-bool looks_like_angle_csv(std::string_view text) {
-  if (text.substr(0, 3) == "\xEF\xBB\xBF") text.remove_prefix(3);
-  std::size_t pos = 0;
-  std::string_view line;
-  while (csv_detail::next_line(text, pos, line)) {
-    if (csv_detail::is_blank(line) || csv_detail::trim(line).substr(0, 1) == "#") continue;
-    return csv_detail::trim(line).substr(0, 7) == "t,theta";
-  }
-  return false;
-}
 
 ProcessedTrial left_out(const RecordingEntry& e, double window_s, std::string reason) {
   ProcessedTrial t;
@@ -62,16 +47,11 @@ RecordingsResult process_recordings(const LoadedSubject& subject, double window_
     const RecordingEntry& e = subject.recordings[i];
     try {
       ProcessedTrial t;
-      const std::string text = csv_detail::read_text_file(e.file);
-      if (looks_like_angle_csv(text)) {
-        const AngleRecording a = parse_angle_csv(text, e.file.string());
-        t = process_angle_trial(a.t, a.theta, e.experiment, e.load_kg, window_s, a.rate_hz,
-                                e.file_as_written);
-        t.exclude = e.exclude;
-      } else {
-        const MarkerData m = parse_vicon_csv(text, e.file.string());
-        t = process_trial(m, subject.markers, e, window_s);
-      }
+      const RecordingFile f = read_recording(e.file, e.columns);
+      if (f.angle)
+        t = process_angle_recording(*f.angle, e, window_s);
+      else
+        t = process_trial(*f.markers, subject.markers, e, window_s);
       t.file = e.file_as_written;
       const auto it = std::find_if(rate_count.begin(), rate_count.end(),
                                    [&](const auto& rc) { return same_rate(rc.first, t.rate_hz); });

@@ -18,8 +18,8 @@ struct RecordingsResult {
   std::vector<ConfigurationAverage> averages;  ///< per (experiment, load) with a used trial
 };
 
-/// Reads every listed recording (a Vicon Nexus CSV, or a plain t,theta CSV, told apart by
-/// their first line), processes it (recordings/trial.hpp), applies the quality control and
+/// Reads every listed recording (any format of recordings/recording_file.hpp, told apart by
+/// its content), processes it (recordings/trial.hpp), applies the quality control and
 /// the subject file's overrides, and averages per configuration. Throws InputError when
 /// nothing sensible can follow: no recordings listed, or no usable trial in any experiment
 /// (the message then lists every trial with its reason, one per line).

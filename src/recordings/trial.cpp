@@ -8,6 +8,7 @@
 
 #include "io/input_error.hpp"
 #include "recordings/median.hpp"
+#include "recordings/release_method.hpp"
 
 namespace armfit {
 
@@ -212,7 +213,7 @@ std::string describe_frame_runs(const std::vector<std::pair<long, long>>& runs) 
 }
 
 ProcessedTrial process_trial(const MarkerData& data, const MarkerNameMap& names,
-                             Experiment experiment, double load_kg, double window_s) {
+                             Experiment experiment, double load_kg, double window_s, const ReleaseSpec& release) {
   ProcessedTrial p;
   p.file = data.file;
   p.experiment = experiment;
@@ -221,7 +222,7 @@ ProcessedTrial process_trial(const MarkerData& data, const MarkerNameMap& names,
   p.window_s = window_s;
   const auto cols = angle_marker_columns(data, names);  // throws InputError first
   p.angle = elbow_angle_trace(data, names);
-  p.release = detect_release(data, names);
+  p.release = find_marker_release(data, names, p.angle.t, p.angle.theta, release);
   p.release_found = p.release.found;
   if (!p.release_found) return p;
   p.t_release = p.release.t;
@@ -239,15 +240,17 @@ ProcessedTrial process_trial(const MarkerData& data, const MarkerNameMap& names,
 
 ProcessedTrial process_trial(const MarkerData& data, const MarkerNameMap& names,
                              const RecordingEntry& entry, double window_s) {
-  ProcessedTrial p = process_trial(data, names, entry.experiment, entry.load_kg, window_s);
+  ProcessedTrial p = process_trial(data, names, entry.experiment, entry.load_kg, window_s, entry.release);
   if (!entry.file_as_written.empty()) p.file = entry.file_as_written;
   p.exclude = entry.exclude;
   return p;
 }
 
-ProcessedTrial process_angle_trial(const std::vector<double>& t, const std::vector<double>& theta,
-                                   Experiment experiment, double load_kg, double window_s,
-                                   double rate_hz, const std::string& file) {
+namespace {
+
+ProcessedTrial angle_trial(const std::vector<double>& t, const std::vector<double>& theta, Experiment experiment,
+                           double load_kg, double window_s, double rate_hz, const std::string& file,
+                           const Release* release) {
   ProcessedTrial p;
   p.file = file;
   p.experiment = experiment;
@@ -270,24 +273,49 @@ ProcessedTrial process_angle_trial(const std::vector<double>& t, const std::vect
   p.angle.frame.resize(n);
   for (std::size_t k = 0; k < n; ++k)
     p.angle.frame[k] = k == 0 ? 0L : p.angle.frame[k - 1] + std::max(1L, std::lround((t[k] - t[k - 1]) * rate_hz));
-  p.release.found = true;
-  p.release.t = 0.0;
-  p.release.clarity = nan_v;  // not measured: the release is given
-  std::size_t last = 0;
-  while (last + 1 < n && t[last + 1] <= 0.0) ++last;
-  p.release.frame = last;
-  p.release_found = true;
-  p.t_release = 0.0;
   if (n == 0) {
     p.release.found = p.release_found = false;
     p.release.reason = "empty angle recording";
     return p;
   }
-  finish_trial(p, p.angle.t, p.angle.theta, p.angle.frame, 0.0,
+  if (release) {
+    p.release = *release;
+  } else {
+    p.release.found = true;
+    p.release.method = ReleaseMethod::file_zero;
+    p.release.source = "the file's t = 0";
+    p.release.t = 0.0;
+    p.release.clarity = nan_v;  // not measured: the release is given
+    std::size_t last = 0;
+    while (last + 1 < n && t[last + 1] <= 0.0) ++last;
+    p.release.frame = last;
+  }
+  p.release_found = p.release.found;
+  if (!p.release_found) return p;
+  p.t_release = p.release.t;
+  finish_trial(p, p.angle.t, p.angle.theta, p.angle.frame, p.t_release,
                [](std::size_t) { return std::vector<std::string>{"theta"}; });
   // A file that begins at the release itself gives theta0 as its first sample, measured, not
   // guessed (a simulated trajectory cut to t,theta); one that begins after it has lost it.
-  if (std::fabs(t[0]) <= 1e-9 / rate_hz) p.rest_complete = true;
+  if (std::fabs(t[0] - p.t_release) <= 1e-9 / rate_hz) p.rest_complete = true;
+  return p;
+}
+
+}  // namespace
+
+ProcessedTrial process_angle_trial(const std::vector<double>& t, const std::vector<double>& theta,
+                                   Experiment experiment, double load_kg, double window_s,
+                                   double rate_hz, const std::string& file) {
+  return angle_trial(t, theta, experiment, load_kg, window_s, rate_hz, file, nullptr);
+}
+
+ProcessedTrial process_angle_recording(const AngleRecording& a, const RecordingEntry& entry, double window_s) {
+  const Release r = find_angle_release(a.t, a.theta, a.release_at_zero, entry.release);
+  ProcessedTrial p =
+      angle_trial(a.t, a.theta, entry.experiment, entry.load_kg, window_s, a.rate_hz, entry.file_as_written, &r);
+  p.release = r;
+  p.release_found = r.found;
+  p.exclude = entry.exclude;
   return p;
 }
 

@@ -29,6 +29,7 @@
 #include <vector>
 
 #include "armfit/experiment.hpp"
+#include "angle_csv.hpp"
 #include "../io/recording_entry.hpp"
 #include "elbow_angle.hpp"
 #include "marker_data.hpp"
@@ -150,12 +151,15 @@ struct ProcessedTrial {
   QualityOutcome quality;
 };
 
-/// One trial from its markers: angle trace, release, theta0, resampled trajectory, gaps,
-/// initial swing. Throws InputError when a needed arm marker is not in the file; a missing
-/// or unmoved trigger block is not an error (release_found = false, release.reason says why).
+/// One trial from its markers: angle trace, release (found as `release` says:
+/// recordings/release_method.hpp; by default the trigger markers, or the forearm's motion in a
+/// file without them), theta0, resampled trajectory, gaps, initial swing. Throws InputError
+/// when a needed arm marker is not in the file; a release not found is not an error
+/// (release_found = false, release.reason says why).
 /// Throws InputError (field "rate") when window_s times the rate is more than 1e8 samples.
 ProcessedTrial process_trial(const MarkerData& data, const MarkerNameMap& names,
-                             Experiment experiment, double load_kg, double window_s);
+                             Experiment experiment, double load_kg, double window_s,
+                             const ReleaseSpec& release = {});
 
 /// The same for a subject-file entry: experiment, load, exclude flag and file name from it.
 ProcessedTrial process_trial(const MarkerData& data, const MarkerNameMap& names,
@@ -173,6 +177,12 @@ ProcessedTrial process_trial(const MarkerData& data, const MarkerNameMap& names,
 ProcessedTrial process_angle_trial(const std::vector<double>& t, const std::vector<double>& theta,
                                    Experiment experiment, double load_kg, double window_s,
                                    double rate_hz = 0, const std::string& file = "");
+
+/// An angle recording (recordings/angle_csv.hpp) of a subject-file entry, its release found as
+/// the entry says (recordings/release_method.hpp: by default the file's t = 0 when the file
+/// marks it, else the forearm's motion); then as process_angle_trial with that release.
+ProcessedTrial process_angle_recording(const AngleRecording& recording, const RecordingEntry& entry,
+                                       double window_s);
 
 /// Cubic Hermite interpolation through knots (x strictly increasing, y finite) at the points
 /// xq; NaN outside [x.front(), x.back()]. Knot slopes are those of the parabola through the

@@ -1,0 +1,147 @@
+#include "recordings/recording_file.hpp"
+
+#include <algorithm>
+#include <cctype>
+
+#include <fmt/format.h>
+
+#include "io/input_error.hpp"
+#include "io/text_file.hpp"
+#include "recordings/vicon_csv.hpp"
+
+namespace armfit {
+
+namespace {
+
+std::string_view without_bom(std::string_view s) {
+  if (s.substr(0, 3) == "\xEF\xBB\xBF") s.remove_prefix(3);
+  return s;
+}
+
+bool iequals(std::string_view a, std::string_view b) {
+  if (a.size() != b.size()) return false;
+  for (std::size_t i = 0; i < a.size(); ++i)
+    if (std::tolower(static_cast<unsigned char>(a[i])) != std::tolower(static_cast<unsigned char>(b[i]))) return false;
+  return true;
+}
+
+/// The text's first `max` non-blank lines, trimmed, trailing commas removed.
+std::vector<std::string_view> first_lines(std::string_view text, std::size_t max) {
+  std::vector<std::string_view> out;
+  std::size_t pos = 0;
+  std::string_view line;
+  while (out.size() < max && csv_detail::next_line(text, pos, line)) {
+    if (csv_detail::is_blank(line)) continue;
+    std::string_view t = csv_detail::trim(line);
+    while (!t.empty() && (t.back() == ',' || t.back() == '\t' || t.back() == ' ')) t.remove_suffix(1);
+    out.push_back(t);
+  }
+  return out;
+}
+
+bool is_nexus_section(std::string_view line) {
+  for (const char* s : {"Trajectories", "Devices", "Joints", "Model Outputs", "Segments"})
+    if (iequals(line, s)) return true;
+  return false;
+}
+
+/// A short description of bytes that are no accepted recording.
+std::string looks_like(std::string_view bytes) {
+  if (bytes.substr(0, 4) == std::string_view("\x89PNG", 4)) return "a PNG image";
+  if (bytes.substr(0, 4) == "%PDF") return "a PDF document";
+  if (bytes.substr(0, 2) == "PK") return "a ZIP archive (an Excel .xlsx workbook? export it as CSV)";
+  if (bytes.substr(0, 2) == std::string_view("\xFF\xFE", 2) || bytes.substr(0, 2) == std::string_view("\xFE\xFF", 2))
+    return "UTF-16 text (save it as UTF-8)";
+  for (std::size_t i = 0; i < bytes.size() && i < 4096; ++i) {
+    const auto c = static_cast<unsigned char>(bytes[i]);
+    if (c == 0 || (c < 32 && c != '\t' && c != '\n' && c != '\r'))
+      return fmt::format("a binary file (byte 0x{:02x} at offset {}) that is not C3D (its byte 2 is not 0x50)", c, i);
+  }
+  const auto lines = first_lines(without_bom(bytes), 1);
+  if (lines.empty()) return "an empty text";
+  std::string first(lines[0].substr(0, 60));
+  if (lines[0].find('\t') != std::string_view::npos)
+    return fmt::format("tab-separated text starting {} without an OpenSim header (no endheader line)",
+                       csv_detail::quote(first));
+  if (lines[0].find(';') != std::string_view::npos && lines[0].find(',') == std::string_view::npos)
+    return fmt::format("semicolon-separated text starting {} (armfit reads comma-separated CSV)",
+                       csv_detail::quote(first));
+  return fmt::format("text starting {}", csv_detail::quote(first));
+}
+
+}  // namespace
+
+const char* to_string(RecordingFormat f) {
+  switch (f) {
+    case RecordingFormat::vicon_csv: return "Vicon Nexus CSV";
+    case RecordingFormat::c3d: return "C3D";
+    case RecordingFormat::trc: return "OpenSim TRC";
+    case RecordingFormat::opensim_storage: return "OpenSim MOT/STO";
+    case RecordingFormat::angle_csv: return "angle CSV";
+  }
+  return "?";
+}
+
+std::string accepted_recording_formats() {
+  return "armfit reads C3D, Vicon Nexus CSV (a Trajectories section), OpenSim TRC (markers) and MOT/STO "
+         "(an elbow_flex column), and CSVs with a header naming a time and an angle column (t,theta; "
+         "time,angle_deg; t_ms,theta)";
+}
+
+std::optional<RecordingFormat> recording_format(std::string_view bytes, const AngleColumns& columns) {
+  if (bytes.size() >= 512 && static_cast<unsigned char>(bytes[1]) == 0x50) return RecordingFormat::c3d;
+  const std::string_view text = without_bom(bytes);
+  const auto lines = first_lines(text, 60);
+  if (lines.empty()) return std::nullopt;
+  if (lines[0].substr(0, 12) == "PathFileType") return RecordingFormat::trc;
+  for (std::string_view l : lines)
+    if (iequals(l, "endheader")) return RecordingFormat::opensim_storage;
+  if (is_nexus_section(lines[0])) return RecordingFormat::vicon_csv;
+  for (std::string_view l : lines)
+    if (iequals(l, "Trajectories")) return RecordingFormat::vicon_csv;
+  if (looks_like_angle_csv(text, columns)) return RecordingFormat::angle_csv;
+  return std::nullopt;
+}
+
+RecordingFile parse_recording(std::string_view bytes, const std::string& file, const AngleColumns& columns) {
+  RecordingFile r;
+  if (bytes.empty()) throw InputError(file, 0, "", "file is empty");
+  const auto format = recording_format(bytes, columns);
+  if (!format) {
+    // A CSV header with columns but no time or angle among them: the angle reader says which.
+    const auto lines = first_lines(without_bom(bytes), 1);
+    const bool csv_header = !lines.empty() && lines[0].find(',') != std::string_view::npos &&
+                            looks_like(bytes).rfind("text", 0) == 0;
+    if (csv_header) {
+      try {
+        r.angle = parse_angle_csv(bytes, file, columns);  // throws with the column message
+      } catch (const InputError& e) {
+        throw InputError(e.file(), e.line(), e.field(),
+                         fmt::format("{} (not a Vicon export either: no Trajectories section; {})", e.reason(),
+                                     accepted_recording_formats()));
+      }
+      r.format = RecordingFormat::angle_csv;
+      return r;
+    }
+    throw InputError(file, 0, "",
+                     fmt::format("not a recording armfit reads: it looks like {}; {}", looks_like(bytes),
+                                 accepted_recording_formats()));
+  }
+  r.format = *format;
+  switch (*format) {
+    case RecordingFormat::vicon_csv: r.markers = parse_vicon_csv(bytes, file); break;
+    case RecordingFormat::angle_csv: r.angle = parse_angle_csv(bytes, file, columns); break;
+    case RecordingFormat::c3d:
+    case RecordingFormat::trc:
+    case RecordingFormat::opensim_storage:
+      throw InputError(file, 0, "", fmt::format("{} files are not read yet", to_string(*format)));
+  }
+  return r;
+}
+
+RecordingFile read_recording(const std::filesystem::path& file, const AngleColumns& columns) {
+  const std::string bytes = read_text_file(file, max_recording_file_bytes, "a recording");
+  return parse_recording(bytes, file.string(), columns);
+}
+
+}  // namespace armfit
