@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <stdexcept>
 #include <utility>
 
 #include <fmt/format.h>
@@ -39,6 +40,46 @@ std::string unpadded(std::string_view line) {
 }
 
 }  // namespace
+
+double uniform_grid_rate(const std::vector<double>& t, const std::vector<int>& line, const std::string& file,
+                         const std::string& field, double time_rounding_s) {
+  const std::size_t n = t.size();
+  if (n < 2 || line.size() != n) {
+    throw std::invalid_argument(fmt::format("uniform_grid_rate: {} times and {} lines (at least 2 of each needed)", n,
+                                            line.size()));
+  }
+  const auto fail = [&](int ln, std::string reason) { throw InputError(file, ln, field, std::move(reason)); };
+  std::vector<double> steps(n - 1);
+  for (std::size_t i = 1; i < n; ++i) steps[i - 1] = t[i] - t[i - 1];
+  std::vector<double> sorted = steps;
+  std::nth_element(sorted.begin(), sorted.begin() + static_cast<std::ptrdiff_t>(sorted.size() / 2), sorted.end());
+  const double step = sorted[sorted.size() / 2];
+  // A step of m > 1 spacings is a hole (rows deleted): kept, and reported by the trial's
+  // quality control when it lies inside the analysis window, like deleted Vicon rows.
+  double spacings = 0;
+  for (std::size_t i = 0; i + 1 < n; ++i) {
+    const double m = std::max(1.0, std::round(steps[i] / step));
+    // A hole longer than a million samples is no hole in one recording (and would make the
+    // grid of the trial unbounded).
+    if (!(m <= 1e6)) {
+      fail(line[i + 1], fmt::format("{} = {} jumps {:.9g} s after the previous sample, more than a million times the "
+                                    "usual step of {:.9g} s: not one recording",
+                                    field, t[i + 1], steps[i], step));
+    }
+    spacings += m;
+    if (std::abs(steps[i] - m * step) > std::max(spacing_tolerance * m * step, time_rounding_s)) {
+      fail(line[i + 1], fmt::format("non-uniform spacing: {} = {} is {:.9g} s after the previous sample, the usual step "
+                                    "is {:.9g} s",
+                                    field, t[i + 1], steps[i], step));
+    }
+  }
+  const double rate = spacings / (t.back() - t.front());
+  if (!(rate >= csv_detail::min_rate_hz && rate <= csv_detail::max_rate_hz)) {
+    fail(line[1], fmt::format("samples {:.9g} s apart are a rate of {:.9g} Hz, outside {} to {} Hz (is {} in seconds?)",
+                              step, rate, csv_detail::min_rate_hz, csv_detail::max_rate_hz, field));
+  }
+  return rate;
+}
 
 AngleRecording read_angle_csv(const std::filesystem::path& file) {
   const std::string text = csv_detail::read_text_file(file);
@@ -116,39 +157,9 @@ AngleRecording parse_angle_csv(std::string_view raw, const std::string& file) {
   if (n == 0) fail(header_line, "", "no samples after the header (at least 2 are needed)");
   if (n == 1) fail(rec.line[0], "", "only 1 sample (at least 2 are needed)");
 
-  std::vector<double> steps(n - 1);
-  for (std::size_t i = 1; i < n; ++i) steps[i - 1] = rec.t[i] - rec.t[i - 1];
-  std::vector<double> sorted = steps;
-  std::nth_element(sorted.begin(), sorted.begin() + static_cast<std::ptrdiff_t>(sorted.size() / 2), sorted.end());
-  const double step = sorted[sorted.size() / 2];
-  // A step of m > 1 spacings is a hole (rows deleted): kept, and reported by the trial's
-  // quality control when it lies inside the analysis window, like deleted Vicon rows.
-  double spacings = 0;
-  for (std::size_t i = 0; i + 1 < n; ++i) {
-    const double m = std::max(1.0, std::round(steps[i] / step));
-    // A hole longer than a million samples is no hole in one recording (and would make the
-    // grid of the trial unbounded).
-    if (!(m <= 1e6)) {
-      fail(rec.line[i + 1], "t",
-           fmt::format("t = {} jumps {:.9g} s after the previous sample, more than a million times the usual step "
-                       "of {:.9g} s: not one recording",
-                       rec.t[i + 1], steps[i], step));
-    }
-    spacings += m;
-    if (std::abs(steps[i] - m * step) > spacing_tolerance * m * step) {
-      fail(rec.line[i + 1], "t",
-           fmt::format("non-uniform spacing: t = {} is {:.9g} s after the previous sample, the usual step is {:.9g} s",
-                       rec.t[i + 1], steps[i], step));
-    }
-  }
+  rec.rate_hz = uniform_grid_rate(rec.t, rec.line, file, "t");
   if (rec.t.back() < 0) {
     fail(rec.line.back(), "t", fmt::format("no sample at or after t = 0 (the release); the last is t = {}", rec.t.back()));
-  }
-  rec.rate_hz = spacings / (rec.t.back() - rec.t.front());
-  if (!(rec.rate_hz >= csv_detail::min_rate_hz && rec.rate_hz <= csv_detail::max_rate_hz)) {
-    fail(rec.line[1], "t",
-         fmt::format("samples {:.9g} s apart are a rate of {:.9g} Hz, outside {} to {} Hz (is t in seconds?)", step,
-                     rec.rate_hz, csv_detail::min_rate_hz, csv_detail::max_rate_hz));
   }
   return rec;
 }

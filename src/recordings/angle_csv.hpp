@@ -42,4 +42,18 @@ AngleRecording read_angle_csv(const std::filesystem::path& file);
 /// Parses text already in memory (`file` is used for messages only). The same rules.
 AngleRecording parse_angle_csv(std::string_view text, const std::string& file);
 
+/// The sampling rate [Hz] of samples at times `t` [s] (strictly increasing; sample i read
+/// from 1-based file line line[i]) that lie on a uniform grid: each step a whole number m of
+/// the median step, within 1e-6 relative of m steps or within `time_rounding_s` [s],
+/// whichever is larger (the rounding of times printed with few decimals: OpenSim's Storage
+/// writes 8, which at 120 Hz is 1.2e-6 of a step), m > 1 a hole of m - 1 missing samples, at
+/// most a million; the rate is the number of grid spacings over
+/// t.back() - t.front(). The rule of every angle recording (read_angle_csv, storage_angle).
+/// Throws InputError(file, line of the offending sample, field, reason) for a non-uniform
+/// step, a hole of more than a million steps, or a rate outside [csv_detail::min_rate_hz,
+/// max_rate_hz] (messages name the time column as `field`, e.g. "t = 0.0101 is ...");
+/// std::invalid_argument when t has fewer than 2 samples or line a different size.
+double uniform_grid_rate(const std::vector<double>& t, const std::vector<int>& line, const std::string& file,
+                         const std::string& field, double time_rounding_s = 0);
+
 }  // namespace armfit
