@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cctype>
 #include <optional>
+#include <stdexcept>
 #include <cmath>
 #include <utility>
 
@@ -183,11 +184,13 @@ AngleRecording read_angle_csv(const std::filesystem::path& file, const AngleColu
 }
 
 double uniform_grid_rate(const std::vector<double>& t, const std::vector<int>& line, const std::string& file,
-                         const std::string& tf) {
-  const auto fail = [&file](int l, const std::string& field, std::string reason) {
-    throw InputError(file, l, field, std::move(reason));
-  };
+                         const std::string& field, double time_rounding_s) {
   const std::size_t n = t.size();
+  if (n < 2 || line.size() != n) {
+    throw std::invalid_argument(fmt::format("uniform_grid_rate: {} times and {} lines (at least 2 of each needed)", n,
+                                            line.size()));
+  }
+  const auto fail = [&](int ln, std::string reason) { throw InputError(file, ln, field, std::move(reason)); };
   std::vector<double> steps(n - 1);
   for (std::size_t i = 1; i < n; ++i) steps[i - 1] = t[i] - t[i - 1];
   std::vector<double> sorted = steps;
@@ -201,23 +204,21 @@ double uniform_grid_rate(const std::vector<double>& t, const std::vector<int>& l
     // A hole longer than a million samples is no hole in one recording (and would make the
     // grid of the trial unbounded).
     if (!(m <= 1e6)) {
-      fail(line[i + 1], tf,
-           fmt::format("{} = {} jumps {:.9g} s after the previous sample, more than a million times the usual step "
-                       "of {:.9g} s: not one recording",
-                       tf, t[i + 1], steps[i], step));
+      fail(line[i + 1], fmt::format("{} = {} jumps {:.9g} s after the previous sample, more than a million times the "
+                                    "usual step of {:.9g} s: not one recording",
+                                    field, t[i + 1], steps[i], step));
     }
     spacings += m;
-    if (std::abs(steps[i] - m * step) > spacing_tolerance * m * step) {
-      fail(line[i + 1], tf,
-           fmt::format("non-uniform spacing: {} = {} is {:.9g} s after the previous sample, the usual step is {:.9g} s",
-                       tf, t[i + 1], steps[i], step));
+    if (std::abs(steps[i] - m * step) > std::max(spacing_tolerance * m * step, time_rounding_s)) {
+      fail(line[i + 1], fmt::format("non-uniform spacing: {} = {} is {:.9g} s after the previous sample, the usual step "
+                                    "is {:.9g} s",
+                                    field, t[i + 1], steps[i], step));
     }
   }
   const double rate = spacings / (t.back() - t.front());
   if (!(rate >= csv_detail::min_rate_hz && rate <= csv_detail::max_rate_hz)) {
-    fail(line[1], tf,
-         fmt::format("samples {:.9g} s apart are a rate of {:.9g} Hz, outside {} to {} Hz (is {} in seconds?)", step,
-                     rate, csv_detail::min_rate_hz, csv_detail::max_rate_hz, tf));
+    fail(line[1], fmt::format("samples {:.9g} s apart are a rate of {:.9g} Hz, outside {} to {} Hz (is {} in seconds?)",
+                              step, rate, csv_detail::min_rate_hz, csv_detail::max_rate_hz, field));
   }
   return rate;
 }

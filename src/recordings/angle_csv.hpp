@@ -68,11 +68,18 @@ AngleRecording parse_angle_csv(std::string_view text, const std::string& file, c
 /// and an angle column as above (or the columns of `columns`): an angle CSV, not a Vicon export.
 bool looks_like_angle_csv(std::string_view text, const AngleColumns& columns = {});
 
-/// The uniform-grid check and rate of a time column (shared by the angle readers): each step
-/// a whole number m of the median step within 1e-6 relative; returns the rate [Hz]. Throws
-/// InputError (file, line[i], field `time_field`) for a hole of more than a million steps,
-/// non-uniform spacing, or a rate outside [min_rate_hz, max_rate_hz]. t has >= 2 samples.
+/// The sampling rate [Hz] of samples at times `t` [s] (strictly increasing; sample i read
+/// from 1-based file line line[i]) that lie on a uniform grid: each step a whole number m of
+/// the median step, within 1e-6 relative of m steps or within `time_rounding_s` [s],
+/// whichever is larger (the rounding of times printed with few decimals: OpenSim's Storage
+/// writes 8, which at 120 Hz is 1.2e-6 of a step), m > 1 a hole of m - 1 missing samples, at
+/// most a million; the rate is the number of grid spacings over
+/// t.back() - t.front(). The rule of every angle recording (read_angle_csv, storage_angle).
+/// Throws InputError(file, line of the offending sample, field, reason) for a non-uniform
+/// step, a hole of more than a million steps, or a rate outside [csv_detail::min_rate_hz,
+/// max_rate_hz] (messages name the time column as `field`, e.g. "t = 0.0101 is ...");
+/// std::invalid_argument when t has fewer than 2 samples or line a different size.
 double uniform_grid_rate(const std::vector<double>& t, const std::vector<int>& line, const std::string& file,
-                         const std::string& time_field);
+                         const std::string& field, double time_rounding_s = 0);
 
 }  // namespace armfit

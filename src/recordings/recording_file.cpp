@@ -7,6 +7,8 @@
 
 #include "io/input_error.hpp"
 #include "io/text_file.hpp"
+#include "recordings/opensim_storage.hpp"
+#include "recordings/trc.hpp"
 #include "recordings/vicon_csv.hpp"
 
 namespace armfit {
@@ -131,9 +133,23 @@ RecordingFile parse_recording(std::string_view bytes, const std::string& file, c
   switch (*format) {
     case RecordingFormat::vicon_csv: r.markers = parse_vicon_csv(bytes, file); break;
     case RecordingFormat::angle_csv: r.angle = parse_angle_csv(bytes, file, columns); break;
+    case RecordingFormat::trc: r.markers = parse_trc(bytes, file); break;
+    case RecordingFormat::opensim_storage: {
+      const StorageTable table = parse_storage(bytes, file);
+      if (!columns.time.empty() && !table.labels.empty() && columns.time != table.labels[0])
+        throw InputError(file, 0, columns.time,
+                         fmt::format("an OpenSim storage's time is its first column, {}, not {} (leave columns.time "
+                                     "out)",
+                                     table.labels[0], columns.time));
+      if (columns.time_unit_s && *columns.time_unit_s != 1.0)
+        throw InputError(file, 0, "time", "an OpenSim storage's time is in seconds (leave columns.time_unit out)");
+      const AngleUnit unit = !columns.angle_unit_rad        ? AngleUnit::from_file
+                             : *columns.angle_unit_rad == 1 ? AngleUnit::radians
+                                                            : AngleUnit::degrees;
+      r.angle = storage_angle(table, columns.angle, unit);
+      break;
+    }
     case RecordingFormat::c3d:
-    case RecordingFormat::trc:
-    case RecordingFormat::opensim_storage:
       throw InputError(file, 0, "", fmt::format("{} files are not read yet", to_string(*format)));
   }
   return r;
