@@ -598,7 +598,7 @@ TEST_CASE("subject file: every bad input is rejected with its own message", "[io
       {"misspelt_body_key.yaml", subject, "misspelt_body_key.yaml:3: body.hieght: unknown key (did you mean height?)"},
       {"misspelt_top_key.yaml", subject, "misspelt_top_key.yaml:6: limit: unknown key (did you mean limits?)"},
       {"ambiguous_key.yaml", subject, "arm.d23: unknown key (did you mean d21 or d22?)"},
-      {"unknown_key.yaml", subject, "unknown_key.yaml:7: colour: unknown key (known keys: subject, body, arm, limits, model, markers, release, recordings, fit)"},
+      {"unknown_key.yaml", subject, "unknown_key.yaml:7: colour: unknown key (known keys: subject, body, arm, limits, model, markers, joint_centres, release, recordings, fit)"},
       {"duplicate_key.yaml", subject, "duplicate_key.yaml:6: arm.d11: duplicated key (first given on line 5)"},
       {"not_a_number.yaml", subject, "arm.d12: expected a number, got \"abc\""},
       {"number_is_list.yaml", subject, "arm.d12: expected a number, got a list"},

@@ -48,6 +48,7 @@ struct SimulateCommandOptions {
   double duration = 2.0;
   double rate = 200.0;
   std::string sign;
+  std::string coordinate = "elbow_flex";  ///< STO output: the OpenSim model's elbow coordinate
 };
 
 void add_simulate_options(CLI::App& app, SimulateCommandOptions& o);
@@ -65,6 +66,16 @@ struct SynthCommandOptions {
 
 void add_synth_options(CLI::App& app, SynthCommandOptions& o);
 int run_synth_command(const SynthCommandOptions& o);
+
+// ---- convert -------------------------------------------------------------------------
+
+struct ConvertCommandOptions {
+  std::string input, out, to, subject, release, clock = "release";
+  std::string time_column, angle_column, time_unit, angle_unit;
+};
+
+void add_convert_options(CLI::App& app, ConvertCommandOptions& o);
+int run_convert_command(const ConvertCommandOptions& o);
 
 // ---- bench ---------------------------------------------------------------------------
 

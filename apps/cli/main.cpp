@@ -10,7 +10,7 @@ int main(int argc, char** argv) {
   using namespace armfit_cli;
   CLI::App app{"armfit: fits a passive musculoskeletal elbow model (Yu & Wilson) to free-fall "
                "recordings of the forearm.\n"
-               "Commands: fit (short form: armfit_cli --subject FILE), diagnose, simulate, synth, bench; "
+               "Commands: fit (short form: armfit_cli --subject FILE), diagnose, simulate, convert, synth, bench; "
                "`armfit_cli COMMAND --help` lists a command's options.\n" +
                exit_status_help()};
   app.set_version_flag("--version", version_text(), "Print armfit's version and the libraries' it was built with");
@@ -37,6 +37,12 @@ int main(int argc, char** argv) {
                   "torque terms as CSV.");
   add_simulate_options(*simulate, simulate_options);
 
+  ConvertCommandOptions convert_options;
+  CLI::App* convert = app.add_subcommand(
+      "convert", "Write any recording armfit reads (C3D, Vicon CSV, TRC, MOT/STO, angle CSV) as a Vicon-style CSV, "
+                 "a t,theta CSV of the elbow angle from its release, TRC or an OpenSim storage.");
+  add_convert_options(*convert, convert_options);
+
   SynthCommandOptions synth_options;
   CLI::App* synth = app.add_subcommand(
       "synth", "Write synthetic Vicon recordings of the journal's free-fall protocol from a hidden truth file "
@@ -54,6 +60,7 @@ int main(int argc, char** argv) {
     if (*fit) return run_fit_command(fit_options);
     if (*diagnose) return run_diagnose_command(diagnose_options);
     if (*simulate) return run_simulate_command(simulate_options);
+    if (*convert) return run_convert_command(convert_options);
     if (*synth) return run_synth_command(synth_options);
     if (*bench) return run_bench_command(bench_options);
     if (!short_form.subject.empty()) return run_fit_command(short_form);

@@ -2,6 +2,7 @@
 #include <fmt/format.h>
 
 #include <cmath>
+#include <filesystem>
 #include <stdexcept>
 
 #include "armfit/model.hpp"
@@ -23,7 +24,13 @@ void add_simulate_options(CLI::App& app, SimulateCommandOptions& o) {
                  "1: upper arm vertical, 2: horizontal (flexion), 3: leaned 45 deg")
       ->required();
   app.add_option("--load", o.load, "Hand load [kg], 0-10")->default_val(0.0);
-  app.add_option("--out", o.out, "Output CSV file")->required();
+  app.add_option("--out", o.out,
+                 "Output file: CSV, or an OpenSim storage when it ends in .sto or .mot (time, the elbow angle as "
+                 "--coordinate, the other columns after it)")
+      ->required();
+  app.add_option("--coordinate", o.coordinate,
+                 "STO output: the name of the elbow coordinate in the OpenSim model that is to show the motion")
+      ->default_val("elbow_flex");
   app.add_option("--theta0", o.theta0,
                  "Initial elbow angle [rad], 0-pi (pi: straight arm; default: 90 deg for "
                  "experiment 1, theta_lim1 for 2, 45 deg for 3)");
@@ -94,7 +101,14 @@ int run_simulate_command(const SimulateCommandOptions& o) {
   if (!r.ok()) {
     throw SimulationFailed(fmt::format("simulation failed ({}): {}", armfit::to_string(r.status), r.message));
   }
-  write_output("--out", [&] { armfit::write_file_atomically(o.out, armfit::format_simulation_csv(model, traj)); });
+  const std::string ext = std::filesystem::path(o.out).extension().string();
+  const bool sto = ext == ".sto" || ext == ".mot";
+  if (sto && (o.coordinate.empty() || o.coordinate.find_first_of(" \t\r\n") != std::string::npos))
+    throw armfit::InputError("--coordinate", 0, "", "a coordinate name is one word without spaces");
+  write_output("--out", [&] {
+    armfit::write_file_atomically(o.out, sto ? armfit::format_simulation_sto(model, traj, o.coordinate)
+                                             : armfit::format_simulation_csv(model, traj));
+  });
   fmt::print("{}: experiment {}, {} kg, J = {:.4g} kg m^2, theta0 = {:.4f} rad, {} samples, "
              "{} steps, {} switching events -> {}\n",
              loaded.subject.name, o.experiment, o.load, model.J, theta0, traj.t.size(), r.steps,

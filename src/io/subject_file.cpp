@@ -465,6 +465,76 @@ Experiment read_experiment(const MapReader& entry, const YAML::Node& n,
   entry.fail(n, key, fmt::format("unknown experiment {} (expected 1, 2 or 3)", n.Scalar()));
 }
 
+/// A list of marker names (>= `min` of them, each non-empty, no ':' and none twice).
+std::vector<std::string> read_marker_list(const MapReader& m, const YAML::Node& n, std::string_view key,
+                                          std::size_t min) {
+  if (!n.IsSequence())
+    m.fail(n, key, fmt::format("expected a list of marker names, e.g. [RELB, RMEL], got {}", describe(n)));
+  std::vector<std::string> out;
+  for (const YAML::Node& v : n) {
+    if (!v.IsScalar() || is_blank(v.Scalar()))
+      m.fail(v, key, fmt::format("expected a marker name, got {}", describe(v)));
+    const std::string& name = v.Scalar();
+    if (name.find(':') != std::string::npos)
+      m.fail(v, key, fmt::format("{} contains ':'; give the name without the subject prefix", quote_text(name)));
+    if (std::find(out.begin(), out.end(), name) != out.end())
+      m.fail(v, key, fmt::format("{} listed twice", quote_text(name)));
+    out.push_back(name);
+  }
+  if (out.size() < min)
+    m.fail(n, key, fmt::format("needs at least {} marker{}, got {}", min, min == 1 ? "" : "s", out.size()));
+  return out;
+}
+
+/// `joint_centres:` {shoulder|elbow|wrist: {mean: [...]} | {marker: X} | {functional: {...}}}.
+JointCentresSection read_joint_centres(const MapReader& top, const fs::path& subject_file) {
+  JointCentresSection out;
+  const YAML::Node n = top.optional("joint_centres");
+  if (!n.IsDefined()) return out;
+  const MapReader jc = top.as_section(n, "joint_centres");
+  jc.check_keys({"shoulder", "elbow", "wrist"});
+  for (const char* centre : {"shoulder", "elbow", "wrist"}) {
+    const YAML::Node c = jc.optional(centre);
+    if (!c.IsDefined()) continue;
+    constexpr std::string_view forms = "{mean: [MARKERS]}, {marker: NAME} or {functional: {calibration: FILE, "
+                                       "reference: [MARKERS], moving: [MARKERS]}}";
+    if (!c.IsMap() || c.size() != 1)
+      jc.fail(c, centre, fmt::format("expected one of {}, got {}", forms, describe(c)));
+    const MapReader m = jc.as_section(c, centre);
+    m.check_keys({"mean", "marker", "functional"});
+    JointCentreSpec spec;
+    if (const YAML::Node v = m.optional("mean"); v.IsDefined()) {
+      spec.kind = JointCentreSpec::Kind::mean_of_markers;
+      spec.markers = read_marker_list(m, v, "mean", 1);
+    } else if (const YAML::Node v = m.optional("marker"); v.IsDefined()) {
+      spec.kind = JointCentreSpec::Kind::marker;
+      if (!v.IsScalar() || is_blank(v.Scalar()))
+        m.fail(v, "marker", fmt::format("expected a marker name, got {}", describe(v)));
+      spec.markers = {v.Scalar()};
+    } else {
+      const MapReader f = m.as_section(m.optional("functional"), "functional");
+      f.check_keys({"calibration", "reference", "moving", "axis_markers"});
+      spec.kind = JointCentreSpec::Kind::functional;
+      const YAML::Node cal = f.required("calibration");
+      if (!cal.IsScalar() || is_blank(cal.Scalar()))
+        f.fail(cal, "calibration", fmt::format("expected the calibration recording's path, got {}", describe(cal)));
+      spec.calibration_file = (subject_file.parent_path() / fs::path(cal.Scalar())).lexically_normal().string();
+      spec.reference = read_marker_list(f, f.required("reference"), "reference", 3);
+      spec.moving = read_marker_list(f, f.required("moving"), "moving", 1);
+      if (const YAML::Node a = f.optional("axis_markers"); a.IsDefined())
+        spec.axis_markers = read_marker_list(f, a, "axis_markers", 1);
+      for (const std::string& r : spec.reference)
+        if (std::find(spec.moving.begin(), spec.moving.end(), r) != spec.moving.end())
+          f.fail(f.required("moving"), "moving",
+                 fmt::format("{} is a reference marker too: the moving markers are on the other segment",
+                             quote_text(r)));
+    }
+    (std::string_view(centre) == "shoulder" ? out.shoulder
+                                            : std::string_view(centre) == "elbow" ? out.elbow : out.wrist) = spec;
+  }
+  return out;
+}
+
 /// `release:` (an entry's, or the top-level default): a method name (automatic, trigger,
 /// motion, file_zero) or a map {time: SECONDS} | {event: LABEL} | {analog: CHANNEL[, threshold: LEVEL]}.
 ReleaseSpec read_release(const MapReader& map, const YAML::Node& n, std::string_view key) {
@@ -821,7 +891,8 @@ std::string yaml_quoted(const std::string& s) {
 LoadedSubject load_subject(const std::filesystem::path& file) {
   const std::string name = file.string();
   const MapReader top(name, read_yaml_map_file(file), "");
-  top.check_keys({"subject", "body", "arm", "limits", "model", "markers", "release", "recordings", "fit"});
+  top.check_keys({"subject", "body", "arm", "limits", "model", "markers", "joint_centres", "release", "recordings",
+                  "fit"});
 
   LoadedSubject out;
   out.file = file;
@@ -848,6 +919,7 @@ LoadedSubject load_subject(const std::filesystem::path& file) {
   }
 
   out.markers = read_markers(top);
+  out.joint_centres = read_joint_centres(top, file);
   out.recordings = read_recordings(top, file);
   out.fit = read_fit(top, file);
 

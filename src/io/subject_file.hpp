@@ -11,6 +11,11 @@
 //   limits: {theta_lim1: 2.618, theta_lim2: 0.873}
 //   model: {muscle_torque_sign: consistent, gravity: 9.81}    # optional, both keys optional
 //   markers: {WriA: RadStyl, WriB: UlnStyl}                   # optional
+//   joint_centres:                                             # optional, each centre optional
+//     shoulder: {marker: RSHO}
+//     elbow: {mean: [RELB, RMEL]}
+//     wrist: {functional: {calibration: cal/wrist.c3d, reference: [RFRA1, RFRA2, RFRA3],
+//             moving: [RFIN, RHAND]}}
 //   release: motion                                            # optional default for every entry
 //   recordings:                                                # optional
 //     - {file: trials/exp2_0kg_1.csv, experiment: 2, load: 0}
@@ -54,6 +59,15 @@
 // name another file). Messages name an
 // entry as recordings[N], N counted from 1, with the entry's line.
 //
+// joint_centres: how the shoulder, elbow and wrist centres of the elbow angle (eqs. 16-18)
+// are found when the lab's markers are not the journal's (io/joint_centre_spec.hpp): the mean
+// of named markers {mean: [A, B, ...]}, one marker {marker: A}, or a functional centre
+// {functional: {calibration: FILE, reference: [>= 3 markers on the proximal segment],
+// moving: [>= 1 on the distal one], axis_markers: [optional, a hinge's centre nearest their
+// mean]}}, estimated from the calibration recording (any recording format; its path
+// resolved like the recordings'). Names are those in the files (no `markers:` mapping).
+// A centre left out is the journal's (eqs. 13-15, through `markers:`).
+//
 // fit: the defaults are FitSettings' (the journal's protocol). Lists are compared by value
 // (2 and 2.0 are one experiment, 1 and 1.0 one load); entries are named fit.experiments[N],
 // N counted from 1. An experiment may not be both fitted and held out, also when one of the two
@@ -90,6 +104,7 @@
 #include "armfit/subject.hpp"
 #include "fit_settings.hpp"
 #include "input_error.hpp"
+#include "joint_centre_spec.hpp"
 #include "recording_entry.hpp"
 #include "marker_names.hpp"
 
@@ -109,6 +124,8 @@ struct LoadedSubject {
   std::vector<RecordingEntry> recordings;
   /// Marker names of the recording files (`markers:`); empty when the section is absent.
   MarkerNameMap markers;
+  /// `joint_centres:`: the lab's own definition of a centre; absent ones are the journal's.
+  JointCentresSection joint_centres;
   /// The subject file as given to load_subject (not made absolute).
   std::filesystem::path file;
   /// The `fit:` section; FitSettings' defaults for absent keys (all of them when absent).

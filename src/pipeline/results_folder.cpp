@@ -40,7 +40,7 @@ bool armfit_kind(const fs::directory_entry& e) {
   const std::string name = e.path().filename().string();
   if (name[0] == '.') return name.find(".tmp") != std::string::npos;
   const std::string ext = e.path().extension().string();
-  return ext == ".json" || ext == ".csv" || ext == ".png" || ext == ".md" || ext == ".yaml";
+  return ext == ".json" || ext == ".csv" || ext == ".png" || ext == ".md" || ext == ".yaml" || ext == ".sto";
 }
 
 /// Why armfit may not replace `dir` as a whole, or "" when it may: absent, empty, or an

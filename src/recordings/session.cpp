@@ -29,11 +29,40 @@ ProcessedTrial left_out(const RecordingEntry& e, double window_s, std::string re
 
 }  // namespace
 
+std::optional<ElbowAngleSpec> subject_joint_centres(const LoadedSubject& subject,
+                                                    std::vector<std::pair<std::string, FunctionalCentreFit>>* fits) {
+  if (!subject.joint_centres.any()) return std::nullopt;
+  ElbowAngleSpec s = journal_angle_spec(subject.markers);
+  const std::pair<const char*, std::pair<const std::optional<JointCentreSpec>*, JointCentreSpec*>> centres[] = {
+      {"shoulder", {&subject.joint_centres.shoulder, &s.shoulder}},
+      {"elbow", {&subject.joint_centres.elbow, &s.elbow}},
+      {"wrist", {&subject.joint_centres.wrist, &s.wrist}}};
+  for (const auto& [name, slot] : centres) {
+    if (!*slot.first) continue;
+    JointCentreSpec spec = **slot.first;
+    if (spec.kind == JointCentreSpec::Kind::functional && !spec.local) {
+      const std::string field = fmt::format("joint_centres.{}", name);
+      const RecordingFile cal = read_recording(spec.calibration_file);
+      if (!cal.markers)
+        throw InputError(spec.calibration_file, 0, field,
+                         fmt::format("a calibration recording must hold marker trajectories, not an {}",
+                                     to_string(cal.format)));
+      const FunctionalCentreFit fit = estimate_functional_centre(*cal.markers, spec, field);
+      spec = with_fit(spec, fit);
+      if (fits) fits->emplace_back(name, fit);
+    }
+    *slot.second = spec;
+  }
+  return s;
+}
+
 RecordingsResult process_recordings(const LoadedSubject& subject, double window_s,
                                     const QualityOptions& quality) {
   const std::string subject_file = subject.file.string();
   if (subject.recordings.empty())
     throw InputError(subject_file, 0, "recordings", "no recordings listed: nothing to fit");
+  std::vector<std::pair<std::string, FunctionalCentreFit>> fits;
+  const std::optional<ElbowAngleSpec> centres = subject_joint_centres(subject, &fits);
 
   // Read and process every trial; a trial that cannot be read is kept aside with its reason.
   std::vector<ProcessedTrial> processed;
@@ -50,9 +79,12 @@ RecordingsResult process_recordings(const LoadedSubject& subject, double window_
       const RecordingFile f = read_recording(e.file, e.columns);
       if (f.angle)
         t = process_angle_recording(*f.angle, e, window_s);
+      else if (centres)
+        t = process_trial(*f.markers, subject.markers, *centres, e, window_s);
       else
         t = process_trial(*f.markers, subject.markers, e, window_s);
       t.file = e.file_as_written;
+      t.format = to_string(f.format);
       const auto it = std::find_if(rate_count.begin(), rate_count.end(),
                                    [&](const auto& rc) { return same_rate(rc.first, t.rate_hz); });
       if (it == rate_count.end())
@@ -108,6 +140,7 @@ RecordingsResult process_recordings(const LoadedSubject& subject, double window_
   for (auto& [i, t] : unreadable) slot[i] = &t;
   for (ProcessedTrial* t : slot) r.trials.push_back(std::move(*t));
 
+  r.functional_centres = std::move(fits);
   r.averages = average_configurations(r.trials);
   if (r.averages.empty()) {
     std::vector<std::size_t> all(r.trials.size());

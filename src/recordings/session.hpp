@@ -2,10 +2,14 @@
 // trajectory per configuration (journal sec. 4.5 and 5): read, process, check, average.
 #pragma once
 
+#include <optional>
+#include <string>
+#include <utility>
 #include <vector>
 
 #include "../io/subject_file.hpp"
 #include "averaging.hpp"
+#include "joint_centres.hpp"
 #include "quality.hpp"
 #include "trial.hpp"
 
@@ -16,7 +20,19 @@ struct RecordingsResult {
   /// marker or has another frame rate than the others is kept here, left out, with the reason.
   std::vector<ProcessedTrial> trials;
   std::vector<ConfigurationAverage> averages;  ///< per (experiment, load) with a used trial
+  /// The functional joint centres estimated from calibration recordings (joint_centres:),
+  /// by centre name ("elbow"), in shoulder, elbow, wrist order.
+  std::vector<std::pair<std::string, FunctionalCentreFit>> functional_centres;
 };
+
+/// The shoulder, elbow and wrist centres the subject's marker trials use: the subject file's
+/// joint_centres (each functional one estimated from its calibration recording, read in any
+/// recording format), the journal's (through markers:) for a centre not given. Nothing when
+/// the subject file has no joint_centres (the journal's eqs. 13-15 path). Throws InputError
+/// (the calibration file, field joint_centres.CENTRE) when a calibration cannot be read, holds
+/// no markers or does not determine the centre.
+std::optional<ElbowAngleSpec> subject_joint_centres(
+    const LoadedSubject& subject, std::vector<std::pair<std::string, FunctionalCentreFit>>* fits = nullptr);
 
 /// Reads every listed recording (any format of recordings/recording_file.hpp, told apart by
 /// its content), processes it (recordings/trial.hpp), applies the quality control and

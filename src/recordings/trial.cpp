@@ -7,6 +7,7 @@
 #include <fmt/format.h>
 
 #include "io/input_error.hpp"
+#include "recordings/joint_centres.hpp"
 #include "recordings/median.hpp"
 #include "recordings/release_method.hpp"
 
@@ -232,6 +233,44 @@ ProcessedTrial process_trial(const MarkerData& data, const MarkerNameMap& names,
       const Point3& x = data.xyz[cols[i]][k];
       if (std::isnan(x[0]) || std::isnan(x[1]) || std::isnan(x[2]))
         m.push_back(angle_marker_names()[i]);
+    }
+    return m;
+  });
+  return p;
+}
+
+ProcessedTrial process_trial(const MarkerData& data, const MarkerNameMap& names, const ElbowAngleSpec& centres,
+                             const RecordingEntry& entry, double window_s) {
+  ProcessedTrial p;
+  p.file = entry.file_as_written.empty() ? data.file : entry.file_as_written;
+  p.experiment = entry.experiment;
+  p.load_kg = entry.load_kg;
+  p.rate_hz = data.rate_hz;
+  p.window_s = window_s;
+  p.exclude = entry.exclude;
+  // The markers each centre reads, by file name (a functional centre: its reference markers).
+  std::vector<std::string> used;
+  for (const JointCentreSpec* c : {&centres.shoulder, &centres.elbow, &centres.wrist})
+    for (const std::string& m : c->kind == JointCentreSpec::Kind::functional ? c->reference : c->markers)
+      if (std::find(used.begin(), used.end(), m) == used.end()) used.push_back(m);
+  p.angle.file = data.file;
+  p.angle.rate_hz = data.rate_hz;
+  p.angle.frame = data.frame;
+  p.angle.theta = elbow_angle_series(data, centres);  // throws InputError for a marker not in the file
+  p.angle.t.resize(data.frames());
+  for (std::size_t k = 0; k < data.frames(); ++k)
+    p.angle.t[k] = static_cast<double>(data.frame[k] - data.frame[0]) / data.rate_hz;
+  p.release = find_marker_release(data, names, p.angle.t, p.angle.theta, entry.release);
+  p.release_found = p.release.found;
+  if (!p.release_found) return p;
+  p.t_release = p.release.t;
+  std::vector<std::size_t> cols;
+  for (const std::string& m : used) cols.push_back(*data.find(m));
+  finish_trial(p, p.angle.t, p.angle.theta, p.angle.frame, p.t_release, [&](std::size_t k) {
+    std::vector<std::string> m;
+    for (std::size_t i = 0; i < cols.size(); ++i) {
+      const Point3& x = data.xyz[cols[i]][k];
+      if (std::isnan(x[0]) || std::isnan(x[1]) || std::isnan(x[2])) m.push_back(used[i]);
     }
     return m;
   });

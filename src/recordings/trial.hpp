@@ -30,6 +30,7 @@
 
 #include "armfit/experiment.hpp"
 #include "angle_csv.hpp"
+#include "../io/joint_centre_spec.hpp"
 #include "../io/recording_entry.hpp"
 #include "elbow_angle.hpp"
 #include "marker_data.hpp"
@@ -110,6 +111,7 @@ struct QualityOutcome {
 /// One trial, processed.
 struct ProcessedTrial {
   std::string file;                 ///< recording (as written in the subject file, or MarkerData::file)
+  std::string format;               ///< the file's format (recordings/recording_file.hpp), "" if not read
   Experiment experiment = Experiment::flexion_horizontal;
   double load_kg = 0;               ///< hand load [kg]
   double rate_hz = 0;               ///< sample rate of the recording and of the trajectory [Hz]
@@ -177,6 +179,14 @@ ProcessedTrial process_trial(const MarkerData& data, const MarkerNameMap& names,
 ProcessedTrial process_angle_trial(const std::vector<double>& t, const std::vector<double>& theta,
                                    Experiment experiment, double load_kg, double window_s,
                                    double rate_hz = 0, const std::string& file = "");
+
+/// A marker trial whose shoulder, elbow and wrist centres are the lab's own (the subject
+/// file's joint_centres: recordings/joint_centres.hpp, functional centres already estimated):
+/// the angle is elbow_angle_series, gaps are reported under the file's marker names (for a
+/// functional centre, its reference markers); otherwise as process_trial above. Throws
+/// InputError for a marker not in the file.
+ProcessedTrial process_trial(const MarkerData& data, const MarkerNameMap& names, const ElbowAngleSpec& centres,
+                             const RecordingEntry& entry, double window_s);
 
 /// An angle recording (recordings/angle_csv.hpp) of a subject-file entry, its release found as
 /// the entry says (recordings/release_method.hpp: by default the file's t = 0 when the file

@@ -11,6 +11,7 @@
 
 #include "diagnose/diagnosis.hpp"
 #include "io/atomic_file.hpp"
+#include "recordings/opensim_storage.hpp"
 #include "io/subject_file.hpp"
 #include "report/diagnosis_figures.hpp"
 #include "report/diagnosis_report.hpp"
@@ -69,6 +70,20 @@ std::string fit_csv(const FitTarget& t, const ConfigurationFit& f) {
     fmt::format_to(std::back_inserter(out), "{},{},{},{}\n", t.t[k], t.mean[k], t.sd[k], sim);
   }
   return fmt::to_string(out);
+}
+
+/// The fitted trajectory as an OpenSim storage: time, elbow_flex (simulated, rad), and the
+/// measured mean and SD as extra columns; rows where any is not finite left out; "" if none.
+std::string fit_sto(const FitTarget& t, const ConfigurationFit& f) {
+  std::vector<std::vector<double>> c(4);
+  for (std::size_t k = 0; k < t.t.size() && k < f.trajectory.theta.size(); ++k) {
+    const double row[4] = {t.t[k], f.trajectory.theta[k], t.mean[k], t.sd[k]};
+    if (!(std::isfinite(row[0]) && std::isfinite(row[1]) && std::isfinite(row[2]) && std::isfinite(row[3]))) continue;
+    if (!c[0].empty() && !(row[0] > c[0].back())) continue;
+    for (int j = 0; j < 4; ++j) c[static_cast<std::size_t>(j)].push_back(row[j]);
+  }
+  if (c[0].empty()) return "";
+  return format_storage({"time", "elbow_flex", "measured_elbow_flex", "measured_elbow_flex_sd"}, c, "armfit fit", false);
 }
 
 /// Whether the diagnosis leaves a final model other than the fit's: terms were accepted.
@@ -235,6 +250,8 @@ void write_fit_report(const std::filesystem::path& dir, FitReport& r, const std:
       const FitTarget& t = g->targets[i];
       const ConfigurationFit& f = g->fits[i];
       write_file_atomically(dir / ("fit_" + configuration_stem(t.experiment, t.load_kg) + ".csv"), fit_csv(t, f));
+      if (const std::string sto = fit_sto(t, f); !sto.empty())
+        write_file_atomically(dir / ("fit_" + configuration_stem(t.experiment, t.load_kg) + ".sto"), sto);
       FitPanel panel;
       panel.experiment = number(t.experiment);
       panel.load_kg = t.load_kg;

@@ -48,9 +48,26 @@ void write_recordings_report(const std::filesystem::path& dir, const std::string
                            {"release_found", t.release_found},
                            {"release_t", number_or_null(t.release_found ? t.t_release : NAN)},
                            {"release_clarity", number_or_null(t.release.clarity)},
+                           {"release_method", t.release_found || !t.release.reason.empty()
+                                                  ? nlohmann::json(to_string(t.release.method))
+                                                  : nlohmann::json()},
+                           {"release_source", t.release.source},
+                           {"format", t.format},
                            {"theta0", number_or_null(t.theta0)},
                            {"rest_sd", number_or_null(t.rest_sd)},
                            {"swing_deficit", number_or_null(t.quality.swing_deficit)}});
+  }
+  j["functional_centres"] = nlohmann::json::array();
+  for (const auto& [name, f] : r.functional_centres) {
+    j["functional_centres"].push_back({{"centre", name},
+                                       {"method", f.method},
+                                       {"hinge", f.hinge},
+                                       {"local_m", f.local},
+                                       {"rms_m", f.rms_m},
+                                       {"centre_se_m", f.centre_se_m},
+                                       {"range_of_motion_rad", f.range_of_motion_rad},
+                                       {"frames_used", f.frames_used},
+                                       {"warnings", f.warnings}});
   }
   j["configs"] = nlohmann::json::array();
   for (const ConfigurationAverage& a : r.averages) {

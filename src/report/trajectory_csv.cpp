@@ -3,6 +3,10 @@
 #include <fmt/format.h>
 #include <fmt/ranges.h>
 
+#include <cmath>
+
+#include "recordings/opensim_storage.hpp"
+
 namespace armfit {
 
 namespace {
@@ -38,6 +42,21 @@ std::string format_simulation_csv(const ArmModel<double>& model, const Trajector
     out.push_back('\n');
   }
   return fmt::to_string(out);
+}
+
+std::string format_simulation_sto(const ArmModel<double>& model, const Trajectory& traj, const std::string& coordinate) {
+  const auto c = simulation_columns(model, traj);
+  std::vector<std::string> labels(simulation_column_names.begin(), simulation_column_names.end());
+  labels[0] = "time";
+  labels[1] = coordinate;
+  std::vector<std::vector<double>> columns(simulation_column_count);
+  for (std::size_t i = 0; i < traj.t.size(); ++i) {
+    bool finite = true;
+    for (std::size_t k = 0; k < simulation_column_count; ++k) finite = finite && std::isfinite(c[k][i]);
+    if (!finite) continue;
+    for (std::size_t k = 0; k < simulation_column_count; ++k) columns[k].push_back(c[k][i]);
+  }
+  return format_storage(labels, columns, "armfit simulation", false);
 }
 
 }  // namespace armfit

@@ -30,4 +30,12 @@ std::array<std::vector<double>, simulation_column_count> simulation_columns(cons
 /// One line per sample of simulation_columns, full double precision (shortest round trip).
 std::string format_simulation_csv(const ArmModel<double>& model, const Trajectory& traj);
 
+/// The same columns as an OpenSim storage (recordings/opensim_storage.hpp format_storage,
+/// inDegrees=no): `time`, the elbow angle under the name of the OpenSim model's coordinate
+/// (`coordinate`: elbow_flex; arm26's is r_elbow_flex) so that OpenSim shows the motion, then
+/// the other columns under simulation_column_names (OpenSim ignores them; its plotter plots
+/// them). Samples with a non-finite value (none in a successful simulation) are left out.
+std::string format_simulation_sto(const ArmModel<double>& model, const Trajectory& traj,
+                                  const std::string& coordinate = "elbow_flex");
+
 }  // namespace armfit
