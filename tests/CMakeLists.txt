@@ -79,6 +79,9 @@ include(${CMAKE_CURRENT_SOURCE_DIR}/examples.cmake)
 # The independent generator's physics checks and harness smoke run (label independent).
 add_subdirectory(independent)
 
+# The C3D reader against ezc3d (tests/c3d, label c3d).
+add_subdirectory(c3d)
+
 # Hardening: the bad-input catalogue, kill, determinism and valgrind tests.
 if(ARMFIT_BUILD_APPS)
   include(${CMAKE_CURRENT_SOURCE_DIR}/hardening.cmake)

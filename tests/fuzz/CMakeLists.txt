@@ -4,11 +4,12 @@
 #   fuzz_params   io/subject_file.hpp load_params (+ the format_params_yaml round trip)
 #   fuzz_vicon    recordings/vicon_csv.hpp and angle_csv.hpp parsers + recordings/trial.hpp
 #   fuzz_gnuplot  report/gnuplot.hpp gnuplot_quote (reads back through a model of gnuplot's lexer)
+#   fuzz_c3d      recordings/c3d.hpp parse_c3d (+ the format_c3d round trip)
 # With ARMFIT_BUILD_FUZZERS (clang; the "fuzz" preset) each becomes a libFuzzer binary; with
 # the tests each also becomes a replay binary (any compiler) that a ctest test runs over its
 # seed corpus, the bad-input files of tests/data and its regression corpus (every crash the
 # fuzzers ever found, tests/fuzz/regressions/<target>/).
-set(ARMFIT_FUZZ_TARGETS subject params vicon gnuplot)
+set(ARMFIT_FUZZ_TARGETS subject params vicon gnuplot c3d)
 set(ARMFIT_FUZZ_DIR ${CMAKE_CURRENT_SOURCE_DIR})
 set(ARMFIT_TESTDATA ${PROJECT_SOURCE_DIR}/tests/data)
 # The seed corpora: the target's own folder plus the repository's good and bad files.
@@ -18,6 +19,8 @@ set(ARMFIT_FUZZ_SEEDS_vicon ${ARMFIT_FUZZ_DIR}/corpus/vicon ${ARMFIT_TESTDATA}/v
     ${ARMFIT_TESTDATA}/vicon/bad ${ARMFIT_TESTDATA}/vicon/angle/bad)
 # Names as they reach the figures: the hostile names and the subject files (any bytes).
 set(ARMFIT_FUZZ_SEEDS_gnuplot ${ARMFIT_FUZZ_DIR}/corpus/gnuplot ${ARMFIT_TESTDATA}/bad)
+# C3D files written by format_c3d and by ezc3d, in each processor type.
+set(ARMFIT_FUZZ_SEEDS_c3d ${ARMFIT_FUZZ_DIR}/corpus/c3d)
 
 # fuzz_gnuplot needs only report/gnuplot.cpp and the two file helpers it calls: it builds in
 # seconds, without the engine.

@@ -15,7 +15,7 @@ mkdir -p "$findings"
 export ASAN_OPTIONS=${ASAN_OPTIONS:-detect_leaks=1:halt_on_error=1:print_stacktrace=1}
 export UBSAN_OPTIONS=${UBSAN_OPTIONS:-halt_on_error=1:print_stacktrace=1}
 status=0
-for t in ${FUZZ_TARGETS:-subject params vicon gnuplot}; do
+for t in ${FUZZ_TARGETS:-subject params vicon gnuplot c3d}; do
   time_limit=$seconds
   case $t in
     subject) seeds=("$here/corpus/subject" "$data/good" "$data/bad"); dict=$here/yaml.dict ;;
@@ -23,6 +23,7 @@ for t in ${FUZZ_TARGETS:-subject params vicon gnuplot}; do
     vicon) seeds=("$here/corpus/vicon" "$data/vicon/good" "$data/vicon/bad" "$data/vicon/angle/bad"); dict=$here/csv.dict ;;
     gnuplot) seeds=("$here/corpus/gnuplot" "$data/bad"); dict=$here/gnuplot.dict
              time_limit=$(( (seconds + 2) / 3 )) ;;
+    c3d) seeds=("$here/corpus/c3d"); dict=$here/c3d.dict ;;
   esac
   work=$build/fuzz-corpus/$t  # new inputs found this run (scratch)
   rm -rf "$work"
