@@ -3,6 +3,7 @@
 // an event of the file, from the subject file, and which method the automatic choice takes.
 #include <catch2/catch.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <random>
 #include <string>
@@ -41,6 +42,7 @@ TEST_CASE("release from motion: within one frame of the truth in generated proto
   int within = 0, total = 0, found = 0;
   double worst = 0;
   std::vector<std::string> misses;
+  std::vector<double> signed_err;
   for (int n = 1; n <= 4; ++n) {
     const armfit::LoadedSubject ls = armfit::load_subject(source_path(fmt::format("data/P{}.yaml", n)));
     const armfit::SyntheticTruth truth = armfit::load_truth(source_path(fmt::format("data/synthetic/P{}.truth.yaml", n)));
@@ -58,6 +60,7 @@ TEST_CASE("release from motion: within one frame of the truth in generated proto
       ++found;
       CHECK(r.method == armfit::ReleaseMethod::motion);
       const double err = std::fabs(r.t - g.record.release_time);
+      signed_err.push_back((r.t - g.record.release_time) * m.rate_hz);
       worst = std::max(worst, err);
       if (err <= 1.0 / m.rate_hz)
         ++within;
@@ -66,7 +69,12 @@ TEST_CASE("release from motion: within one frame of the truth in generated proto
                                      err * m.rate_hz, r.clarity));
     }
   }
-  for (const std::string& s : misses) UNSCOPED_INFO(s);
+  for (const std::string& s : misses) fmt::print("  {}\n", s);
+  std::sort(signed_err.begin(), signed_err.end());
+  if (!signed_err.empty())
+    fmt::print("release from motion: {} of {} within one frame, worst {:.2f} ms; error in frames, 5/50/95 %: {:.2f} {:.2f} {:.2f}\n", within, total, worst * 1e3,
+               signed_err[signed_err.size() / 20], signed_err[signed_err.size() / 2],
+               signed_err[signed_err.size() * 19 / 20]);
   INFO(fmt::format("{} of {} within one frame, {} found, worst {:.2f} ms", within, total, found, worst * 1e3));
   CHECK(total == 192);
   CHECK(within >= 0.95 * total);
@@ -88,7 +96,8 @@ TEST_CASE("release from motion: direction, noise and no motion") {
     CHECK(r.t == Approx(tr).margin(1.0 / rate));
     CHECK(r.accel == Approx(15.0).epsilon(0.2));
     CHECK(r.source == (sign > 0 ? "forearm motion (flexing)" : "forearm motion (extending)"));
-    CHECK(r.clarity > 10);
+    // The departure over 10 frames, (a/2)(0.05 s)^2 = 0.019 rad, in noise SDs: about 9.
+    CHECK(r.clarity == Approx(0.5 * 15.0 * 0.05 * 0.05 / 0.002).epsilon(0.3));
   }
   std::vector<double> t, th;
   for (int k = 0; k < 600; ++k) {
@@ -97,7 +106,7 @@ TEST_CASE("release from motion: direction, noise and no motion") {
   }
   const armfit::Release r = armfit::detect_release_from_motion(t, th);
   CHECK_FALSE(r.found);
-  CHECK_THAT(r.reason, Catch::StartsWith("forearm never moved from rest more than 3 deg (for 5 frames; largest departure"));
+  CHECK_THAT(r.reason, Catch::StartsWith("forearm never moved from rest more than 3 deg (largest departure 0."));
 }
 
 TEST_CASE("release from an analog channel: a switch opening, a force sensor unloading") {
@@ -123,7 +132,7 @@ TEST_CASE("release from an analog channel: a switch opening, a force sensor unlo
   CHECK(high.t == Approx(tr + 0.0002).margin(1.0 / rate));
   const armfit::Release never = armfit::detect_release_in_analog(t, v, -3.0, "Switch");
   CHECK_FALSE(never.found);
-  CHECK_THAT(never.reason, Catch::Contains("starts"));
+  CHECK(never.reason == "analog channel Switch never crossed -3 for 5 samples");
   const std::vector<double> flat(100, 1.0), tf(t.begin(), t.begin() + 100);
   CHECK_THAT(armfit::detect_release_in_analog(tf, flat, std::nullopt, "S").reason, Catch::Contains("constant"));
 }

@@ -21,6 +21,7 @@
 #include "bench_diagnose.hpp"
 #include "bench_stepper.hpp"
 #include "bench_fit.hpp"
+#include "bench_readers.hpp"
 #include "bench_scaling.hpp"
 #include "commands.hpp"
 #include "exit_codes.hpp"
@@ -109,6 +110,9 @@ void add_bench_options(CLI::App& app, BenchCommandOptions& o) {
   app.add_flag("--scaling", o.scaling,
                "Only the scaling benchmark: fit and diagnosis time against the number of trials, of fitted "
                "configurations and the recording length (1x, 2x, 4x; generated P1 protocols, a few minutes)");
+  app.add_flag("--readers", o.readers,
+               "Only the recording readers: a 10-s, 40-marker, 200 Hz trial parsed as C3D (each processor type, "
+               "float and integer), Vicon CSV and TRC");
   app.add_flag("--stepper", o.stepper,
                "Only the stepper benchmarks: a 1-ms control step with stimulation and activation, a 10-s "
                "closed loop at 1 kHz, the continuous 4-state mode against the held mode, and the stepped free "
@@ -117,6 +121,11 @@ void add_bench_options(CLI::App& app, BenchCommandOptions& o) {
 
 int run_bench_command(const BenchCommandOptions& o) {
   if (o.stepper) return armfit_bench::run_stepper_benchmarks(o.subject_file, o.params_file);
+  if (o.readers) {
+    fmt::print("armfit_bench {} | {} | {} hardware threads\n", today(), cpu_model(), std::thread::hardware_concurrency());
+    armfit_bench::run_reader_benchmark();
+    return exit_ok;
+  }
   if (o.scaling) {
     fmt::print("armfit_bench {} | {} | {} hardware threads | {}\n", today(), cpu_model(),
                std::thread::hardware_concurrency(), armfit::sundials_build());

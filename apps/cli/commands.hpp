@@ -83,7 +83,7 @@ struct BenchCommandOptions {
   std::string subject_file = "data/P1.yaml", params_file = "data/P1.table3.yaml";
   int batches = 7, reps = 200;
   double rtol = 0, atol = 0;  ///< set by add_bench_options to the fit's tolerances
-  bool fit = false, fit_full = false, diagnose = false, stepper = false, scaling = false;
+  bool fit = false, fit_full = false, diagnose = false, stepper = false, scaling = false, readers = false;
   armfit_bench::DiagnoseBenchOptions diagnosis;
 };
 

@@ -19,8 +19,8 @@ void add_convert_options(CLI::App& app, ConvertCommandOptions& o) {
       ->required();
   app.add_option("--out", o.out, "Output file")->required();
   app.add_option("--to", o.to,
-                 "Output format: vicon (markers as a Nexus-style CSV), angle (t,theta CSV), trc, sto (the angle as "
-                 "an OpenSim storage); default from --out's extension (.csv: vicon for markers, angle for angles)");
+                 "Output format: vicon (markers as a Nexus-style CSV), angle (t,theta CSV), trc, c3d, sto (the angle "
+                 "as an OpenSim storage); default from --out's extension (.csv: vicon for markers, angle for angles)");
   app.add_option("--subject", o.subject,
                  "Subject file whose markers: and joint_centres: define the elbow angle of a marker recording");
   app.add_option("--release", o.release,
@@ -86,7 +86,7 @@ int run_convert_command(const ConvertCommandOptions& o) {
   q.output_name = o.out;
   if (!o.to.empty()) {
     q.target = armfit::convert_target_named(o.to);
-    if (!q.target) throw UsageError(fmt::format("--to {}: expected vicon, angle, trc or sto", o.to));
+    if (!q.target) throw UsageError(fmt::format("--to {}: expected vicon, angle, trc, c3d or sto", o.to));
   }
   if (!o.subject.empty()) q.subject = o.subject;
   if (!o.release.empty()) q.release = parse_release(o.release);

@@ -40,7 +40,7 @@ int main(int argc, char** argv) {
   ConvertCommandOptions convert_options;
   CLI::App* convert = app.add_subcommand(
       "convert", "Write any recording armfit reads (C3D, Vicon CSV, TRC, MOT/STO, angle CSV) as a Vicon-style CSV, "
-                 "a t,theta CSV of the elbow angle from its release, TRC or an OpenSim storage.");
+                 "a t,theta CSV of the elbow angle from its release, TRC, C3D or an OpenSim storage.");
   add_convert_options(*convert, convert_options);
 
   SynthCommandOptions synth_options;

@@ -506,11 +506,11 @@ JointCentresSection read_joint_centres(const MapReader& top, const fs::path& sub
     if (const YAML::Node v = m.optional("mean"); v.IsDefined()) {
       spec.kind = JointCentreSpec::Kind::mean_of_markers;
       spec.markers = read_marker_list(m, v, "mean", 1);
-    } else if (const YAML::Node v = m.optional("marker"); v.IsDefined()) {
+    } else if (const YAML::Node one = m.optional("marker"); one.IsDefined()) {
       spec.kind = JointCentreSpec::Kind::marker;
-      if (!v.IsScalar() || is_blank(v.Scalar()))
-        m.fail(v, "marker", fmt::format("expected a marker name, got {}", describe(v)));
-      spec.markers = {v.Scalar()};
+      if (!one.IsScalar() || is_blank(one.Scalar()))
+        m.fail(one, "marker", fmt::format("expected a marker name, got {}", describe(one)));
+      spec.markers = {one.Scalar()};
     } else {
       const MapReader f = m.as_section(m.optional("functional"), "functional");
       f.check_keys({"calibration", "reference", "moving", "axis_markers"});

@@ -7,6 +7,7 @@
 
 #include "io/input_error.hpp"
 #include "io/subject_file.hpp"
+#include "recordings/c3d.hpp"
 #include "recordings/joint_centres.hpp"
 #include "recordings/opensim_storage.hpp"
 #include "recordings/release_method.hpp"
@@ -78,7 +79,7 @@ ConvertResult convert_recording(const ConvertRequest& q) {
     switch (r.to) {
       case ConvertTarget::vicon_csv: r.bytes = format_vicon_csv(*f.markers); break;
       case ConvertTarget::trc: r.bytes = format_trc(*f.markers); break;
-      default: throw InputError("--to", 0, "", "C3D output is not available in this build");
+      default: r.bytes = format_c3d(*f.markers); break;
     }
     r.summary = fmt::format("{} -> {} ({})", read, q.output_name, to_string(r.to));
     return r;

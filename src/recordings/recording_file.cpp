@@ -7,6 +7,7 @@
 
 #include "io/input_error.hpp"
 #include "io/text_file.hpp"
+#include "recordings/c3d.hpp"
 #include "recordings/opensim_storage.hpp"
 #include "recordings/trc.hpp"
 #include "recordings/vicon_csv.hpp"
@@ -71,6 +72,25 @@ std::string looks_like(std::string_view bytes) {
   return fmt::format("text starting {}", csv_detail::quote(first));
 }
 
+/// A C3D file's points with its events (the EVENT group, else the header's event block) and
+/// analog channels, on the file's clock (frame 1 at 0 s: sample 0 of the analog data belongs
+/// to the first frame).
+MarkerData markers_of(C3dFile c) {
+  MarkerData m = std::move(c.points);
+  for (const C3dEvent& e : c.events.empty() ? c.header_events : c.events)
+    m.events.push_back({e.label, e.context, e.time_s});
+  for (std::size_t i = 0; i < c.analog.samples.size(); ++i) {
+    AnalogChannel a;
+    a.name = i < c.analog.names.size() ? c.analog.names[i] : "";
+    a.unit = i < c.analog.units.size() ? c.analog.units[i] : "";
+    a.rate_hz = c.analog.rate_hz;
+    a.t0_s = static_cast<double>(c.first_frame - 1) / m.rate_hz;
+    a.v = std::move(c.analog.samples[i]);
+    m.analog.push_back(std::move(a));
+  }
+  return m;
+}
+
 }  // namespace
 
 const char* to_string(RecordingFormat f) {
@@ -91,7 +111,9 @@ std::string accepted_recording_formats() {
 }
 
 std::optional<RecordingFormat> recording_format(std::string_view bytes, const AngleColumns& columns) {
-  if (bytes.size() >= 512 && static_cast<unsigned char>(bytes[1]) == 0x50) return RecordingFormat::c3d;
+  if (bytes.size() >= 2 && static_cast<unsigned char>(bytes[1]) == 0x50 && static_cast<unsigned char>(bytes[0]) >= 2 &&
+      static_cast<unsigned char>(bytes[0]) < 128)
+    return RecordingFormat::c3d;  // parse_c3d says what is wrong with a damaged one
   const std::string_view text = without_bom(bytes);
   const auto lines = first_lines(text, 60);
   if (lines.empty()) return std::nullopt;
@@ -149,8 +171,7 @@ RecordingFile parse_recording(std::string_view bytes, const std::string& file, c
       r.angle = storage_angle(table, columns.angle, unit);
       break;
     }
-    case RecordingFormat::c3d:
-      throw InputError(file, 0, "", fmt::format("{} files are not read yet", to_string(*format)));
+    case RecordingFormat::c3d: r.markers = markers_of(parse_c3d(bytes, file)); break;
   }
   return r;
 }

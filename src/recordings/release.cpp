@@ -5,6 +5,7 @@
 #include <limits>
 #include <optional>
 
+#include <Eigen/Dense>
 #include <fmt/format.h>
 
 #include "recordings/median.hpp"
@@ -299,7 +300,8 @@ Release detect_release(const MarkerData& data, const MarkerNameMap& names,
 ReleaseOptions motion_release_options() {
   ReleaseOptions o;
   constexpr double deg = M_PI / 180;
-  o.coarse_drop_m = 3 * deg;
+  o.coarse_drop_m = 1.5 * deg;
+  o.onset_window_m = 15 * deg;
   o.min_drop_m = 0.1 * deg;
   o.noise_floor_m = 1e-4;
   o.what = "forearm";
@@ -311,44 +313,161 @@ ReleaseOptions motion_release_options() {
   return o;
 }
 
+namespace {
+
+/// The onset fit of the motion: for a release time tr, the least squares fit of
+///     z(t) = c0 + c1 (t - tr) + s [u > 0] ((a/2) u^2 + (j/6) u^3),  u = t - tr
+/// (a linear baseline for the slow drift of skin markers, then a start from rest whose
+/// acceleration a may change at the rate j) to the samples of the window; linear in
+/// (c0, c1, a, j), so the residual is a function of tr alone (variable projection).
+struct OnsetFit {
+  double sse = std::numeric_limits<double>::infinity();
+  double a = 0, j = 0;
+};
+
+OnsetFit onset_fit(const std::vector<double>& t, const std::vector<double>& z, double tr) {
+  Eigen::Matrix4d A = Eigen::Matrix4d::Zero();
+  Eigen::Vector4d b = Eigen::Vector4d::Zero();
+  double zz = 0;
+  for (std::size_t i = 0; i < t.size(); ++i) {
+    const double d = t[i] - tr, u = d > 0 ? d : 0.0;
+    const Eigen::Vector4d x(1.0, d, 0.5 * u * u, u * u * u / 6);
+    A.noalias() += x * x.transpose();
+    b.noalias() += x * z[i];
+    zz += z[i] * z[i];
+  }
+  OnsetFit f;
+  const Eigen::LDLT<Eigen::Matrix4d> ldlt(A);
+  if (ldlt.info() != Eigen::Success || !(ldlt.vectorD().minCoeff() > 1e-300)) return f;
+  const Eigen::Vector4d c = ldlt.solve(b);
+  f.sse = std::max(0.0, zz - c.dot(b));
+  f.a = c[2];
+  f.j = c[3];
+  return f;
+}
+
+}  // namespace
+
 Release detect_release_from_motion(const std::vector<double>& t, const std::vector<double>& theta,
                                    const ReleaseOptions& o) {
   Release r;
   r.method = ReleaseMethod::motion;
   r.source = "forearm motion";
   const std::size_t n = std::min(t.size(), theta.size());
-  // Direction: the sign of the first sustained departure from the provisional rest level.
-  std::vector<double> first;
-  for (std::size_t k = 0; k < n && (t[k] - t[0] <= 0.25 || first.size() < 5); ++k)
-    if (std::isfinite(theta[k])) first.push_back(theta[k]);
-  if (first.empty()) {
-    r.reason = "no elbow angle in the trial (every frame a gap)";
+  std::vector<std::size_t> valid;
+  for (std::size_t k = 0; k < n; ++k)
+    if (std::isfinite(theta[k])) valid.push_back(k);
+  if (valid.size() < 20) {
+    r.reason = valid.empty() ? "no elbow angle in the trial (every frame a gap)"
+                             : fmt::format("only {} frames with an elbow angle", valid.size());
     return r;
   }
-  const double rest = median_of(first);
-  double sign = 0;
-  int run = 0, run_sign = 0;
-  for (std::size_t k = 0; k < n && sign == 0; ++k) {
-    if (!std::isfinite(theta[k])) continue;
-    const double d = theta[k] - rest;
-    const int s = d > o.coarse_drop_m ? 1 : d < -o.coarse_drop_m ? -1 : 0;
-    if (s != 0 && s == run_sign) {
-      if (++run >= o.sustain_frames) sign = s;
+  const double dt = (t[n - 1] - t[0]) / static_cast<double>(n - 1);
+
+  // 1. The fall: the largest excursion from the first 0.25 s, and its direction. Skin markers
+  //    drift by a degree or two over seconds; the fall is tens of degrees.
+  std::vector<double> first;
+  for (std::size_t k : valid)
+    if (t[k] - t[valid[0]] <= 0.25 || first.size() < 5) first.push_back(theta[k]);
+  const double rest0 = median_of(first);
+  double big = 0, sign = 1;
+  for (std::size_t k : valid)
+    if (std::fabs(theta[k] - rest0) > big) big = std::fabs(theta[k] - rest0), sign = theta[k] > rest0 ? 1 : -1;
+  if (big < o.coarse_drop_m * 2) {
+    r.reason = fmt::format("{} never {} more than {:.0f} {} (largest {} {:.1f} {})", o.what, o.moved,
+                           2 * o.coarse_drop_m * o.unit, o.unit_name, o.change, big * o.unit, o.unit_name);
+    return r;
+  }
+  // 2. Halfway through the first swing, then back along the fall while it is faster than the
+  //    rest's noise: the start of the fast motion.
+  std::size_t half = 0;
+  while (half < valid.size() && !(sign * (theta[valid[half]] - rest0) > 0.5 * big)) ++half;
+  constexpr std::size_t h = 5;  // velocity over +-5 frames
+  const auto velocity = [&](std::size_t i) {  // i indexes valid; NaN at the ends
+    if (i < h || i + h >= valid.size()) return nan_v;
+    return sign * (theta[valid[i + h]] - theta[valid[i - h]]) / (t[valid[i + h]] - t[valid[i - h]]);
+  };
+  std::vector<double> vrest;
+  for (std::size_t i = h; i + h < valid.size() && t[valid[i]] - t[valid[0]] <= 0.5; ++i) vrest.push_back(velocity(i));
+  double vsd = 0;
+  if (!vrest.empty()) {
+    const double vm = median_of(vrest);
+    for (double& v : vrest) v = std::fabs(v - vm);
+    vsd = 1.4826 * median_of(vrest);
+  }
+  const double vthr = std::max(5 * vsd, 0.05);  // rad/s
+  const double theta_sd = vsd * static_cast<double>(h) * dt * std::sqrt(2.0);  // the angle noise behind it
+  std::size_t on = half;
+  while (on > h && velocity(on - 1) > vthr) --on;
+  if (on <= h) {
+    r.reason = fmt::format("the {} moves from the start of the recording: no rest before the release", o.what);
+    return r;
+  }
+  // 3. A first release time: the velocity at the start of the fast motion, and its slope
+  //    over the next 10 frames, traced back to zero.
+  const std::size_t ahead = std::min(valid.size() - h - 1, on + 10);
+  const double v0 = velocity(on), v1 = velocity(ahead);
+  const double accel = (v1 - v0) / (t[valid[ahead]] - t[valid[on]]);
+  double tr0 = t[valid[on]] - (accel > 0 ? v0 / accel : 0.0);
+  tr0 = std::clamp(tr0, t[valid[on]] - 0.5, t[valid[on]]);
+
+  // 4. The onset fit (onset_fit) over a window from 0.3 s before the first estimate to where the
+  //    departure reaches max(15 deg, 20 noise SDs), within 0.05-0.3 s: long enough to see the
+  //    start above the noise, short enough that a cubic follows the fall. (Measured on the
+  //    generated protocols, tests/test_release_methods.cpp: 1.5 deg gives 122/192 trials
+  //    within a frame, 6 deg 184, 14 deg 190, 18 deg 191, 24 deg 190; without the cubic term
+  //    the error grows with the window, without the baseline slope the drift of skin markers
+  //    pulls the onset early.) tr scanned over +-0.1 s at 1/5
+  //    frame, then refined by golden section.
+  const double a_est = std::max(accel, 0.1);
+  const double W = std::clamp(std::sqrt(2 * std::max(o.onset_window_m, 20 * theta_sd) / a_est), 0.05, 0.3);
+  std::vector<double> ft, fz;
+  for (std::size_t k : valid)
+    if (t[k] >= tr0 - 0.3 && t[k] <= tr0 + W) ft.push_back(t[k]), fz.push_back(sign * (theta[k] - rest0));
+  if (ft.size() < 20) {
+    r.reason = fmt::format("{} missing around the release (fewer than 20 frames in the onset window)", o.markers);
+    return r;
+  }
+  double best_t = tr0, best = std::numeric_limits<double>::infinity();
+  const double lo0 = std::max(tr0 - 0.1, ft.front() + 5 * dt), hi0 = std::min(tr0 + 0.1, ft.back() - 5 * dt);
+  for (double c = lo0; c <= hi0; c += dt / 5) {
+    const OnsetFit f = onset_fit(ft, fz, c);
+    if (f.a > 0 && f.sse < best) best = f.sse, best_t = c;
+  }
+  if (!std::isfinite(best)) {
+    r.reason = fmt::format("the {}'s movement does not fit a start from rest", o.what);
+    return r;
+  }
+  double lo = best_t - dt / 5, hi = best_t + dt / 5;
+  const double gr = 0.5 * (std::sqrt(5.0) - 1);
+  double c1 = hi - gr * (hi - lo), c2 = lo + gr * (hi - lo);
+  double f1 = onset_fit(ft, fz, c1).sse, f2 = onset_fit(ft, fz, c2).sse;
+  for (int it = 0; it < 30; ++it) {
+    if (f1 < f2) {
+      hi = c2, c2 = c1, f2 = f1, c1 = hi - gr * (hi - lo), f1 = onset_fit(ft, fz, c1).sse;
     } else {
-      run_sign = s;
-      run = s != 0 ? 1 : 0;
-      if (run >= o.sustain_frames) sign = s;
+      lo = c1, c1 = c2, f1 = f2, c2 = lo + gr * (hi - lo), f2 = onset_fit(ft, fz, c2).sse;
     }
   }
-  if (sign == 0) sign = 1;  // no departure: steps 2-5 say so, with the largest one
-  // Downward departure: z = -sign (theta - rest).
-  std::vector<double> z(n);
-  for (std::size_t k = 0; k < n; ++k) z[k] = -sign * (theta[k] - rest);
-  Release m = detect_release_in_height(std::vector<double>(t.begin(), t.begin() + static_cast<std::ptrdiff_t>(n)), z, o);
-  m.method = r.method;
-  m.source = sign > 0 ? "forearm motion (flexing)" : "forearm motion (extending)";
-  if (!m.found) m.source = r.source;
-  return m;
+  const double cand = 0.5 * (lo + hi);
+  const OnsetFit fc = onset_fit(ft, fz, cand);
+  const double tr = fc.a > 0 && fc.sse <= best ? cand : best_t;
+  const OnsetFit f = onset_fit(ft, fz, tr);
+
+  r.found = true;
+  r.source = sign > 0 ? "forearm motion (flexing)" : "forearm motion (extending)";
+  r.t = tr;
+  r.accel = f.a;
+  r.rest_z = rest0;
+  r.noise_sd = theta_sd;
+  r.fit_rms = std::sqrt(f.sse / static_cast<double>(ft.size()));
+  std::size_t kr = 0;
+  while (kr + 1 < n && t[kr + 1] <= tr) ++kr;
+  r.frame = kr;
+  r.onset_frame = valid[on];
+  const double tcl = o.clarity_frames * dt;
+  r.clarity = 0.5 * f.a * tcl * tcl / std::max(r.fit_rms, o.noise_floor_m);
+  return r;
 }
 
 Release detect_release_in_analog(const std::vector<double>& t, const std::vector<double>& v,

@@ -51,6 +51,7 @@ struct ReleaseOptions {
   int fit_after = 15;             ///< frames after t_r in the fit (15 = 75 ms at 200 Hz)
   int clarity_frames = 10;        ///< frames over which the clarity drop is measured
   double noise_floor_m = 1e-5;    ///< sigma used when the measured noise is smaller [m]
+  double onset_window_m = 0;      ///< motion: the onset fit's window ends at this departure [rad]
   // How messages name the signal: "trigger block never moved down more than 5 mm".
   std::string what = "trigger block";  ///< the moving thing
   std::string moved = "moved down";    ///< its motion
@@ -61,8 +62,8 @@ struct ReleaseOptions {
 };
 
 /// The thresholds of the detection from the forearm's own motion (detect_release_from_motion),
-/// in radians where ReleaseOptions says metres: a departure of 3 deg sustained for 5 frames
-/// (coarse), then 5 rest-noise SDs or at least 0.1 deg (onset); noise floor 1e-4 rad.
+/// in radians where ReleaseOptions says metres: a fall of at least 3 deg (2 coarse_drop_m),
+/// an onset-fit window up to a departure of 15 deg (onset_window_m); noise floor 1e-4 rad.
 ReleaseOptions motion_release_options();
 
 struct Release {
@@ -97,13 +98,24 @@ Release detect_release(const MarkerData& data, const MarkerNameMap& names,
                        const ReleaseOptions& options = {});
 
 /// The release from the forearm's own motion: the elbow angle theta (NaN = gap) at times t
-/// [s] leaves its rest value under gravity with a constant angular acceleration at first,
-/// theta(t) = theta0 +- (a/2) (t - t_r)^2, the profile steps 2-5 fit to the height signal.
-/// The direction (flexion or extension) is that of the first sustained departure beyond the
-/// coarse threshold; the signal is then turned so that the departure is downward and steps
-/// 2-5 run on it unchanged, with `options` in radians (motion_release_options()). rest_z,
-/// noise_sd and accel are then in rad and rad/s^2, clarity the fitted departure over
-/// clarity_frames in rest-noise SDs. method motion, source "forearm motion".
+/// [s] leaves its rest under gravity, while skin markers make the rest drift slowly (a
+/// degree or two over seconds). Method:
+///  1. the fall: the largest excursion from the median of the first 0.25 s, its direction
+///     (flexing or extending); less than 3 deg: not found;
+///  2. the start of the fast motion: from halfway through the first swing back along the
+///     fall while the velocity (central difference over +-5 frames) exceeds 5 rest-noise SDs
+///     (1.4826 MAD of the first 0.5 s), at least 0.05 rad/s;
+///  3. a first release time: that velocity traced back to zero with the velocity's slope;
+///  4. the onset fit: theta(t) = c0 + c1 (t - t_r) + s [u > 0] ((a/2) u^2 + (j/6) u^3),
+///     u = t - t_r (a drifting baseline, then a start from rest with an acceleration a that
+///     may change at the rate j), linear in (c0, c1, a, j) for fixed t_r, fitted from 0.3 s
+///     before the first estimate to where the departure reaches 15 deg; t_r minimises the
+///     residual (scan at 1/5 frame over +-0.1 s, golden-section refinement), with a > 0.
+/// Accuracy (generated protocols of P1-P4, 192 trials at 200 Hz with 0.3 mm marker noise and
+/// soft-tissue drift, tests/test_release_methods.cpp): 191/192 within one frame of the true
+/// release. rest_z, noise_sd, accel in rad, rad, rad/s^2; clarity the fitted departure over
+/// clarity_frames in units of the fit's RMS residual. method motion, source "forearm motion
+/// (flexing)" or "(extending)".
 Release detect_release_from_motion(const std::vector<double>& t, const std::vector<double>& theta,
                                    const ReleaseOptions& options = motion_release_options());
 
