@@ -49,6 +49,8 @@ complete() {  # FILE: complete by its kind?
     *.json) "$cmake" -DFILE="$f" -P "$here/check_json.cmake" > /dev/null 2>&1 ;;
     *.png) [ "$(tail -c 8 "$f" | od -An -tx1 | tr -d ' \n')" = "49454e44ae426082" ] ;;
     *.csv) [ "$(tail -c 1 "$f" | od -An -tx1 | tr -d ' \n')" = "0a" ] && head -1 "$f" | grep -q '^t,' ;;
+    *.sto) [ "$(tail -c 1 "$f" | od -An -tx1 | tr -d ' \n')" = "0a" ] && grep -q '^endheader$' "$f" &&
+           [ "$(sed -n 's/^nRows=//p' "$f")" -eq "$(( $(wc -l < "$f") - $(grep -n '^endheader$' "$f" | cut -d: -f1) - 1 ))" ] ;;
     params.yaml) "$cli" simulate --subject "$repo/data/P1.yaml" --params "$f" --experiment 2 --duration 0.05 \
                    --out "$work/check_params.csv" > /dev/null 2>&1 ;;
     *) return 1 ;;

@@ -5,7 +5,7 @@ execute_process(COMMAND ${CLI} --subject ${SOURCE}/data/P1.yaml --out ${OUT} --n
 if(NOT rc EQUAL 0)
   message(FATAL_ERROR "armfit_cli --subject failed (${rc}): ${out} ${err}")
 endif()
-foreach(f recordings.json measured_exp2_1kg.csv recordings_exp1_0kg.png recordings_exp3_2kg.png params.yaml result.json fit.png fit_exp2_1kg.csv fit_exp1_0kg.csv)
+foreach(f recordings.json measured_exp2_1kg.csv recordings_exp1_0kg.png recordings_exp3_2kg.png params.yaml result.json fit.png fit_exp2_1kg.csv fit_exp2_1kg.sto fit_exp1_0kg.csv)
   if(NOT EXISTS ${OUT}/${f})
     message(FATAL_ERROR "missing ${OUT}/${f}")
   endif()

@@ -2,6 +2,8 @@
 // figures, from a Diagnosis built by hand.
 #include <catch2/catch.hpp>
 
+#include "recordings/opensim_storage.hpp"
+
 #include <unistd.h>
 
 #include <cmath>
@@ -594,8 +596,8 @@ TEST_CASE("diagnosis report: result.json and the results folder", "[report][diag
   r.validation.mae = kNaN;
   REQUIRE_NOTHROW(write_fit_report(dir.path, r));
   const std::set<std::string> names = names_in(dir.path);
-  for (const char* f_name : {"params.yaml", "result.json", "fit.png", "fit_exp2_1kg.csv", "diagnosis.md",
-                             "diagnosis_residuals.png", "diagnosis_moment.png", "diagnosis_fit.png"}) {
+  for (const char* f_name : {"params.yaml", "result.json", "fit.png", "fit_exp2_1kg.csv", "fit_exp2_1kg.sto",
+                             "diagnosis.md", "diagnosis_residuals.png", "diagnosis_moment.png", "diagnosis_fit.png"}) {
     INFO(f_name);
     CHECK(names.count(f_name) == 1);
   }
@@ -606,7 +608,13 @@ TEST_CASE("diagnosis report: result.json and the results folder", "[report][diag
     INFO(csv);
     CHECK(names.count(csv) == 1);
   }
-  CHECK(names.size() == 9 + d.residuals_after.size());
+  CHECK(names.size() == 10 + d.residuals_after.size());
+  // The STO holds the fitted motion as OpenSim's elbow_flex coordinate, readable as an angle recording.
+  const armfit::StorageTable sto = armfit::read_storage(dir.path / "fit_exp2_1kg.sto");
+  CHECK(sto.labels == std::vector<std::string>{"time", "elbow_flex", "measured_elbow_flex", "measured_elbow_flex_sd"});
+  CHECK_FALSE(sto.in_degrees);
+  const armfit::AngleRecording fitted = armfit::storage_angle(sto);
+  CHECK(fitted.angle_column == "elbow_flex");
   const armfit::ModelParams m = armfit::load_model_params(dir.path / "params.final.yaml");
   CHECK(m.passive.as_array() == d.passive_after.as_array());
   CHECK(m.effects.as_array() == d.effects_after.as_array());

@@ -70,15 +70,11 @@ void run_reader_benchmark(int runs) {
   fmt::print("recording readers: one 10-s trial, 40 markers, 200 Hz (80 000 points), parsed from memory, median of {} "
              "runs\n",
              runs);
-  fmt::print("  {:<20} {:>10} {:>12} {:>14}\n", "format", "size MB", "parse ms", "read_recording");
+  fmt::print("  {:<20} {:>10} {:>12} {:>14}\n", "format", "size MB", "parse ms", "frames read");
   for (const auto& [name, bytes] : files) {
-    std::size_t sink = 0;
-    const double direct = median_ms(runs, [&] {
-      const armfit::RecordingFile f = armfit::parse_recording(bytes, "bench");
-      sink += f.markers->frames();
-    });
-    fmt::print("  {:<20} {:>10.2f} {:>12.2f} {:>14}\n", name, static_cast<double>(bytes.size()) / 1e6, direct,
-               sink ? "ok" : "?");
+    std::size_t frames = 0;
+    const double direct = median_ms(runs, [&] { frames = armfit::parse_recording(bytes, "bench").markers->frames(); });
+    fmt::print("  {:<20} {:>10.2f} {:>12.2f} {:>14}\n", name, static_cast<double>(bytes.size()) / 1e6, direct, frames);
   }
   fmt::print("  (target for C3D: <= 5 ms)\n");
 }

@@ -51,7 +51,7 @@ std::string check(const std::filesystem::path& file, bool png) {
     if (!nlohmann::json::accept(text)) return fmt::format("not complete JSON ({} bytes)", size);
     return "";
   }
-  if (ext == ".csv" || ext == ".yaml" || ext == ".md") {
+  if (ext == ".csv" || ext == ".yaml" || ext == ".md" || ext == ".sto") {
     const unsigned char newline = '\n';
     if (!bytes_at(in, static_cast<std::streamoff>(size - 1), &newline, 1))
       return fmt::format("cut short: does not end in a newline ({} bytes)", size);

@@ -9,8 +9,8 @@
 namespace armfit {
 
 /// Why `file` is not a complete file of its kind, or "" when it is. PNG: the 8-byte
-/// signature at the start and the IEND chunk at the end; JSON: parses as a whole; CSV, YAML
-/// and Markdown: not empty and ending in a newline; any other file: not empty. Not a
+/// signature at the start and the IEND chunk at the end; JSON: parses as a whole; CSV, YAML,
+/// Markdown and OpenSim STO: not empty and ending in a newline; any other file: not empty. Not a
 /// regular file, or unreadable: a reason too.
 std::string incomplete_reason(const std::filesystem::path& file);
 

@@ -48,6 +48,24 @@ bool is_nexus_section(std::string_view line) {
   return false;
 }
 
+/// The first line that is neither blank nor a '#' comment, trimmed ("" when none).
+std::string_view first_content_line(std::string_view text) {
+  for (std::string_view l : first_lines(text, 200))
+    if (l[0] != '#') return l;
+  return {};
+}
+
+/// "key: value" or "key:": a YAML mapping line.
+bool yaml_like(std::string_view line) {
+  const std::size_t colon = line.find(':');
+  if (colon == std::string_view::npos || colon == 0) return false;
+  for (std::size_t i = 0; i < colon; ++i) {
+    const auto c = static_cast<unsigned char>(line[i]);
+    if (!(std::isalnum(c) || c == '_' || c == '-')) return false;
+  }
+  return colon + 1 == line.size() || line[colon + 1] == ' ';
+}
+
 /// A short description of bytes that are no accepted recording.
 std::string looks_like(std::string_view bytes) {
   if (bytes.substr(0, 4) == std::string_view("\x89PNG", 4)) return "a PNG image";
@@ -62,6 +80,8 @@ std::string looks_like(std::string_view bytes) {
   }
   const auto lines = first_lines(without_bom(bytes), 1);
   if (lines.empty()) return "an empty text";
+  if (yaml_like(first_content_line(without_bom(bytes))))
+    return "a YAML file (a subject or parameters file? list it with --subject, not as a recording)";
   std::string first(lines[0].substr(0, 60));
   if (lines[0].find('\t') != std::string_view::npos)
     return fmt::format("tab-separated text starting {} without an OpenSim header (no endheader line)",
@@ -133,8 +153,8 @@ RecordingFile parse_recording(std::string_view bytes, const std::string& file, c
   const auto format = recording_format(bytes, columns);
   if (!format) {
     // A CSV header with columns but no time or angle among them: the angle reader says which.
-    const auto lines = first_lines(without_bom(bytes), 1);
-    const bool csv_header = !lines.empty() && lines[0].find(',') != std::string_view::npos &&
+    const std::string_view header = first_content_line(without_bom(bytes));
+    const bool csv_header = header.find(',') != std::string_view::npos && !yaml_like(header) &&
                             looks_like(bytes).rfind("text", 0) == 0;
     if (csv_header) {
       try {
@@ -146,6 +166,15 @@ RecordingFile parse_recording(std::string_view bytes, const std::string& file, c
       }
       r.format = RecordingFormat::angle_csv;
       return r;
+    }
+    // A binary or non-UTF-8 text: the text check's message names the byte and its line.
+    try {
+      csv_detail::checked_text(bytes, file);
+    } catch (const InputError& e) {
+      if (looks_like(bytes).rfind("a binary file", 0) == 0 || looks_like(bytes).rfind("UTF-16", 0) == 0 ||
+          e.reason().rfind("invalid UTF-8", 0) == 0)
+        throw InputError(e.file(), e.line(), e.field(),
+                         fmt::format("{} (not a recording armfit reads; {})", e.reason(), accepted_recording_formats()));
     }
     throw InputError(file, 0, "",
                      fmt::format("not a recording armfit reads: it looks like {}; {}", looks_like(bytes),

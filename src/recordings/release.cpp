@@ -301,7 +301,7 @@ ReleaseOptions motion_release_options() {
   ReleaseOptions o;
   constexpr double deg = M_PI / 180;
   o.coarse_drop_m = 1.5 * deg;
-  o.onset_window_m = 15 * deg;
+  o.onset_window_m = 20 * deg;
   o.min_drop_m = 0.1 * deg;
   o.noise_floor_m = 1e-4;
   o.what = "forearm";
@@ -316,33 +316,35 @@ ReleaseOptions motion_release_options() {
 namespace {
 
 /// The onset fit of the motion: for a release time tr, the least squares fit of
-///     z(t) = c0 + c1 (t - tr) + s [u > 0] ((a/2) u^2 + (j/6) u^3),  u = t - tr
-/// (a linear baseline for the slow drift of skin markers, then a start from rest whose
+///     z(t) = c0 + c1 (t - tr) + c2 (t - tr)^2 + s [u > 0] ((a/2) u^2 + (j/6) u^3),  u = t - tr
+/// (a curved baseline for the slow drift of skin markers, then a start from rest whose
 /// acceleration a may change at the rate j) to the samples of the window; linear in
-/// (c0, c1, a, j), so the residual is a function of tr alone (variable projection).
+/// (c0, c1, c2, a, j), so the residual is a function of tr alone (variable projection).
 struct OnsetFit {
   double sse = std::numeric_limits<double>::infinity();
   double a = 0, j = 0;
 };
 
 OnsetFit onset_fit(const std::vector<double>& t, const std::vector<double>& z, double tr) {
-  Eigen::Matrix4d A = Eigen::Matrix4d::Zero();
-  Eigen::Vector4d b = Eigen::Vector4d::Zero();
+  using Vec = Eigen::Matrix<double, 5, 1>;
+  Eigen::Matrix<double, 5, 5> A = Eigen::Matrix<double, 5, 5>::Zero();
+  Vec b = Vec::Zero();
   double zz = 0;
   for (std::size_t i = 0; i < t.size(); ++i) {
     const double d = t[i] - tr, u = d > 0 ? d : 0.0;
-    const Eigen::Vector4d x(1.0, d, 0.5 * u * u, u * u * u / 6);
+    Vec x;
+    x << 1.0, d, d * d, 0.5 * u * u, u * u * u / 6;
     A.noalias() += x * x.transpose();
     b.noalias() += x * z[i];
     zz += z[i] * z[i];
   }
   OnsetFit f;
-  const Eigen::LDLT<Eigen::Matrix4d> ldlt(A);
+  const Eigen::LDLT<Eigen::Matrix<double, 5, 5>> ldlt(A);
   if (ldlt.info() != Eigen::Success || !(ldlt.vectorD().minCoeff() > 1e-300)) return f;
-  const Eigen::Vector4d c = ldlt.solve(b);
+  const Vec c = ldlt.solve(b);
   f.sse = std::max(0.0, zz - c.dot(b));
-  f.a = c[2];
-  f.j = c[3];
+  f.a = c[3];
+  f.j = c[4];
   return f;
 }
 
@@ -411,19 +413,19 @@ Release detect_release_from_motion(const std::vector<double>& t, const std::vect
   double tr0 = t[valid[on]] - (accel > 0 ? v0 / accel : 0.0);
   tr0 = std::clamp(tr0, t[valid[on]] - 0.5, t[valid[on]]);
 
-  // 4. The onset fit (onset_fit) over a window from 0.3 s before the first estimate to where the
-  //    departure reaches max(15 deg, 20 noise SDs), within 0.05-0.3 s: long enough to see the
-  //    start above the noise, short enough that a cubic follows the fall. (Measured on the
-  //    generated protocols, tests/test_release_methods.cpp: 1.5 deg gives 122/192 trials
-  //    within a frame, 6 deg 184, 14 deg 190, 18 deg 191, 24 deg 190; without the cubic term
-  //    the error grows with the window, without the baseline slope the drift of skin markers
-  //    pulls the onset early.) tr scanned over +-0.1 s at 1/5
-  //    frame, then refined by golden section.
+  // 4. The onset fit (onset_fit) over a window from 0.2 s before the first estimate to where the
+  //    departure reaches max(20 deg, 20 noise SDs), within 0.05-0.5 s. Chosen on two sources of
+  //    recordings (tests/test_release_methods.cpp, armfit's generator; tests/independent, the
+  //    SciPy one with stronger drift up to 1 Hz): a longer rest before the release lets the
+  //    drift's curvature pass for the start; a shorter fall leaves the start in the noise; a
+  //    linear baseline or no cubic term does worse on one source or the other
+  //    (docs/recording-formats.md). tr scanned over +-0.1 s at 1/5 frame, then refined by
+  //    golden section.
   const double a_est = std::max(accel, 0.1);
-  const double W = std::clamp(std::sqrt(2 * std::max(o.onset_window_m, 20 * theta_sd) / a_est), 0.05, 0.3);
+  const double W = std::clamp(std::sqrt(2 * std::max(o.onset_window_m, 20 * theta_sd) / a_est), 0.05, 0.5);
   std::vector<double> ft, fz;
   for (std::size_t k : valid)
-    if (t[k] >= tr0 - 0.3 && t[k] <= tr0 + W) ft.push_back(t[k]), fz.push_back(sign * (theta[k] - rest0));
+    if (t[k] >= tr0 - 0.2 && t[k] <= tr0 + W) ft.push_back(t[k]), fz.push_back(sign * (theta[k] - rest0));
   if (ft.size() < 20) {
     r.reason = fmt::format("{} missing around the release (fewer than 20 frames in the onset window)", o.markers);
     return r;

@@ -63,7 +63,7 @@ struct ReleaseOptions {
 
 /// The thresholds of the detection from the forearm's own motion (detect_release_from_motion),
 /// in radians where ReleaseOptions says metres: a fall of at least 3 deg (2 coarse_drop_m),
-/// an onset-fit window up to a departure of 15 deg (onset_window_m); noise floor 1e-4 rad.
+/// an onset-fit window up to a departure of 20 deg (onset_window_m); noise floor 1e-4 rad.
 ReleaseOptions motion_release_options();
 
 struct Release {
@@ -106,14 +106,17 @@ Release detect_release(const MarkerData& data, const MarkerNameMap& names,
 ///     fall while the velocity (central difference over +-5 frames) exceeds 5 rest-noise SDs
 ///     (1.4826 MAD of the first 0.5 s), at least 0.05 rad/s;
 ///  3. a first release time: that velocity traced back to zero with the velocity's slope;
-///  4. the onset fit: theta(t) = c0 + c1 (t - t_r) + s [u > 0] ((a/2) u^2 + (j/6) u^3),
-///     u = t - t_r (a drifting baseline, then a start from rest with an acceleration a that
-///     may change at the rate j), linear in (c0, c1, a, j) for fixed t_r, fitted from 0.3 s
-///     before the first estimate to where the departure reaches 15 deg; t_r minimises the
-///     residual (scan at 1/5 frame over +-0.1 s, golden-section refinement), with a > 0.
-/// Accuracy (generated protocols of P1-P4, 192 trials at 200 Hz with 0.3 mm marker noise and
-/// soft-tissue drift, tests/test_release_methods.cpp): 191/192 within one frame of the true
-/// release. rest_z, noise_sd, accel in rad, rad, rad/s^2; clarity the fitted departure over
+///  4. the onset fit: theta(t) = c0 + c1 d + c2 d^2 + s [u > 0] ((a/2) u^2 + (j/6) u^3),
+///     d = t - t_r, u = max(d, 0) (a drifting baseline, then a start from rest with an
+///     acceleration a that may change at the rate j), linear in (c0, c1, c2, a, j) for fixed
+///     t_r, fitted from 0.2 s before the first estimate to where the departure reaches 20 deg
+///     (0.05-0.5 s); t_r minimises the residual (scan at 1/5 frame over +-0.1 s, golden-section
+///     refinement), with a > 0.
+/// Accuracy, trials within one frame of the true release: armfit's generated protocols of
+/// P1-P4 (192 trials at 200 Hz, 0.3 mm marker noise, soft-tissue drift;
+/// tests/test_release_methods.cpp) 191/192; the independent generator's (tests/independent,
+/// drift up to 2.5 mm RMS and 1 Hz, 0.2-0.5 mm noise, the hand riding the block for 1-4 ms)
+/// see docs/recording-formats.md. rest_z, noise_sd, accel in rad, rad, rad/s^2; clarity the fitted departure over
 /// clarity_frames in units of the fit's RMS residual. method motion, source "forearm motion
 /// (flexing)" or "(extending)".
 Release detect_release_from_motion(const std::vector<double>& t, const std::vector<double>& theta,

@@ -13,6 +13,13 @@ if(Python3_Interpreter_FOUND)
       COMMAND ${Python3_EXECUTABLE} ${_indep_dir}/ctest_driver.py smoke
               --armfit $<TARGET_FILE:armfit_cli> --work ${CMAKE_CURRENT_BINARY_DIR}/independent_smoke)
     list(APPEND _indep_tests "independent: harness smoke (one clean protocol through armfit_cli)")
+    # 8 protocols of P1-P4 (seeds 5, 6: not among those the method was tuned on), 384 trials;
+    # measured 95.1 % within one frame (docs/recording-formats.md), asserted >= 90 %.
+    add_test(NAME "independent: release from motion alone within one frame (384 trials)"
+      COMMAND ${Python3_EXECUTABLE} ${_indep_dir}/ctest_driver.py release
+              --armfit $<TARGET_FILE:armfit_cli> --work ${CMAKE_CURRENT_BINARY_DIR}/independent_release
+              --seeds 5 6 --subjects P1 P2 P3 P4 --min-share 0.90)
+    list(APPEND _indep_tests "independent: release from motion alone within one frame (384 trials)")
   endif()
   set_tests_properties(${_indep_tests} PROPERTIES LABELS "independent;no_asan" SKIP_RETURN_CODE 77
     ENVIRONMENT "PYTHONDONTWRITEBYTECODE=1")

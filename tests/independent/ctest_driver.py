@@ -2,6 +2,7 @@
 
     python3 ctest_driver.py pytest
     python3 ctest_driver.py smoke --armfit PATH --work DIR
+    python3 ctest_driver.py release --armfit PATH --work DIR
 
 Exits 77 (ctest's SKIP_RETURN_CODE) with the reason when numpy, scipy or pytest is missing:
 they come from PyPI (`.ci/install-deps` runs `pip install numpy scipy pytest`), not from the
@@ -26,7 +27,7 @@ def missing(modules):
 
 
 def main():
-    if len(sys.argv) < 2 or sys.argv[1] not in ("pytest", "smoke"):
+    if len(sys.argv) < 2 or sys.argv[1] not in ("pytest", "smoke", "release"):
         print(__doc__)
         return 2
     need = ["numpy", "scipy"] + (["pytest"] if sys.argv[1] == "pytest" else [])
@@ -39,6 +40,9 @@ def main():
     if sys.argv[1] == "pytest":
         import pytest
         return pytest.main(["-q", "-p", "no:cacheprovider", os.path.join(HERE, "test_physics.py")])
+    if sys.argv[1] == "release":
+        from independent import release_check
+        return release_check.main(sys.argv[2:])
     from independent import harness
     return harness.main(["--smoke"] + sys.argv[2:])
 
