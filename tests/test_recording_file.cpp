@@ -59,7 +59,8 @@ TEST_CASE("a file that is no recording: what it looks like and what armfit reads
              Catch::Contains("it looks like a PNG image; " + accepted));
   CHECK_THAT(message_of("PK\x03\x04 workbook"), Catch::Contains("a ZIP archive (an Excel .xlsx workbook? export it as CSV)"));
   CHECK_THAT(message_of(std::string("\x01\x02\x03\x04", 4) + std::string(600, 'x')),
-             Catch::Contains("a binary file (byte 0x01 at offset 0) that is not C3D"));
+             Catch::Contains("x.dat:1: not a text file (byte 0x01 in column 1) (not a recording armfit reads; " +
+                             accepted));
   CHECK_THAT(message_of("# a subject, with a comma\nsubject: P1\nbody: {height: 1.7}\n"),
              Catch::Contains("a YAML file (a subject or parameters file?"));
   CHECK_THAT(message_of("a;b\n1;2\n"), Catch::Contains("semicolon-separated text"));
