@@ -19,6 +19,7 @@
 #include <csignal>
 #include <signal.h>  // sigaction
 #include <memory>
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -266,6 +267,12 @@ py::dict read_recordings(const PySubject& s) {
     d["used"] = t.used;
     d["reason"] = t.reason;
     d["theta0"] = t.theta0;
+    d["format"] = t.format;
+    d["release_found"] = t.release_found;
+    d["release_t"] = t.release_found ? t.t_release : std::numeric_limits<double>::quiet_NaN();
+    d["release_method"] = armfit::to_string(t.release.method);
+    d["release_source"] = t.release.source;
+    d["release_clarity"] = t.release.clarity;
     d["t"] = array_of(t.t);
     d["theta"] = array_of(t.theta);
     trials.append(d);

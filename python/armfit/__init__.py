@@ -88,8 +88,8 @@ def _from_dict(kind: str, data: Mapping[str, Any], base: str | os.PathLike, load
 
 
 def subject_from_dict(data: Mapping[str, Any], base: str | os.PathLike = ".") -> Subject:
-    """A subject from a dict with the subject file's keys (see data/P1.yaml); recording files
-    and fit.earlier_fit are relative to `base`. Raises InputError (file "<subject dict>")."""
+    """A subject from a dict with the subject file's keys (see data/P1.yaml); recording files,
+    joint_centres' calibration files and fit.earlier_fit are relative to `base`. Raises InputError (file "<subject dict>")."""
     data = json.loads(json.dumps(data))  # a deep copy of plain values
 
     def absolute(f):
@@ -98,6 +98,12 @@ def subject_from_dict(data: Mapping[str, Any], base: str | os.PathLike = ".") ->
     for entry in data.get("recordings") or []:
         if isinstance(entry, dict) and "file" in entry:
             entry["file"] = absolute(entry["file"])
+    centres = data.get("joint_centres")
+    if isinstance(centres, dict):
+        for spec in centres.values():
+            f = spec.get("functional") if isinstance(spec, dict) else None
+            if isinstance(f, dict) and "calibration" in f:
+                f["calibration"] = absolute(f["calibration"])
     fit_section = data.get("fit")
     if isinstance(fit_section, dict) and "earlier_fit" in fit_section:
         fit_section["earlier_fit"] = absolute(fit_section["earlier_fit"])
@@ -144,7 +150,10 @@ def read_recordings(subject: Subject) -> Dict[str, Any]:
     """The subject's recordings read, processed and quality-checked as the fit reads them.
 
     Returns {"trials": [...], "averages": [...]}: each trial with file, experiment, load
-    [kg], used (bool), reason (the quality decision in words), theta0 [rad], t [s from the
+    [kg], used (bool), reason (the quality decision in words), theta0 [rad], format (the
+    recording's: "C3D", "Vicon Nexus CSV", "OpenSim TRC", "OpenSim MOT/STO", "angle CSV"),
+    release_found, release_t [s from the recording's first frame], release_method (trigger,
+    motion, event, analog, time, file_zero), release_source, release_clarity, t [s from the
     release] and theta [rad] (NaN past the data); each average per configuration with
     experiment, load, n_trials, theta0 [rad], t, mean and sd [rad]."""
     raw = _armfit.read_recordings(subject)
