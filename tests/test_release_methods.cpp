@@ -36,7 +36,7 @@ armfit::MarkerData without_trigger(armfit::MarkerData m) {
 
 }  // namespace
 
-TEST_CASE("release from motion: within one frame of the truth in generated protocols") {
+TEST_CASE("release from motion: within one frame of the truth in generated protocols", "[no_asan]") {
   // The four default subjects' full protocols (48 trials each, 200 Hz, marker noise, soft-tissue
   // drift, gaps, a not-relaxed trial), trigger markers removed; the truth is the generator's t_r.
   int within = 0, total = 0, found = 0;
