@@ -86,3 +86,18 @@ add_subdirectory(c3d)
 if(ARMFIT_BUILD_APPS)
   include(${CMAKE_CURRENT_SOURCE_DIR}/hardening.cmake)
 endif()
+
+# The nine-muscle data (data/elbow-nine-muscles.yaml) against its own tabulated lengths and
+# moment arms (path derivative and central differences, within 1e-4 m), and the reading of the
+# rheological chain (docs/rheological-chain.md) against a direct integration: Python tools in
+# tools/ (numpy, scipy, PyYAML from PyPI), label "tools", not under the sanitizers.
+find_package(Python3 COMPONENTS Interpreter)
+if(Python3_Interpreter_FOUND AND NOT ARMFIT_SANITIZE)
+  add_test(NAME "tools: nine-muscle data agrees with its own lengths and moment arms"
+    COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/tools/nine_muscle_check.py)
+  add_test(NAME "tools: the rheological chain's state space gives eq. 7's form"
+    COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/tools/rheological_chain_check.py --no-sympy)
+  set_tests_properties("tools: nine-muscle data agrees with its own lengths and moment arms"
+    "tools: the rheological chain's state space gives eq. 7's form" PROPERTIES LABELS "tools;no_asan"
+    ENVIRONMENT "PYTHONDONTWRITEBYTECODE=1")
+endif()
