@@ -2,7 +2,8 @@
 # with LLVMFuzzerTestOneInput:
 #   fuzz_subject  io/subject_file.hpp load_subject
 #   fuzz_params   io/subject_file.hpp load_params (+ the format_params_yaml round trip)
-#   fuzz_vicon    recordings/vicon_csv.hpp and angle_csv.hpp parsers + recordings/trial.hpp
+#   fuzz_vicon    recordings/vicon_csv.hpp, angle_csv.hpp, trc.hpp, opensim_storage.hpp and the dispatch
+#                 recording_file.hpp + recordings/trial.hpp
 #   fuzz_gnuplot  report/gnuplot.hpp gnuplot_quote (reads back through a model of gnuplot's lexer)
 #   fuzz_c3d      recordings/c3d.hpp parse_c3d (+ the format_c3d round trip)
 # With ARMFIT_BUILD_FUZZERS (clang; the "fuzz" preset) each becomes a libFuzzer binary; with

@@ -14,6 +14,7 @@
 #include "io/input_error.hpp"
 #include "recordings/angle_csv.hpp"
 #include "recordings/opensim_storage.hpp"
+#include "recordings/recording_file.hpp"
 #include "recordings/trc.hpp"
 #include "recordings/trial.hpp"
 #include "recordings/vicon_csv.hpp"
@@ -83,6 +84,18 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
           if (!(std::abs(th) <= 6.3)) std::abort();
       } catch (const armfit::InputError&) {
       }
+    }
+  } catch (const armfit::InputError&) {
+  }
+  // The dispatch by content (recordings/recording_file.hpp), and an angle recording's release
+  // by each automatic rule.
+  try {
+    const armfit::RecordingFile f = armfit::parse_recording(text, "fuzz.dat");
+    if (!f.markers == !f.angle) std::abort();  // exactly one of the two
+    if (f.angle) {
+      armfit::RecordingEntry e;
+      e.experiment = armfit::Experiment::flexion_horizontal;
+      (void)armfit::process_angle_recording(*f.angle, e, 0.5);
     }
   } catch (const armfit::InputError&) {
   }
