@@ -842,17 +842,6 @@ class ParamWriter {
   std::size_t link_at_ = 0;
 };
 
-const char* bad_name(const std::string& s, bool allow_empty) {
-  if (s.empty()) return allow_empty ? nullptr : "is empty";
-  if (s.size() > 255) return "is longer than 255 bytes";
-  for (const char c : s) {
-    if (c == ':') return "holds ':'";
-    if (static_cast<unsigned char>(c) < 0x20 || c == 0x7f) return "holds a control character";
-  }
-  if (trim_padding(s) != s) return "starts or ends with a space";
-  return nullptr;
-}
-
 }  // namespace
 
 bool looks_like_c3d(std::string_view bytes) {
@@ -894,22 +883,11 @@ std::string format_c3d(const MarkerData& m, const C3dWriteOptions& options) {
   const float int_scale = static_cast<float>(options.int_scale);
   if (!(std::isfinite(int_scale) && int_scale > 0)) invalid(fmt::format("int_scale {} is not a positive number", options.int_scale));
 
+  if (const std::string why = unwritable_reason(m, ":", 255); !why.empty()) invalid(why);
   const std::size_t n = m.names.size(), frames = m.frame.size();
-  if (n == 0) invalid("no markers");
   if (n > 0xFFFF) invalid(fmt::format("{} markers (at most 65535)", n));
-  if (frames == 0) invalid("no frames");
-  if (m.xyz.size() != n) invalid(fmt::format("{} names but {} marker trajectories", n, m.xyz.size()));
   if (!(m.rate_hz >= csv_detail::min_rate_hz && m.rate_hz <= csv_detail::max_rate_hz)) {
     invalid(fmt::format("frame rate {} is outside {} to {} Hz", m.rate_hz, csv_detail::min_rate_hz, csv_detail::max_rate_hz));
-  }
-  if (const char* why = bad_name(m.subject_prefix, true)) invalid(fmt::format("subject prefix \"{}\" {}", m.subject_prefix, why));
-  std::unordered_map<std::string_view, std::size_t> seen;
-  for (std::size_t k = 0; k < n; ++k) {
-    if (const char* why = bad_name(m.names[k], false)) invalid(fmt::format("marker name \"{}\" {}", m.names[k], why));
-    if (!seen.emplace(m.names[k], k).second) invalid(fmt::format("marker name \"{}\" given twice", m.names[k]));
-    if (m.xyz[k].size() != frames) {
-      invalid(fmt::format("marker {} has {} points for {} frames", m.names[k], m.xyz[k].size(), frames));
-    }
   }
   const long first = m.frame[0];
   if (first < 1) invalid(fmt::format("first frame {} (C3D frames start at 1)", first));
@@ -1032,12 +1010,7 @@ std::string format_c3d(const MarkerData& m, const C3dWriteOptions& options) {
         }
         continue;
       }
-      if (nans != 0) invalid(fmt::format("marker {}, frame {}: only some coordinates are NaN", m.names[k], m.frame[f]));
-      for (const double v : p) {
-        if (!(std::abs(v) <= max_coordinate_m)) {
-          invalid(fmt::format("marker {}, frame {}: coordinate {} m is not finite or beyond {} m", m.names[k],
-                              m.frame[f], v, max_coordinate_m));
-        }
+      for (const double v : p) {  // finite, within 100 m: unwritable_reason
         if (as_float) {
           d.f32(v * unit_per_m);
         } else {

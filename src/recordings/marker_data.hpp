@@ -7,6 +7,7 @@
 #include <cstddef>
 #include <optional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 namespace armfit {
@@ -51,5 +52,14 @@ struct MarkerData {
     return std::nullopt;
   }
 };
+
+/// Why the writers (format_vicon_csv, format_trc, format_c3d) cannot write `m` so that it
+/// reads back as `m`, or "" when they can: no markers or no frames; names, trajectories and
+/// frames of different sizes; a marker name that is empty, a prefix or name that holds one of
+/// `forbidden` (the format's separators) or a control character, is longer than `max_name`
+/// bytes, or starts or ends with a space; a name given twice; frames not strictly increasing;
+/// a point with only some coordinates NaN; a coordinate not finite or beyond 100 m (a unit or
+/// data error, as the readers say).
+std::string unwritable_reason(const MarkerData& m, std::string_view forbidden, std::size_t max_name = 100000);
 
 }  // namespace armfit

@@ -440,26 +440,11 @@ MarkerData parse_trc(std::string_view text, const std::string& file) {
 
 std::string format_trc(const MarkerData& m) {
   const auto invalid = [](const std::string& what) { throw std::invalid_argument("format_trc: " + what); };
-  const std::size_t n = m.names.size(), frames = m.frame.size();
-  if (n == 0) invalid("no markers");
-  if (frames == 0) invalid("no frames");
-  if (m.xyz.size() != n) invalid(fmt::format("{} names but {} marker trajectories", n, m.xyz.size()));
+  if (const std::string why = unwritable_reason(m, ":"); !why.empty()) invalid(why);
   if (!(m.rate_hz >= csv_detail::min_rate_hz && m.rate_hz <= csv_detail::max_rate_hz)) {
     invalid(fmt::format("frame rate {} is outside {} to {} Hz", m.rate_hz, csv_detail::min_rate_hz, csv_detail::max_rate_hz));
   }
-  if (const char* why = bad_name(m.subject_prefix, true)) invalid(fmt::format("subject prefix \"{}\" {}", m.subject_prefix, why));
-  for (std::size_t k = 0; k < n; ++k) {
-    if (const char* why = bad_name(m.names[k], false)) invalid(fmt::format("marker name \"{}\" {}", m.names[k], why));
-    for (std::size_t i = 0; i < k; ++i) {
-      if (m.names[i] == m.names[k]) invalid(fmt::format("marker name \"{}\" given twice", m.names[k]));
-    }
-    if (m.xyz[k].size() != frames) {
-      invalid(fmt::format("marker {} has {} points for {} frames", m.names[k], m.xyz[k].size(), frames));
-    }
-  }
-  for (std::size_t f = 1; f < frames; ++f) {
-    if (m.frame[f] <= m.frame[f - 1]) invalid(fmt::format("frame {} after frame {}", m.frame[f], m.frame[f - 1]));
-  }
+  const std::size_t n = m.names.size(), frames = m.frame.size();
 
   // The file name OpenSim puts on line 1; only for display.
   std::string name = fs::path(m.file).filename().string();
@@ -491,12 +476,7 @@ std::string format_trc(const MarkerData& m) {
         fmt::format_to(put, "\t\t\t");  // each cell followed by a tab: OpenSim's tokenizer keeps all three
         continue;
       }
-      if (nans != 0) invalid(fmt::format("marker {}, frame {}: only some coordinates are NaN", m.names[k], m.frame[f]));
-      for (const double v : p) {
-        if (!(std::abs(v) <= max_coordinate_m)) {
-          invalid(fmt::format("marker {}, frame {}: coordinate {} m is not finite or beyond {} m", m.names[k],
-                              m.frame[f], v, max_coordinate_m));
-        }
+      for (const double v : p) {  // finite, within 100 m: unwritable_reason
         fmt::format_to(put, "{}\t", v);  // shortest form that reads back to the same double
       }
     }

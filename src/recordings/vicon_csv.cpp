@@ -463,17 +463,6 @@ class Parser {
   int line_no_ = 0;
 };
 
-/// Why a name or prefix cannot be written, or nothing.
-const char* bad_name(const std::string& s, bool allow_empty) {
-  if (s.empty()) return allow_empty ? nullptr : "is empty";
-  for (const char c : s) {
-    if (c == ',' || c == ':') return "holds ',' or ':'";
-    if (static_cast<unsigned char>(c) < 0x20 || c == 0x7f) return "holds a control character";
-  }
-  if (trim(s) != s) return "starts or ends with a space";
-  return nullptr;
-}
-
 }  // namespace
 
 MarkerData read_vicon_csv(const fs::path& file) {
@@ -487,24 +476,9 @@ MarkerData parse_vicon_csv(std::string_view text, const std::string& file) {
 
 std::string format_vicon_csv(const MarkerData& m) {
   const auto invalid = [](const std::string& what) { throw std::invalid_argument("format_vicon_csv: " + what); };
-  const std::size_t n = m.names.size(), frames = m.frame.size();
-  if (n == 0) invalid("no markers");
-  if (frames == 0) invalid("no frames");
-  if (m.xyz.size() != n) invalid(fmt::format("{} names but {} marker trajectories", n, m.xyz.size()));
+  if (const std::string why = unwritable_reason(m, ",:"); !why.empty()) invalid(why);
   if (!std::isfinite(m.rate_hz) || !(m.rate_hz > 0)) invalid(fmt::format("frame rate {} is not a positive number", m.rate_hz));
-  if (const char* why = bad_name(m.subject_prefix, true)) invalid(fmt::format("subject prefix \"{}\" {}", m.subject_prefix, why));
-  for (std::size_t k = 0; k < n; ++k) {
-    if (const char* why = bad_name(m.names[k], false)) invalid(fmt::format("marker name \"{}\" {}", m.names[k], why));
-    for (std::size_t i = 0; i < k; ++i) {
-      if (m.names[i] == m.names[k]) invalid(fmt::format("marker name \"{}\" given twice", m.names[k]));
-    }
-    if (m.xyz[k].size() != frames) {
-      invalid(fmt::format("marker {} has {} points for {} frames", m.names[k], m.xyz[k].size(), frames));
-    }
-  }
-  for (std::size_t f = 1; f < frames; ++f) {
-    if (m.frame[f] <= m.frame[f - 1]) invalid(fmt::format("frame {} after frame {}", m.frame[f], m.frame[f - 1]));
-  }
+  const std::size_t n = m.names.size(), frames = m.frame.size();
 
   fmt::memory_buffer out;
   out.reserve(64 + frames * (12 + n * 3 * 12));
@@ -529,12 +503,7 @@ std::string format_vicon_csv(const MarkerData& m) {
         fmt::format_to(put, ",,,");
         continue;
       }
-      if (nans != 0) invalid(fmt::format("marker {}, frame {}: only some coordinates are NaN", m.names[k], m.frame[f]));
-      for (const double v : p) {
-        if (!(std::abs(v) <= max_coordinate_m)) {
-          invalid(fmt::format("marker {}, frame {}: coordinate {} m is not finite or beyond {} m", m.names[k],
-                              m.frame[f], v, max_coordinate_m));
-        }
+      for (const double v : p) {  // finite, within 100 m: unwritable_reason
         // v in units of 0.1 um, written as mm with 4 decimals (exact integer arithmetic:
         // {:.4f} on v * 1000 gives the same digits but is several times slower).
         const long long q = std::llround(v * 1e7);
