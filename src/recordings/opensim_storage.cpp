@@ -86,9 +86,9 @@ std::string label_list(const std::vector<std::string>& labels) {
   return s;
 }
 
-class Parser {
+class Parser : csv_detail::LineCursor {
  public:
-  Parser(std::string_view text, const std::string& file) : text_(text), file_(file) {}
+  Parser(std::string_view text, const std::string& file) : LineCursor(text, file) {}
 
   StorageTable parse() {
     StorageTable s;
@@ -274,16 +274,6 @@ class Parser {
   }
 
  private:
-  bool next(std::string_view& line) {
-    if (!next_line(text_, pos_, line)) return false;
-    ++line_no_;
-    return true;
-  }
-
-  [[noreturn]] void fail(int line, std::string field, std::string reason) const {
-    throw InputError(file_, line, std::move(field), std::move(reason));
-  }
-
   void set_in_degrees(StorageTable& s, int& given_line, bool degrees, const std::string& what) {
     if (s.in_degrees_given && s.in_degrees != degrees) {
       fail(line_no_, "", fmt::format("{} contradicts line {}", what, given_line));
@@ -293,10 +283,6 @@ class Parser {
     given_line = line_no_;
   }
 
-  std::string_view text_;
-  const std::string& file_;
-  std::size_t pos_ = 0;
-  int line_no_ = 0;
   bool tabs_ = true;
 };
 

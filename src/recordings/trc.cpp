@@ -96,9 +96,9 @@ bool whole_number(std::string_view cell, long& value) {
   return r.ec == std::errc() && r.ptr == e;
 }
 
-class Parser {
+class Parser : csv_detail::LineCursor {
  public:
-  Parser(std::string_view text, const std::string& file) : text_(text), file_(file) {}
+  Parser(std::string_view text, const std::string& file) : LineCursor(text, file) {}
 
   MarkerData parse() {
     MarkerData m;
@@ -366,16 +366,6 @@ class Parser {
   }
 
  private:
-  bool next(std::string_view& line) {
-    if (!next_line(text_, pos_, line)) return false;
-    ++line_no_;
-    return true;
-  }
-
-  [[noreturn]] void fail(int line, std::string field, std::string reason) const {
-    throw InputError(file_, line, std::move(field), std::move(reason));
-  }
-
   /// The next header line; `what` names it for the message when the file ends first or the
   /// line is blank.
   std::string_view header_line(const char* what) {
@@ -409,10 +399,6 @@ class Parser {
     return fmt::format("{} empty or NaN but {} given (a gap leaves all of X, Y, Z empty)", empty, given);
   }
 
-  std::string_view text_;
-  const std::string& file_;
-  std::size_t pos_ = 0;
-  int line_no_ = 0;
 };
 
 /// Why a name (or, with `prefix`, a subject prefix) cannot be written, or nothing. A prefix

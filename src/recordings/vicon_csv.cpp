@@ -155,9 +155,9 @@ std::string_view unpadded(std::string_view line) {
   return trim(line.substr(0, e));
 }
 
-class Parser {
+class Parser : csv_detail::LineCursor {
  public:
-  Parser(std::string_view text, const std::string& file) : text_(text), file_(file) {}
+  Parser(std::string_view text, const std::string& file) : LineCursor(text, file) {}
 
   MarkerData parse() {
     std::vector<std::string> others;  // names of the other sections, for the message
@@ -198,16 +198,6 @@ class Parser {
   }
 
  private:
-  bool next(std::string_view& line) {
-    if (!next_line(text_, pos_, line)) return false;
-    ++line_no_;
-    return true;
-  }
-
-  [[noreturn]] void fail(int line, std::string field, std::string reason) const {
-    throw InputError(file_, line, std::move(field), std::move(reason));
-  }
-
   /// The next line of the Trajectories header; `what` names it for the message when the
   /// section ends first.
   std::string_view header_line(const char* what) {
@@ -457,10 +447,6 @@ class Parser {
     return fmt::format("{} empty but {} given (a gap leaves all of X, Y, Z empty)", empty, given);
   }
 
-  std::string_view text_;
-  const std::string& file_;
-  std::size_t pos_ = 0;
-  int line_no_ = 0;
 };
 
 }  // namespace

@@ -29,6 +29,7 @@
 #include <filesystem>
 #include <string>
 #include <string_view>
+#include <utility>
 
 #include "../io/input_error.hpp"
 #include "marker_data.hpp"
@@ -94,6 +95,30 @@ enum class Number { ok, not_a_number, not_finite, out_of_range };
 /// '+'). `nan`, `inf` and the like give not_finite, a number beyond the double range
 /// out_of_range.
 Number parse_number(std::string_view cell, double& value);
+
+/// The line-by-line reading the text readers' parsers share (Vicon CSV, TRC, MOT/STO): the
+/// text, the file's name for messages, the position and the 1-based number of the line read last.
+class LineCursor {
+ public:
+  LineCursor(std::string_view text, const std::string& file) : text_(text), file_(file) {}
+
+ protected:
+  /// The next line (next_line's rules); counts it. False at the end of the text.
+  bool next(std::string_view& line) {
+    if (!next_line(text_, pos_, line)) return false;
+    ++line_no_;
+    return true;
+  }
+
+  [[noreturn]] void fail(int line, std::string field, std::string reason) const {
+    throw InputError(file_, line, std::move(field), std::move(reason));
+  }
+
+  std::string_view text_;
+  const std::string& file_;
+  std::size_t pos_ = 0;
+  int line_no_ = 0;
+};
 
 }  // namespace csv_detail
 }  // namespace armfit
