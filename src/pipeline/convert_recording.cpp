@@ -32,11 +32,6 @@ ConvertTarget target_of(const ConvertRequest& q, const RecordingFile& f) {
                                q.output_name.empty() ? std::string("an empty name") : q.output_name));
 }
 
-/// The elbow angle of a recording on the file's clock: (t, theta), NaN where a gap.
-struct AngleSeries {
-  std::vector<double> clock, theta;
-};
-
 }  // namespace
 
 const char* to_string(ConvertTarget t) {

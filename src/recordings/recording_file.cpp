@@ -66,30 +66,32 @@ bool yaml_like(std::string_view line) {
   return colon + 1 == line.size() || line[colon + 1] == ' ';
 }
 
-/// A short description of bytes that are no accepted recording.
-std::string looks_like(std::string_view bytes) {
+/// A kind of binary file that users hand in by mistake, by its magic bytes, or nullptr.
+const char* known_binary(std::string_view bytes) {
   if (bytes.substr(0, 4) == std::string_view("\x89PNG", 4)) return "a PNG image";
   if (bytes.substr(0, 4) == "%PDF") return "a PDF document";
   if (bytes.substr(0, 2) == "PK") return "a ZIP archive (an Excel .xlsx workbook? export it as CSV)";
-  if (bytes.substr(0, 2) == std::string_view("\xFF\xFE", 2) || bytes.substr(0, 2) == std::string_view("\xFE\xFF", 2))
-    return "UTF-16 text (save it as UTF-8)";
-  for (std::size_t i = 0; i < bytes.size() && i < 4096; ++i) {
-    const auto c = static_cast<unsigned char>(bytes[i]);
-    if (c == 0 || (c < 32 && c != '\t' && c != '\n' && c != '\r'))
-      return fmt::format("a binary file (byte 0x{:02x} at offset {}) that is not C3D (its byte 2 is not 0x50)", c, i);
-  }
-  const auto lines = first_lines(without_bom(bytes), 1);
-  if (lines.empty()) return "an empty text";
-  if (yaml_like(first_content_line(without_bom(bytes))))
-    return "a YAML file (a subject or parameters file? list it with --subject, not as a recording)";
-  std::string first(lines[0].substr(0, 60));
+  return nullptr;
+}
+
+/// What a text that is no accepted recording looks like; `plain`: nothing more specific than
+/// its first line (a CSV header among them).
+struct TextKind {
+  bool plain = false;
+  std::string description;
+};
+
+TextKind describe_text(std::string_view text) {
+  const auto lines = first_lines(text, 1);
+  if (lines.empty()) return {false, "an empty text"};
+  if (yaml_like(first_content_line(text)))
+    return {false, "a YAML file (a subject or parameters file? list it with --subject, not as a recording)"};
+  const std::string first = csv_detail::quote(lines[0].substr(0, 60));
   if (lines[0].find('\t') != std::string_view::npos)
-    return fmt::format("tab-separated text starting {} without an OpenSim header (no endheader line)",
-                       csv_detail::quote(first));
+    return {false, fmt::format("tab-separated text starting {} without an OpenSim header (no endheader line)", first)};
   if (lines[0].find(';') != std::string_view::npos && lines[0].find(',') == std::string_view::npos)
-    return fmt::format("semicolon-separated text starting {} (armfit reads comma-separated CSV)",
-                       csv_detail::quote(first));
-  return fmt::format("text starting {}", csv_detail::quote(first));
+    return {false, fmt::format("semicolon-separated text starting {} (armfit reads comma-separated CSV)", first)};
+  return {true, fmt::format("text starting {}", first)};
 }
 
 /// A C3D file's points with its events (the EVENT group, else the header's event block) and
@@ -152,11 +154,23 @@ RecordingFile parse_recording(std::string_view bytes, const std::string& file, c
   if (bytes.empty()) throw InputError(file, 0, "", "file is empty");
   const auto format = recording_format(bytes, columns);
   if (!format) {
+    const auto refuse = [&](const std::string& looks) {
+      throw InputError(file, 0, "",
+                       fmt::format("not a recording armfit reads: it looks like {}; {}", looks,
+                                   accepted_recording_formats()));
+    };
+    if (const char* kind = known_binary(bytes)) refuse(kind);
+    // A binary or non-UTF-8 text: the text check's message names the byte and its line.
+    try {
+      csv_detail::checked_text(bytes, file);
+    } catch (const InputError& e) {
+      if (e.reason() != "file is empty")  // blanks and commas only: described below
+        throw InputError(e.file(), e.line(), e.field(),
+                         fmt::format("{} (not a recording armfit reads; {})", e.reason(), accepted_recording_formats()));
+    }
+    const TextKind kind = describe_text(without_bom(bytes));
     // A CSV header with columns but no time or angle among them: the angle reader says which.
-    const std::string_view header = first_content_line(without_bom(bytes));
-    const bool csv_header = header.find(',') != std::string_view::npos && !yaml_like(header) &&
-                            looks_like(bytes).rfind("text", 0) == 0;
-    if (csv_header) {
+    if (kind.plain && first_content_line(without_bom(bytes)).find(',') != std::string_view::npos) {
       try {
         r.angle = parse_angle_csv(bytes, file, columns);  // throws with the column message
       } catch (const InputError& e) {
@@ -167,18 +181,7 @@ RecordingFile parse_recording(std::string_view bytes, const std::string& file, c
       r.format = RecordingFormat::angle_csv;
       return r;
     }
-    // A binary or non-UTF-8 text: the text check's message names the byte and its line.
-    try {
-      csv_detail::checked_text(bytes, file);
-    } catch (const InputError& e) {
-      if (looks_like(bytes).rfind("a binary file", 0) == 0 || looks_like(bytes).rfind("UTF-16", 0) == 0 ||
-          e.reason().rfind("invalid UTF-8", 0) == 0)
-        throw InputError(e.file(), e.line(), e.field(),
-                         fmt::format("{} (not a recording armfit reads; {})", e.reason(), accepted_recording_formats()));
-    }
-    throw InputError(file, 0, "",
-                     fmt::format("not a recording armfit reads: it looks like {}; {}", looks_like(bytes),
-                                 accepted_recording_formats()));
+    refuse(kind.description);
   }
   r.format = *format;
   switch (*format) {

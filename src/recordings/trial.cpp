@@ -352,8 +352,6 @@ ProcessedTrial process_angle_recording(const AngleRecording& a, const RecordingE
   const Release r = find_angle_release(a.t, a.theta, a.release_at_zero, entry.release);
   ProcessedTrial p =
       angle_trial(a.t, a.theta, entry.experiment, entry.load_kg, window_s, a.rate_hz, entry.file_as_written, &r);
-  p.release = r;
-  p.release_found = r.found;
   p.exclude = entry.exclude;
   return p;
 }

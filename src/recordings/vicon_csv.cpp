@@ -446,7 +446,6 @@ class Parser : csv_detail::LineCursor {
     }
     return fmt::format("{} empty but {} given (a gap leaves all of X, Y, Z empty)", empty, given);
   }
-
 };
 
 }  // namespace
