@@ -164,7 +164,7 @@ RecordingFile parse_recording(std::string_view bytes, const std::string& file, c
     try {
       csv_detail::checked_text(bytes, file);
     } catch (const InputError& e) {
-      if (e.reason() != "file is empty")  // blanks and commas only: described below
+      if (e.reason().rfind("file is empty", 0) != 0)  // blanks and commas only: described below
         throw InputError(e.file(), e.line(), e.field(),
                          fmt::format("{} (not a recording armfit reads; {})", e.reason(), accepted_recording_formats()));
     }
