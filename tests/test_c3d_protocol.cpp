@@ -14,28 +14,13 @@
 
 #include <fmt/format.h>
 
+#include "file_text.hpp"
 #include "io/subject_file.hpp"
 #include "pipeline/subject_fit.hpp"
 #include "recordings/c3d.hpp"
 #include "recordings/vicon_csv.hpp"
 
 namespace fs = std::filesystem;
-
-namespace {
-
-std::string read_all(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
-void write_all(const fs::path& p, const std::string& bytes) {
-  std::ofstream out(p, std::ios::binary);
-  out << bytes;
-}
-
-}  // namespace
 
 TEST_CASE("C3D: a full protocol fits to bit-identical parameters as the same protocol in Vicon CSV",
           "[c3d][no_asan]") {
@@ -45,7 +30,7 @@ TEST_CASE("C3D: a full protocol fits to bit-identical parameters as the same pro
   fs::create_directories(dir);
   const armfit::LoadedSubject p1 = armfit::load_subject(src / "P1.yaml");
   // The subject file up to its recordings, then one list per storage.
-  const std::string text = read_all(src / "P1.yaml");
+  const std::string text = armfit_test::read(src / "P1.yaml");
   const std::string head = text.substr(0, text.find("\nfit:")) + "\nfit: {earlier_fit: " +
                            (src / "P1.table3.yaml").string() + "}\nrecordings:\n";
   std::string lists[3] = {head, head, head};
@@ -63,7 +48,7 @@ TEST_CASE("C3D: a full protocol fits to bit-identical parameters as the same pro
     const std::string bytes[3] = {armfit::format_vicon_csv(m), armfit::format_c3d(m), armfit::format_c3d(m, integer)};
     for (int k = 0; k < 3; ++k) {
       const std::string name = fmt::format("{}.{}", stem, ext[k]);
-      write_all(dir / name, bytes[k]);
+      armfit_test::write(dir / name, bytes[k]);
       lists[k] += fmt::format("  - {{file: {}, experiment: {}, load: {}}}\n", name, armfit::number(e.experiment),
                               e.load_kg);
     }
@@ -72,7 +57,7 @@ TEST_CASE("C3D: a full protocol fits to bit-identical parameters as the same pro
   double mae[3];
   for (int k = 0; k < 3; ++k) {
     const fs::path subject = dir / fmt::format("P1_{}.yaml", k);
-    write_all(subject, lists[k]);
+    armfit_test::write(subject, lists[k]);
     armfit::SubjectRunOptions o;
     o.subject_file = subject;
     o.out_dir = dir / fmt::format("out{}", k);
@@ -81,7 +66,7 @@ TEST_CASE("C3D: a full protocol fits to bit-identical parameters as the same pro
     o.diagnose = false;
     mae[k] = armfit::run_subject_fit(o).mae;
     // Without the note line, which names the subject file.
-    std::istringstream lines(read_all(o.out_dir / "params.yaml"));
+    std::istringstream lines(armfit_test::read(o.out_dir / "params.yaml"));
     for (std::string l; std::getline(lines, l);)
       if (l.rfind("note:", 0) != 0) params[k] += l + "\n";
   }

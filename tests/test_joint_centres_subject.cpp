@@ -15,6 +15,7 @@
 
 #include <fmt/format.h>
 
+#include "file_text.hpp"
 #include "io/subject_file.hpp"
 #include "recordings/session.hpp"
 #include "recordings/vicon_csv.hpp"
@@ -25,18 +26,12 @@ namespace fs = std::filesystem;
 
 namespace {
 
-std::string read_all(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
 
 /// data/P1.yaml with the first `n` recordings of experiment 2 and `extra` keys, written into
 /// the data folder's temporary copy so that the relative paths hold.
 fs::path subject_with(const fs::path& dir, const std::string& name, const std::string& extra, int n) {
   const fs::path data = fs::path(ARMFIT_SOURCE_DIR) / "data";
-  const std::string text = read_all(data / "P1.yaml");
+  const std::string text = armfit_test::read(data / "P1.yaml");
   std::string out = text.substr(0, text.find("\nfit:")) + "\n" + extra + "\nrecordings:\n";
   for (int k = 1; k <= n; ++k)
     out += fmt::format("  - {{file: {}/synthetic/P1/exp2_{}kg_t{:02}.csv, experiment: 2, load: {}}}\n", data.string(),
