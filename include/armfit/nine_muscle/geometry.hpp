@@ -1,0 +1,107 @@
+// Geometry of the nine-muscle elbow (Wojnicz & Wittbrodt, Part II, sec. 2, eq. 3): each
+// muscle is a chain of straight segments through 3-D points, from its origin on the humerus
+// (or scapula) through via points to its insertion on the forearm. The forearm turns about
+// one hinge axis k through the elbow centre; alpha is the flexion angle, 0 at the data's full
+// extension, positive in flexion.
+//
+// Departures from the paper, each decided in docs/nine-muscle-model.md:
+// - the hinge is the data's anatomical axis k (3.5 deg from the paper's Y); every point's
+//   coordinate along Y is therefore not constant, as eq. 3's planar projection assumes;
+// - a path has via points where the data give them; eq. 3's single line In-Or would make
+//   the triceps a flexor past 120 deg (docs/nine-muscle-data.md, finding 4). The moment arm
+//   r = -dl/dalpha of the path is what eq. 3's cos(gamma_x) z_in - cos(gamma_z) x_in is for
+//   one segment crossing a Y hinge, so the equation of motion keeps its form.
+#pragma once
+
+#include <array>
+#include <cmath>
+#include <cstddef>
+#include <vector>
+
+namespace armfit::nine_muscle {
+
+template <typename T>
+using Vec3 = std::array<T, 3>;
+
+template <typename T, typename U>
+auto dot(const Vec3<T>& a, const Vec3<U>& b) {
+  return a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
+}
+
+template <typename T, typename U>
+auto cross(const Vec3<T>& a, const Vec3<U>& b) {
+  using R = decltype(a[0] * b[0]);
+  return Vec3<R>{a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]};
+}
+
+/// Rodrigues' rotation of p (forearm frame) by angle alpha [rad] about the unit axis k:
+/// R p = p cos(alpha) + (k x p) sin(alpha) + k (k . p)(1 - cos(alpha)).
+template <typename T>
+Vec3<T> rotate(const Vec3<double>& k, const T& alpha, const Vec3<double>& p) {
+  using std::cos;
+  using std::sin;
+  const T c = cos(alpha);
+  const T s = sin(alpha);
+  const Vec3<double> kxp = cross(k, p);
+  const double kp = dot(k, p);
+  Vec3<T> r;
+  for (int i = 0; i < 3; ++i) r[i] = T(p[i]) * c + T(kxp[i]) * s + T(k[i] * kp) * (T(1) - c);
+  return r;
+}
+
+/// One point of a muscle path: coordinates in the humerus-elbow frame for a point on the
+/// humerus or scapula, in the forearm frame for a point on the ulna, radius or hand.
+struct PathPoint {
+  Vec3<double> p{};         ///< [m], |p| < 1
+  bool on_forearm = false;  ///< moves with the forearm (rotated by alpha about k)
+};
+
+/// Length of a path and its first two derivatives by alpha at one angle.
+template <typename T>
+struct PathState {
+  T l;    ///< path length l_i [m], > 0
+  T dl;   ///< dl_i/dalpha [m/rad]; the moment arm is r_i = -dl_i/dalpha (flexor > 0)
+  T d2l;  ///< d^2 l_i/dalpha^2 [m/rad^2]
+};
+
+/// Path length and its derivatives, summed over the segments a -> b:
+///   s = |b - a|,  ds/dalpha = u . (b' - a'),
+///   d^2 s/dalpha^2 = (|b' - a'|^2 - (u . (b' - a'))^2) / s + u . (b'' - a''),
+/// with u = (b - a)/s, p' = k x p and p'' = k x (k x p) for a rotated forearm point, 0 for a
+/// humerus point. Analytic, so exact for any scalar type T (an AD type differentiates it).
+template <typename T>
+PathState<T> path_state(const std::vector<PathPoint>& path, const Vec3<double>& k, const T& alpha) {
+  using std::sqrt;
+  PathState<T> out{T(0), T(0), T(0)};
+  Vec3<T> a{}, a1{}, a2{};
+  for (std::size_t n = 0; n < path.size(); ++n) {
+    Vec3<T> b{}, b1{}, b2{};
+    if (path[n].on_forearm) {
+      b = rotate(k, alpha, path[n].p);
+      b1 = cross(k, b);
+      b2 = cross(k, b1);
+    } else {
+      for (int i = 0; i < 3; ++i) b[i] = T(path[n].p[i]);
+      b1 = b2 = Vec3<T>{T(0), T(0), T(0)};
+    }
+    if (n > 0) {
+      Vec3<T> d, d1, d2;
+      for (int i = 0; i < 3; ++i) {
+        d[i] = b[i] - a[i];
+        d1[i] = b1[i] - a1[i];
+        d2[i] = b2[i] - a2[i];
+      }
+      const T s = sqrt(dot(d, d));
+      const T ud1 = dot(d, d1) / s;
+      out.l += s;
+      out.dl += ud1;
+      out.d2l += (dot(d1, d1) - ud1 * ud1) / s + dot(d, d2) / s;
+    }
+    a = b;
+    a1 = b1;
+    a2 = b2;
+  }
+  return out;
+}
+
+}  // namespace armfit::nine_muscle
