@@ -11,6 +11,7 @@
 #include <complex>
 #include <cstdio>
 #include <functional>
+#include <random>
 #include <vector>
 
 #include "armfit/nine_muscle/model.hpp"
@@ -272,6 +273,23 @@ TEST_CASE("nine-muscle inverse: passive free fall, Delta M ~ 0 and eq. 7 = state
                 dM, g_max, worst_T, T_max);
     CHECK(dM < 1e-4 * g_max);
     CHECK(worst_T < 1e-4 * T_max);
+    // The record crosses the slack rule: count each muscle's taut/slack switches.
+    for (std::size_t i = 0; i < m.muscles.size(); ++i) {
+      InsertionMotion mo;
+      for (std::size_t k = 0; k < N; ++k) {
+        const PathState<double> ps = path_state(m.muscles[i].path, m.k, tr.alpha[k]);
+        mo.u0.push_back(ps.l - st.l0[i]);
+        mo.u0d.push_back(ps.dl * tr.omega[k]);
+        mo.u0dd.push_back(ps.dl * tr.accel[k] + ps.d2l * tr.omega[k] * tr.omega[k]);
+      }
+      const ChainResponse cr = passive_chain_state_space(m.muscles[i].chain, mo, tr.dt, true);
+      int switches = 0, slack_samples = 0;
+      for (std::size_t k = 1; k < N; ++k) switches += cr.taut[k] != cr.taut[k - 1];
+      for (std::size_t k = 0; k < N; ++k) slack_samples += !cr.taut[k];
+      std::printf("%s: %d taut/slack switches, %d of %zu samples slack\n", m.muscles[i].name.c_str(), switches,
+                  slack_samples, N);
+      if (i == 2) CHECK(slack_samples > 0);  // the triceps shortens in the fall
+    }
   }
 
   // Savitzky-Golay derivatives (h = 5 samples = 1 ms, cubic): Delta M is bounded by the
@@ -408,4 +426,117 @@ TEST_CASE("nine-muscle inverse: Delta M recovers an unmodelled torque", "[nine_m
     const Trajectory tr0 = forward(m, st, kT, kH, kEvery, nullptr, nullptr);
     CHECK(max_abs(passive_moment_deviation(m, st.l0, tr0.alpha, tr0.dt).delta_M, 5, N - 5) < 0.05 * Mf);
   }
+}
+
+TEST_CASE("nine-muscle inverse: eq. 10's mass equations inverted, the free internal force", "[nine_muscle][inverse]") {
+  const NineMuscleModel m = test_model();
+  const ChainParams& c = m.muscles[2].chain;
+  const double s[chain_states] = {0.004, 0.0031, 0.0017, 0.0009, 0.05, 0.03, -0.02, 0.01};
+  const double f0 = 7.5;
+  const InternalForces<double> P{3.0, 1.5, 2.4, 0.9, 1.8};
+  double ds[chain_states];
+  chain_derivative(c, s, f0, P, ds);
+  // Generalised forces the chain sees: P11, P2 - P12, P31 - P2, P32.
+  auto gen = [](const InternalForces<double>& q) {
+    return std::array<double, 4>{q[0], q[2] - q[1], q[3] - q[2], q[4]};
+  };
+  for (InternalForceRule rule : {InternalForceRule::EqualAsPossible, InternalForceRule::MinimumNorm}) {
+    const InternalForces<double> R = internal_forces(c, s, ds + 4, f0, rule);
+    for (std::size_t q = 0; q < 4; ++q) CHECK(gen(R)[q] == Approx(gen(P)[q]).margin(1e-12));
+    // R - P lies along the free direction (0, 1, 1, 1, 0).
+    CHECK(R[0] == Approx(P[0]).margin(1e-12));
+    CHECK(R[4] == Approx(P[4]).margin(1e-12));
+    CHECK(R[1] - P[1] == Approx(R[2] - P[2]).margin(1e-12));
+    CHECK(R[2] - P[2] == Approx(R[3] - P[3]).margin(1e-12));
+    // Each rule's optimality: moving c by +-1e-3 does not lower its criterion.
+    auto crit = [&](const InternalForces<double>& q) {
+      double mean = 0, v = 0, n2 = 0;
+      for (double x : q) mean += x / 5;
+      for (double x : q) {
+        v += (x - mean) * (x - mean);
+        n2 += x * x;
+      }
+      return rule == InternalForceRule::EqualAsPossible ? v : n2;
+    };
+    for (double d : {-1e-3, 1e-3}) {
+      InternalForces<double> Q = R;
+      Q[1] += d;
+      Q[2] += d;
+      Q[3] += d;
+      CHECK(crit(Q) > crit(R));
+    }
+  }
+  // A uniformly activated muscle is recovered exactly by EqualAsPossible.
+  const InternalForces<double> U{2.0, 2.0, 2.0, 2.0, 2.0};
+  chain_derivative(c, s, f0, U, ds);
+  const InternalForces<double> RU = internal_forces(c, s, ds + 4, f0, InternalForceRule::EqualAsPossible);
+  for (std::size_t q = 0; q < 5; ++q) CHECK(RU[q] == Approx(2.0).margin(1e-12));
+}
+
+TEST_CASE("nine-muscle inverse: Delta M's noise is the differentiator's noise gain", "[nine_muscle][inverse]") {
+  const NineMuscleModel m = test_model();
+  const Start st = relaxed_start(m, kAlpha0);
+  const Trajectory tr = forward(m, st, kT, kH, kEvery, nullptr, nullptr);
+  const double sigma = 1e-6;  // [rad]
+  std::mt19937 rng(20261218);
+  std::normal_distribution<double> noise(0.0, sigma);
+  std::vector<double> noisy = tr.alpha;
+  for (double& a : noisy) a += noise(rng);
+  const InverseResult r0 = passive_moment_deviation(m, st.l0, tr.alpha, tr.dt);
+  const InverseResult r1 = passive_moment_deviation(m, st.l0, noisy, tr.dt);
+  const std::size_t N = tr.alpha.size();
+  double ss = 0, expected = 0;
+  std::size_t n = 0;
+  for (std::size_t k = 5; k + 5 < N; ++k, ++n) {
+    const double d = r1.delta_M[k] - r0.delta_M[k];
+    ss += d * d;
+    expected += std::pow(r0.torques[k].J_eff, 2);
+  }
+  const double g2 = savitzky_golay_noise_gain(tr.dt, 5, 3, 2);
+  const double measured = std::sqrt(ss / static_cast<double>(n));
+  const double predicted = g2 * sigma * std::sqrt(expected / static_cast<double>(n));
+  std::printf("noise sigma %.1e rad at dt %.1e s: std(Delta M) %.4e N m, J_eff * g2 * sigma %.4e N m (g2 %.4g /s^2)\n",
+              sigma, tr.dt, measured, predicted, g2);
+  // Sample standard deviation of ~2500 correlated values: within 10 %.
+  CHECK(measured == Approx(predicted).epsilon(0.1));
+}
+
+TEST_CASE("nine-muscle inverse: passive chains through the slack rule, with a known M_ext", "[nine_muscle][inverse]") {
+  // Released at 30 deg and driven by a known external moment 2.5 sin(2 pi t / 0.25) N m
+  // (flexion positive, passed to the inverse as M_ext): the forearm swings, the flexors and
+  // the triceps lengthen and shorten in turn and switch taut/slack inside sample steps.
+  const NineMuscleModel m = test_model();
+  const Start st = relaxed_start(m, 30 * M_PI / 180);
+  auto M_of_t = [](double t, double, double) { return 2.5 * std::sin(2 * M_PI * t / 0.25); };
+  const Trajectory tr = forward(m, st, 1.0, kH, kEvery, nullptr, M_of_t);
+  const std::size_t N = tr.alpha.size();
+  InverseInput in;
+  in.dt = tr.dt;
+  in.alpha = tr.alpha;
+  in.omega = tr.omega;
+  in.accel = tr.accel;
+  in.M_ext = tr.extra;
+  const InverseResult r = inverse_evaluation(m, st.l0, in);
+  double worst_T = 0, T_max = 0;
+  int switches = 0;
+  for (std::size_t i = 0; i < m.muscles.size(); ++i) {
+    for (std::size_t k = 0; k < N; ++k) worst_T = std::max(worst_T, std::abs(r.P_ext[i][k] - tr.tension[i][k]));
+    T_max = std::max(T_max, max_abs(tr.tension[i]));
+    for (std::size_t k = 1; k < N; ++k) switches += r.taut[i][k] != r.taut[i][k - 1];
+  }
+  const double amin = *std::min_element(tr.alpha.begin(), tr.alpha.end());
+  const double amax = *std::max_element(tr.alpha.begin(), tr.alpha.end());
+  const double dM = max_abs(r.delta_M);
+  std::printf("swing: alpha %.1f..%.1f deg, taut/slack switches %d, max|Delta M| %.3e N m (max|M_ext| 2.5), "
+              "tension err %.3e N of %.3f N\n",
+              amin * 180 / M_PI, amax * 180 / M_PI, switches, dM, worst_T, T_max);
+  CHECK(switches >= 4);
+  CHECK(dM < 1e-3);
+  CHECK(worst_T < 1e-3 * T_max);
+  // Without M_ext the same alpha leaves the external moment as the deviation: Delta M = M_ext.
+  in.M_ext.clear();
+  const InverseResult r0 = inverse_evaluation(m, st.l0, in);
+  double d = 0;
+  for (std::size_t k = 0; k < N; ++k) d = std::max(d, std::abs(r0.delta_M[k] - tr.extra[k]));
+  CHECK(d < 1e-3);
 }

@@ -392,6 +392,7 @@ InverseResult inverse_evaluation(const NineMuscleModel& m, const std::vector<dou
   r.F.assign(nm, {});
   r.P_a_eq8.assign(nm, {});
   r.P_internal.assign(nm, {});
+  r.taut.assign(nm, {});
   std::vector<std::vector<double>> f0(nm), dl(nm), d2l(nm);
 
   for (std::size_t i = 0; i < nm; ++i) {
@@ -414,6 +415,7 @@ InverseResult inverse_evaluation(const NineMuscleModel& m, const std::vector<dou
     // Passive component P_p: state-space route (with the slack clip) and eq. 7 literally.
     const ChainResponse passive = passive_chain_state_space(c, mo, dt, opt.slack);
     r.P_p[i] = passive.tension;
+    r.taut[i] = passive.taut;
     if (std::abs(mo.u0[0]) < 1e-12) {
       InsertionMotion mo0 = mo;
       mo0.u0[0] = 0;

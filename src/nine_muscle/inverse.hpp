@@ -154,6 +154,8 @@ struct InverseResult {
   /// Per recorded muscle, per sample: P11, P12, P2, P31, P32 [N] (eq. 10, with `rule`);
   /// empty for a passive muscle.
   std::vector<std::vector<std::array<double, 5>>> P_internal;
+  /// Per muscle, per sample: the passive chain's mode (1 taut, 0 slack) behind P_p.
+  std::vector<std::vector<char>> taut;
   /// The torque pieces of eq. 3 at each sample (model.hpp's Torques; external = M_ext).
   std::vector<Torques<double>> torques;
 };
