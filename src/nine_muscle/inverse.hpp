@@ -89,7 +89,7 @@ struct InsertionMotion {
 /// [[A, b, 0], [0, 0, 1], [0, 0, 0]]. With slack = true the tendon force is clipped at zero as in
 /// model.hpp's modes (slack while the unclipped f0 < 0, the chain then free); a step in which
 /// the unclipped force changes sign is split at its linearly interpolated zero. The chain starts
-/// at rest (s = 0; u0[0] is the start's elongation, 0 in the relaxed start).
+/// at rest under u0[0] (chain_at_rest; s = 0 in the relaxed start, u0[0] = 0).
 /// Returns the states at each sample (8 per sample) and f0 (clipped when slack).
 struct ChainResponse {
   std::vector<std::array<double, chain_states>> s;
