@@ -110,6 +110,10 @@ target_link_libraries(armfit_engine
           yaml-cpp nlohmann_json::nlohmann_json fmt::fmt)
 target_compile_definitions(armfit_engine PRIVATE ARMFIT_VERSION="${PROJECT_VERSION}"
   ARMFIT_YAML_CPP_VERSION="${yaml-cpp_VERSION}" ARMFIT_SUNDIALS_BUILD="${ARMFIT_SUNDIALS_BUILD}")
+# Where default_muscle_data_path (src/nine_muscle) finds data/elbow-nine-muscles.yaml: the
+# source tree when it exists, else the installed copy (install(FILES ...) below).
+set_source_files_properties(${PROJECT_SOURCE_DIR}/src/nine_muscle/muscle_data.cpp PROPERTIES COMPILE_DEFINITIONS
+  "ARMFIT_SOURCE_DATA_DIR=\"${PROJECT_SOURCE_DIR}/data\";ARMFIT_INSTALL_DATA_DIR=\"${CMAKE_INSTALL_FULL_DATADIR}/armfit\"")
 
 if(ARMFIT_BUILD_APPS)
   add_subdirectory(apps)
@@ -148,6 +152,7 @@ endif()
 # armfit/engine/<room>/*.hpp (engine headers include each other by relative paths, so that
 # no generic folder such as io/ is put on a consumer's include path).
 install(DIRECTORY include/armfit DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+install(FILES data/elbow-nine-muscles.yaml data/elbow-nine-muscles.md DESTINATION ${CMAKE_INSTALL_DATADIR}/armfit)
 install(FILES ${PROJECT_BINARY_DIR}/include/armfit/version.hpp DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/armfit)
 foreach(h ${ARMFIT_ENGINE_HEADERS})
   get_filename_component(dir ${h} DIRECTORY)

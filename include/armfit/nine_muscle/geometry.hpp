@@ -23,15 +23,33 @@ namespace armfit::nine_muscle {
 template <typename T>
 using Vec3 = std::array<T, 3>;
 
+namespace detail {
+// The scalar type of a product of T and U: the one that is not double (an AD type), so that
+// dot and cross return plain scalars, never an expression template of temporaries (Eigen's
+// AutoDiffScalar products are expression types that do not convert into each other).
 template <typename T, typename U>
-auto dot(const Vec3<T>& a, const Vec3<U>& b) {
-  return a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
+struct ProductScalar {
+  using type = T;
+};
+template <typename U>
+struct ProductScalar<double, U> {
+  using type = U;
+};
+}  // namespace detail
+
+template <typename T, typename U>
+typename detail::ProductScalar<T, U>::type dot(const Vec3<T>& a, const Vec3<U>& b) {
+  using R = typename detail::ProductScalar<T, U>::type;
+  R r = R(a[0] * b[0]);
+  r += R(a[1] * b[1]);
+  r += R(a[2] * b[2]);
+  return r;
 }
 
 template <typename T, typename U>
-auto cross(const Vec3<T>& a, const Vec3<U>& b) {
-  using R = decltype(a[0] * b[0]);
-  return Vec3<R>{a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]};
+Vec3<typename detail::ProductScalar<T, U>::type> cross(const Vec3<T>& a, const Vec3<U>& b) {
+  using R = typename detail::ProductScalar<T, U>::type;
+  return Vec3<R>{R(a[1] * b[2]) - R(a[2] * b[1]), R(a[2] * b[0]) - R(a[0] * b[2]), R(a[0] * b[1]) - R(a[1] * b[0])};
 }
 
 /// Rodrigues' rotation of p (forearm frame) by angle alpha [rad] about the unit axis k:
