@@ -25,7 +25,11 @@ struct SimulationOptions {
   long max_steps = 200000;  ///< CVODE steps allowed for one simulation, > 0
   long max_switches = 100000;  ///< slack/taut switches allowed for one simulation, > 0
   double chain_atol_scale = 1e-2;  ///< [m/rad], > 0
-  int max_order = 5;        ///< largest BDF order, 1..5
+  /// Largest BDF order, 1..5. 3: the default chains' tendon modes (damping ratio 0.1,
+  /// eigenvalues 84 deg from the negative real axis) lie outside the stability sectors of
+  /// BDF4 (73 deg) and BDF5 (52 deg) but inside BDF3's (86 deg); with 5, CVODE's error test
+  /// keeps failing on them (docs/nine-muscle-model.md: 5090 against 2907 steps).
+  int max_order = 3;
 };
 
 struct ExternalInputs {
