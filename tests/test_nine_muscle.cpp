@@ -371,6 +371,7 @@ TEST_CASE("nine-muscle energy: conserved without dampers through slack/taut swit
   opt.rtol = 1e-11;
   opt.atol = 1e-12;
   opt.max_steps = 2000000;
+  opt.max_order = 5;  // at this tolerance the steps resolve the undamped chain modes (about 4e5 steps)
   const std::vector<double> t = grid(2.0, 200);
   const nm::SimulationResult r = nm::simulate(m, st, t, opt);
   const double E0 = nm::energy(m, st.l0.data(), st.taut.data(), st.y.data());

@@ -21,6 +21,7 @@
 #include "bench_diagnose.hpp"
 #include "bench_stepper.hpp"
 #include "bench_fit.hpp"
+#include "bench_nine_muscle.hpp"
 #include "bench_readers.hpp"
 #include "bench_scaling.hpp"
 #include "commands.hpp"
@@ -113,6 +114,9 @@ void add_bench_options(CLI::App& app, BenchCommandOptions& o) {
   app.add_flag("--readers", o.readers,
                "Only the recording readers: a 10-s, 40-marker, 200 Hz trial parsed as C3D (each processor type, "
                "float and integer), Vicon CSV and TRC");
+  app.add_flag("--nine-muscle", o.nine_muscle,
+               "Only the nine-muscle simulator: a 2-s passive free fall at several tolerances (median of --batches "
+               "runs, at least 21), with CVODE's counts and the error against a tight reference");
   app.add_flag("--stepper", o.stepper,
                "Only the stepper benchmarks: a 1-ms control step with stimulation and activation, a 10-s "
                "closed loop at 1 kHz, the continuous 4-state mode against the held mode, and the stepped free "
@@ -121,6 +125,12 @@ void add_bench_options(CLI::App& app, BenchCommandOptions& o) {
 
 int run_bench_command(const BenchCommandOptions& o) {
   if (o.stepper) return armfit_bench::run_stepper_benchmarks(o.subject_file, o.params_file);
+  if (o.nine_muscle) {
+    fmt::print("armfit_bench {} | {} | {} hardware threads | {}\n", today(), cpu_model(),
+               std::thread::hardware_concurrency(), armfit::sundials_build());
+    armfit_bench::run_nine_muscle_benchmark(std::max(o.batches, 21));
+    return exit_ok;
+  }
   if (o.readers) {
     fmt::print("armfit_bench {} | {} | {} hardware threads\n", today(), cpu_model(), std::thread::hardware_concurrency());
     armfit_bench::run_reader_benchmark();

@@ -84,6 +84,7 @@ struct BenchCommandOptions {
   int batches = 7, reps = 200;
   double rtol = 0, atol = 0;  ///< set by add_bench_options to the fit's tolerances
   bool fit = false, fit_full = false, diagnose = false, stepper = false, scaling = false, readers = false;
+  bool nine_muscle = false;  ///< --nine-muscle: only the nine-muscle simulator
   armfit_bench::DiagnoseBenchOptions diagnosis;
 };
 

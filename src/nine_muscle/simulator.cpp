@@ -135,7 +135,7 @@ struct NineMuscleSimulator::Impl {
   long rhs_evals = 0, jac_evals = 0;
 
   explicit Impl(const SimulationOptions& o) : opt(o) {
-    if (!(opt.rtol > 0) || !(opt.atol > 0) || !(opt.chain_atol_scale > 0) || opt.max_steps <= 0 ||
+    if (!(opt.rtol > 0) || !(opt.atol > 0) || !(opt.chain_atol_scale > 0) || !(opt.chain_velocity_atol_scale > 0) || opt.max_steps <= 0 ||
         opt.max_switches <= 0 || opt.max_order < 1 || opt.max_order > 5)
       throw std::invalid_argument("nine_muscle::SimulationOptions: tolerances, scales and limits must be positive, "
                                   "max_order 1..5");
@@ -167,7 +167,8 @@ struct NineMuscleSimulator::Impl {
     double* a = N_VGetArrayPointer(atol);
     a[0] = opt.atol;
     a[1] = opt.atol;
-    for (int i = 2; i < nstate; ++i) a[i] = opt.atol * opt.chain_atol_scale;
+    for (int i = 2; i < nstate; ++i)
+      a[i] = opt.atol * ((i - 2) % chain_states < 4 ? opt.chain_atol_scale : opt.chain_velocity_atol_scale);
     cvode = check_ptr(CVodeCreate(CV_BDF, ctx), "CVodeCreate");
     check_flag(CVodeInit(cvode, &Impl::rhs_cb, t0, y), "CVodeInit");
     check_flag(CVodeSetUserData(cvode, this), "CVodeSetUserData");

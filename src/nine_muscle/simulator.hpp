@@ -24,7 +24,8 @@ struct SimulationOptions {
   double atol = 1e-10;
   long max_steps = 200000;  ///< CVODE steps allowed for one simulation, > 0
   long max_switches = 100000;  ///< slack/taut switches allowed for one simulation, > 0
-  double chain_atol_scale = 1e-2;  ///< [m/rad], > 0
+  double chain_atol_scale = 1e-2;  ///< [m/rad], > 0: atol of u1..u4 = atol * this
+  double chain_velocity_atol_scale = 1e-2;  ///< [m/rad], > 0: atol of u1'..u4' = atol * this
   /// Largest BDF order, 1..5. 3: the default chains' tendon modes (damping ratio 0.1,
   /// eigenvalues 84 deg from the negative real axis) lie outside the stability sectors of
   /// BDF4 (73 deg) and BDF5 (52 deg) but inside BDF3's (86 deg); with 5, CVODE's error test
