@@ -44,7 +44,7 @@ MuscleData read_muscle_data(const std::string& path);
 
 /// The repository's data file: $ARMFIT_DATA_DIR/elbow-nine-muscles.yaml when that variable
 /// is set, else the source tree's data/ when it exists (a build tree), else the installed
-/// copy under <prefix>/share/armfit/.
+/// copy under PREFIX/share/armfit/ (the install prefix).
 std::string default_muscle_data_path();
 
 }  // namespace armfit::nine_muscle
