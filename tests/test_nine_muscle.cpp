@@ -405,3 +405,32 @@ TEST_CASE("nine-muscle simulator: CVODE against fixed-step RK4 with event locati
   CHECK(r.switches == ref.switches);
   CHECK(worst < 1e-6);
 }
+
+TEST_CASE("nine-muscle model of a subject: inertia, gravity and borders from the subject", "[nine_muscle]") {
+  armfit::Subject s;
+  s.arm = armfit::ArmGeometry<double>{};
+  s.arm.m_arm = 1.6;
+  s.arm.d_arm = 0.17;
+  s.arm.d_load = 0.35;
+  s.arm.l_arm = 0.45;
+  s.limits = {150 * deg, 50 * deg};
+  s.J_listed[1.0] = 0.21;
+  const nm::NineMuscleModel m =
+      nm::make_nine_muscle_model(data(), s, armfit::Experiment::extension_vertical, 1.0, nm::NinePassiveParams{});
+  CHECK(m.J_y == 0.21);
+  // Journal theta is the included angle: the borders at alpha = pi - theta.
+  CHECK(m.ligament.alpha_min == Approx(30 * deg));
+  CHECK(m.ligament.alpha_max == Approx(130 * deg));
+  // Hanging upper arm, forearm horizontal (alpha = 90 deg): gravity extends it with nearly the
+  // full moment (m_arm d_arm + m_load d_load) g (the data's centre of mass lies 2 deg off
+  // perpendicular to k only through the axis tilt).
+  const double full = (1.6 * 0.17 + 1.0 * 0.35) * s.gravity;
+  const double tau = nm::gravity_moment(m, 90 * deg);
+  CHECK(tau < 0);
+  CHECK(-tau == Approx(full).epsilon(0.01));
+  // Horizontal upper arm (experiment 2): the forearm hangs at alpha = 90 deg, no moment there.
+  const nm::NineMuscleModel m2 =
+      nm::make_nine_muscle_model(data(), s, armfit::Experiment::flexion_horizontal, 1.0, nm::NinePassiveParams{});
+  CHECK(std::fabs(nm::gravity_moment(m2, 90 * deg)) < 0.01 * full);
+  CHECK(nm::gravity_moment(m2, 60 * deg) > 0);  // below the hanging position it flexes
+}
