@@ -18,6 +18,7 @@
 #include "io/input_error.hpp"
 #include "nine_muscle/muscle_data.hpp"
 #include "nine_muscle/muscle_set.hpp"
+#include "nine_muscle/block_arrow_solver.hpp"
 #include "nine_muscle/simulator.hpp"
 
 namespace nm = armfit::nine_muscle;
@@ -174,7 +175,7 @@ TEST_CASE("nine-muscle default chain: the derivation's numbers", "[nine_muscle]"
   CHECK(1 / (1 / c.K[1] + 1 / c.K[2] + 1 / c.K[3]) == Approx(k_m));
   CHECK(1 / (1 / c.K[0] + 1 / c.K[4]) == Approx(k_t));
   CHECK(1 / (1 / c.L[1] + 1 / c.L[2] + 1 / c.L[3]) == Approx(2e-4 * 624.3 / 0.1138));
-  CHECK(c.L[0] / (2 * std::sqrt(c.K[0] * c.m[1])) == Approx(0.1));
+  CHECK(c.L[0] / (2 * std::sqrt(c.K[0] * c.m[1])) == Approx(1.0));
   CHECK_THROWS_AS(nm::default_chain(mu, 0.0, 2e-4), std::invalid_argument);
 }
 
@@ -370,6 +371,7 @@ TEST_CASE("nine-muscle energy: conserved without dampers through slack/taut swit
   nm::SimulationOptions opt;
   opt.rtol = 1e-11;
   opt.atol = 1e-12;
+  opt.force_tol = 0;  // every state by rtol
   opt.max_steps = 2000000;
   opt.max_order = 5;  // at this tolerance the steps resolve the undamped chain modes (about 4e5 steps)
   const std::vector<double> t = grid(2.0, 200);
@@ -394,6 +396,7 @@ TEST_CASE("nine-muscle simulator: CVODE against fixed-step RK4 with event locati
   nm::SimulationOptions opt;
   opt.rtol = 1e-10;
   opt.atol = 1e-12;
+  opt.force_tol = 0;  // every state by rtol
   opt.max_steps = 2000000;
   const nm::SimulationResult r = nm::simulate(m, st, t, opt);
   const Rk4Result ref = rk4_reference(m, st, t, 1e-5);
@@ -433,4 +436,49 @@ TEST_CASE("nine-muscle model of a subject: inertia, gravity and borders from the
       nm::make_nine_muscle_model(data(), s, armfit::Experiment::flexion_horizontal, 1.0, nm::NinePassiveParams{});
   CHECK(std::fabs(nm::gravity_moment(m2, 90 * deg)) < 0.01 * full);
   CHECK(nm::gravity_moment(m2, 60 * deg) > 0);  // below the hanging position it flexes
+}
+
+TEST_CASE("nine-muscle block-arrow solver: the Newton matrix solved as a dense LU solves it", "[nine_muscle]") {
+  // M = I - gamma J at a moving state with both modes and internal forces: every entry of the arrow set.
+  const nm::NineMuscleModel m = nm::make_nine_muscle_model(data(), nm::NinePassiveParams{}, M_PI / 4, 0.2);
+  const nm::Start st = kicked_start(m, 70 * deg, 3.0);
+  const nm::SimulationResult sim = nm::simulate(m, st, {0.0, 0.05});
+  const std::vector<double>& y = sim.y.back();
+  std::vector<char> taut(m.muscles.size());
+  for (std::size_t i = 0; i < taut.size(); ++i) taut[i] = static_cast<char>(i % 2);
+  nm::Inputs<double> in;
+  const auto n = static_cast<Eigen::Index>(y.size());
+  Eigen::MatrixXd J(n, n);  // column-major, as SUNDIALS' dense matrix
+  nm::rhs_jacobian(m, st.l0.data(), taut.data(), y.data(), in, J.data());
+  for (double gamma : {1e-5, 1e-3, 0.1}) {
+    const Eigen::MatrixXd M = Eigen::MatrixXd::Identity(n, n) - gamma * J;
+    Eigen::VectorXd b(n);
+    for (Eigen::Index i = 0; i < n; ++i) b(i) = std::sin(1.0 + 0.7 * static_cast<double>(i));
+    const Eigen::VectorXd dense = M.partialPivLu().solve(b);
+    Eigen::VectorXd x(n);
+    REQUIRE(nm::block_arrow_solve(static_cast<int>(m.muscles.size()), M.data(), b.data(), x.data()));
+    CHECK((x - dense).norm() <= 1e-12 * dense.norm());
+    CHECK((M * x - b).norm() <= 1e-12 * b.norm());
+  }
+  // A singular matrix is refused, not solved.
+  const Eigen::MatrixXd Z = Eigen::MatrixXd::Zero(n, n);
+  Eigen::VectorXd b = Eigen::VectorXd::Ones(n), x(n);
+  CHECK_FALSE(nm::block_arrow_solve(static_cast<int>(m.muscles.size()), Z.data(), b.data(), x.data()));
+}
+
+TEST_CASE("nine-muscle simulator: the block-arrow and the dense solver give the same fall", "[nine_muscle]") {
+  const nm::NineMuscleModel m = nm::make_nine_muscle_model(data(), nm::NinePassiveParams{}, 0.0, 0.0);
+  const nm::Start st = nm::relaxed_start(m, 90 * deg);
+  const std::vector<double> t = grid(2.0, 200);
+  nm::SimulationOptions arrow;
+  nm::SimulationOptions dense;
+  dense.linear_solver = nm::LinearSolver::dense;
+  const nm::SimulationResult a = nm::simulate(m, st, t, arrow);
+  const nm::SimulationResult d = nm::simulate(m, st, t, dense);
+  double worst = 0;
+  for (std::size_t k = 0; k < t.size(); ++k) worst = std::max(worst, std::fabs(a.y[k][0] - d.y[k][0]));
+  // Both solve the same Newton systems to rounding: the steps may differ where rounding tips an
+  // error test, the trajectories only within the tolerance.
+  CHECK(worst <= 1e-5);
+  CHECK(std::abs(a.steps - d.steps) <= a.steps / 10);
 }

@@ -26,6 +26,7 @@ void run_nine_muscle_benchmark(int runs) {
   nm::SimulationOptions tight;
   tight.rtol = 1e-11;
   tight.atol = 1e-13;
+  tight.force_tol = 0;
   tight.max_steps = 10000000;
   const nm::SimulationResult ref = nm::simulate(model, start, grid, tight);
 
@@ -34,18 +35,25 @@ void run_nine_muscle_benchmark(int runs) {
              model.muscles.size(), model.state_size(), runs);
   fmt::print("reference rtol {:g} atol {:g}: {} steps, {} switches; alpha(2 s) = {:.6f} deg\n", tight.rtol,
              tight.atol, ref.steps, ref.switches, ref.y.back()[0] * 180 / M_PI);
-  fmt::print("  {:>7} {:>7} {:>5} {:>10} {:>7} {:>7} {:>6} {:>8} {:>12}\n", "rtol", "atol", "q", "us/run", "steps",
-             "rhs", "jac", "switches", "max|da| rad");
+  fmt::print("  {:>7} {:>7} {:>9} {:>3} {:>6} {:>10} {:>7} {:>7} {:>6} {:>7} {:>8} {:>12}\n", "rtol", "atol",
+             "force_tol", "q", "solver", "us/run", "steps", "rhs", "jac", "setups", "switches", "max|da| rad");
   struct Choice {
-    double rtol, atol;
+    double rtol, atol, force_tol;
     int q;
+    nm::LinearSolver solver;
   };
-  const Choice choices[] = {{1e-8, 1e-10, 3}, {1e-6, 1e-8, 3}, {1e-6, 1e-8, 5}, {1e-5, 1e-7, 3}, {1e-6, 1e-6, 3}};
+  // The default first; then the same with the dense solver (same steps, the linear algebra's
+  // share), rtol for every state (force_tol 0), and tighter force tolerances.
+  const nm::LinearSolver arrow = nm::LinearSolver::block_arrow, dense = nm::LinearSolver::dense;
+  const Choice choices[] = {{1e-5, 1e-8, 1e-4, 5, arrow}, {1e-5, 1e-8, 1e-4, 5, dense}, {1e-6, 1e-8, 0, 3, arrow},
+                            {1e-6, 1e-8, 0, 5, arrow},    {1e-6, 1e-8, 1e-5, 5, arrow}, {1e-7, 1e-9, 1e-6, 5, arrow}};
   for (const Choice& c : choices) {
     nm::SimulationOptions o;
     o.rtol = c.rtol;
     o.atol = c.atol;
+    o.force_tol = c.force_tol;
     o.max_order = c.q;
+    o.linear_solver = c.solver;
     nm::NineMuscleSimulator sim(o);
     nm::SimulationResult r = sim.simulate(model, start, grid);  // warm-up
     std::vector<double> us;
@@ -58,8 +66,9 @@ void run_nine_muscle_benchmark(int runs) {
     std::sort(us.begin(), us.end());
     double err = 0;
     for (std::size_t k = 0; k < grid.size(); ++k) err = std::max(err, std::fabs(r.y[k][0] - ref.y[k][0]));
-    fmt::print("  {:>7g} {:>7g} {:>5} {:>10.0f} {:>7} {:>7} {:>6} {:>8} {:>12.2e}\n", c.rtol, c.atol, c.q,
-               us[us.size() / 2], r.steps, r.rhs_evals, r.jac_evals, r.switches, err);
+    fmt::print("  {:>7g} {:>7g} {:>9g} {:>3} {:>6} {:>10.0f} {:>7} {:>7} {:>6} {:>7} {:>8} {:>12.2e}\n", c.rtol,
+               c.atol, c.force_tol, c.q, c.solver == arrow ? "arrow" : "dense", us[us.size() / 2], r.steps,
+               r.rhs_evals, r.jac_evals, r.linear_setups, r.switches, err);
   }
 }
 

@@ -22,7 +22,7 @@ ChainParams default_chain(const MuscleSpec& mu, double kappa, double eta) {
   ChainParams c;
   c.m = {M / 8, M / 4, M / 4, M / 4, M / 8};
   c.K = {2 * k_t, 3 * k_m, 3 * k_m, 3 * k_m, 2 * k_t};
-  const double L_t = 0.1 * 2 * std::sqrt(c.K[0] * c.m[1]);
+  const double L_t = 2 * std::sqrt(c.K[0] * c.m[1]);  // damping ratio 1 (see muscle_set.hpp)
   c.L = {L_t, 3 * b_m, 3 * b_m, 3 * b_m, L_t};
   return c;
 }

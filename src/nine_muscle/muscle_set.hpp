@@ -33,7 +33,9 @@ struct NinePassiveParams {
 ///   belly k_m = kappa F_max / l_opt, b_m = eta F_max / l_opt, split into three equal
 ///   Kelvin-Voigt parts in series: K1 = K2 = K3 = 3 k_m, L1 = L2 = L3 = 3 b_m;
 ///   tendon k_t = 35 F_max / max(l_ts, 0.01 m) in two halves: K0 = K4 = 2 k_t;
-///   L0 = L4 = 0.1 * 2 sqrt(K0 m1) (damping ratio 0.1 of the tendon end mass).
+///   L0 = L4 = 2 sqrt(K0 m1) (the tendon end mass critically damped: its 400-600 Hz mode is an
+///   artefact of lumping the muscle into five masses that nothing measures; lightly damped, it
+///   rings after every jerk and limits the integrator to BDF3 and small steps).
 /// Throws std::invalid_argument for kappa <= 0, eta < 0 or a muscle without F_max, l_opt.
 ChainParams default_chain(const MuscleSpec& m, double kappa, double eta);
 

@@ -1,4 +1,5 @@
 #include "nine_muscle/simulator.hpp"
+#include "nine_muscle/block_arrow_solver.hpp"
 
 #include <Eigen/Core>
 #include <unsupported/Eigen/AutoDiff>
@@ -133,9 +134,22 @@ struct NineMuscleSimulator::Impl {
   std::exception_ptr callback_error;
   std::string last_message;
   long rhs_evals = 0, jac_evals = 0;
+  std::vector<double> chain_tol;  // per state: absolute tolerance of a chain state (force_tol > 0)
+
+  // Error weights (CVodeWFtolerances): alpha, alpha' as with rtol and atol; each chain state
+  // by the force its error would put on the elements it joins.
+  static int ewt_cb(N_Vector yv, N_Vector ewt, void* ud) noexcept {
+    auto* self = static_cast<Impl*>(ud);
+    const double* yy = N_VGetArrayPointer(yv);
+    double* w = N_VGetArrayPointer(ewt);
+    const long len = N_VGetLength(yv);
+    for (long i = 0; i < 2; ++i) w[i] = 1.0 / (self->opt.rtol * std::abs(yy[i]) + self->opt.atol);
+    for (long i = 2; i < len; ++i) w[i] = 1.0 / self->chain_tol[static_cast<std::size_t>(i)];
+    return 0;
+  }
 
   explicit Impl(const SimulationOptions& o) : opt(o) {
-    if (!(opt.rtol > 0) || !(opt.atol > 0) || !(opt.chain_atol_scale > 0) || !(opt.chain_velocity_atol_scale > 0) || opt.max_steps <= 0 ||
+    if (!(opt.rtol > 0) || !(opt.atol > 0) || !(opt.force_tol >= 0) || !(opt.chain_atol_scale > 0) || !(opt.chain_velocity_atol_scale > 0) || opt.max_steps <= 0 ||
         opt.max_switches <= 0 || opt.max_order < 1 || opt.max_order > 5)
       throw std::invalid_argument("nine_muscle::SimulationOptions: tolerances, scales and limits must be positive, "
                                   "max_order 1..5");
@@ -173,11 +187,15 @@ struct NineMuscleSimulator::Impl {
     check_flag(CVodeInit(cvode, &Impl::rhs_cb, t0, y), "CVodeInit");
     check_flag(CVodeSetUserData(cvode, this), "CVodeSetUserData");
     check_flag(CVodeSetErrHandlerFn(cvode, &Impl::error_handler, this), "CVodeSetErrHandlerFn");
-    check_flag(CVodeSVtolerances(cvode, opt.rtol, atol), "CVodeSVtolerances");
+    if (opt.force_tol > 0)
+      check_flag(CVodeWFtolerances(cvode, &Impl::ewt_cb), "CVodeWFtolerances");
+    else
+      check_flag(CVodeSVtolerances(cvode, opt.rtol, atol), "CVodeSVtolerances");
     check_flag(CVodeSetMaxNumSteps(cvode, opt.max_steps), "CVodeSetMaxNumSteps");
     check_flag(CVodeSetMaxOrd(cvode, opt.max_order), "CVodeSetMaxOrd");
     A = check_ptr(SUNDenseMatrix(len, len, ctx), "SUNDenseMatrix");
-    ls = check_ptr(SUNLinSol_Dense(y, A, ctx), "SUNLinSol_Dense");
+    ls = opt.linear_solver == LinearSolver::dense ? check_ptr(SUNLinSol_Dense(y, A, ctx), "SUNLinSol_Dense")
+                                                  : block_arrow_linear_solver(nm, ctx);
     check_flag(CVodeSetLinearSolver(cvode, ls, A), "CVodeSetLinearSolver");
     check_flag(CVodeSetJacFn(cvode, &Impl::jac_cb), "CVodeSetJacFn");
     check_flag(CVodeRootInit(cvode, nm, &Impl::root_cb), "CVodeRootInit");
@@ -228,7 +246,7 @@ struct NineMuscleSimulator::Impl {
     auto* self = static_cast<Impl*>(ud);
     try {
       const double* yy = N_VGetArrayPointer(yv);
-      for (std::size_t i = 0; i < self->model->muscles.size(); ++i) g[i] = slack_function(*self->model, self->l0, yy, i);
+      slack_functions(*self->model, self->l0, yy, g);
       return 0;
     } catch (...) {
       self->callback_error = std::current_exception();
@@ -257,6 +275,13 @@ struct NineMuscleSimulator::Impl {
     long steps = 0;
     check_flag(CVodeGetNumSteps(cvode, &steps), "CVodeGetNumSteps");
     r.steps += steps;
+    long setups = 0, error_fails = 0, newton_fails = 0;
+    check_flag(CVodeGetNumLinSolvSetups(cvode, &setups), "CVodeGetNumLinSolvSetups");
+    check_flag(CVodeGetNumErrTestFails(cvode, &error_fails), "CVodeGetNumErrTestFails");
+    check_flag(CVodeGetNumNonlinSolvConvFails(cvode, &newton_fails), "CVodeGetNumNonlinSolvConvFails");
+    r.linear_setups += setups;
+    r.error_test_failures += error_fails;
+    r.newton_failures += newton_fails;
   }
 
   [[noreturn]] void fail(int flag, double t) {
@@ -280,6 +305,18 @@ struct NineMuscleSimulator::Impl {
       if (!std::isfinite(v)) throw std::invalid_argument("nine_muscle::simulate: non-finite start state");
 
     model = &m;
+    if (opt.force_tol > 0) {
+      chain_tol.assign(static_cast<std::size_t>(nstate), 0.0);
+      for (std::size_t i = 0; i < nm; ++i) {
+        const ChainParams& c = m.muscles[i].chain;
+        for (int j = 1; j <= 4; ++j) {
+          const double K = std::max(c.K[j - 1], c.K[j]);
+          const double tol_u = opt.force_tol / K;
+          chain_tol[2 + chain_states * i + (j - 1)] = tol_u;
+          chain_tol[2 + chain_states * i + 4 + (j - 1)] = tol_u * std::sqrt(K / c.m[j]);
+        }
+      }
+    }
     l0 = st.l0.data();
     taut = st.taut;
     root_dir.assign(nm, 0);

@@ -16,21 +16,32 @@
 
 namespace armfit::nine_muscle {
 
+/// The Newton matrix's solver: block elimination of its arrow structure (O(n) per
+/// factorisation, block_arrow_solver.hpp) or SUNDIALS' dense LU (O(n^3); the cross-check).
+enum class LinearSolver { block_arrow, dense };
+
+/// Tolerances and limits of one simulation. The defaults are for fitting free falls: the
+/// angle to about 1e-5 rad over 2 s (a tenth of the recordings' noise; docs/nine-muscle-model.md
+/// measures it against a reference at rtol 1e-11).
 struct SimulationOptions {
-  double rtol = 1e-8;       ///< relative tolerance, > 0
-  /// Absolute tolerance, > 0, of alpha [rad] and alpha' [rad/s]; the chain states get
-  /// atol * chain_atol_scale (u1..u4 [m], u1'..u4' [m/s]): a displacement of a moment arm
-  /// (~1e-2 m/rad) times the angle tolerance.
-  double atol = 1e-10;
+  double rtol = 1e-5;       ///< relative tolerance of alpha and alpha', > 0
+  double atol = 1e-8;       ///< absolute tolerance of alpha [rad] and alpha' [rad/s], > 0
+  /// The chain states' tolerance as the force its error puts on the elements a mass joins [N]:
+  /// u_j gets force_tol / max(K_{j-1}, K_j), u_j' that times the element's rate
+  /// sqrt(max(K)/m_j); pure absolute (CVodeWFtolerances). A state's error matters by the force
+  /// it makes, and the stiff tendon turns 1e-9 m into 4e-4 N while a belly part needs 1e-6 m for
+  /// the same. 0: the chain states get rtol with atol * chain_atol_scale (SVtolerances).
+  double force_tol = 1e-4;
   long max_steps = 200000;  ///< CVODE steps allowed for one simulation, > 0
   long max_switches = 100000;  ///< slack/taut switches allowed for one simulation, > 0
-  double chain_atol_scale = 1e-2;  ///< [m/rad], > 0: atol of u1..u4 = atol * this
-  double chain_velocity_atol_scale = 1e-2;  ///< [m/rad], > 0: atol of u1'..u4' = atol * this
-  /// Largest BDF order, 1..5. 3: the default chains' tendon modes (damping ratio 0.1,
-  /// eigenvalues 84 deg from the negative real axis) lie outside the stability sectors of
-  /// BDF4 (73 deg) and BDF5 (52 deg) but inside BDF3's (86 deg); with 5, CVODE's error test
-  /// keeps failing on them (docs/nine-muscle-model.md: 5090 against 2907 steps).
-  int max_order = 3;
+  double chain_atol_scale = 1e-2;  ///< [m/rad], > 0: with force_tol = 0, atol of u1..u4 = atol * this
+  double chain_velocity_atol_scale = 1e-2;  ///< [m/rad], > 0: with force_tol = 0, atol of u1'..u4' = atol * this
+  /// Largest BDF order, 1..5. BDF4 and BDF5 are stable only within 73 and 52 deg of the negative
+  /// real axis: fine for the default chains, whose tendon-mass modes are critically damped,
+  /// not for lightly damped chains (with tendon damping ratio 0.1 the modes are 84 deg off the
+  /// axis and order 3 is the highest that steps past them; docs/nine-muscle-model.md).
+  int max_order = 5;
+  LinearSolver linear_solver = LinearSolver::block_arrow;
 };
 
 struct ExternalInputs {
@@ -43,6 +54,9 @@ struct SimulationResult {
   std::vector<std::vector<double>> y;   ///< full state at each output time
   std::vector<std::vector<char>> taut;  ///< modes at each output time
   long steps = 0, rhs_evals = 0, jac_evals = 0, switches = 0;
+  long linear_setups = 0;        ///< factorisations of the Newton matrix (CVODE's lsetup calls)
+  long error_test_failures = 0;  ///< steps rejected by the local error test
+  long newton_failures = 0;      ///< steps rejected because Newton's iteration did not converge
   long grazings = 0;                    ///< roots rejected as a grazing touch of zero (mode kept)
   std::vector<double> switch_times;     ///< time of each switch [s]
 };

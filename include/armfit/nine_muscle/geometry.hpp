@@ -52,19 +52,31 @@ Vec3<typename detail::ProductScalar<T, U>::type> cross(const Vec3<T>& a, const V
   return Vec3<R>{R(a[1] * b[2]) - R(a[2] * b[1]), R(a[2] * b[0]) - R(a[0] * b[2]), R(a[0] * b[1]) - R(a[1] * b[0])};
 }
 
+/// cos(alpha) and sin(alpha) of the flexion angle, computed once for every point of every path.
+template <typename T>
+struct Rotation {
+  T c, s;
+  explicit Rotation(const T& alpha) {
+    using std::cos;
+    using std::sin;
+    c = cos(alpha);
+    s = sin(alpha);
+  }
+};
+
 /// Rodrigues' rotation of p (forearm frame) by angle alpha [rad] about the unit axis k:
 /// R p = p cos(alpha) + (k x p) sin(alpha) + k (k . p)(1 - cos(alpha)).
 template <typename T>
-Vec3<T> rotate(const Vec3<double>& k, const T& alpha, const Vec3<double>& p) {
-  using std::cos;
-  using std::sin;
-  const T c = cos(alpha);
-  const T s = sin(alpha);
+Vec3<T> rotate(const Vec3<double>& k, const Rotation<T>& rot, const Vec3<double>& p) {
   const Vec3<double> kxp = cross(k, p);
   const double kp = dot(k, p);
   Vec3<T> r;
-  for (int i = 0; i < 3; ++i) r[i] = T(p[i]) * c + T(kxp[i]) * s + T(k[i] * kp) * (T(1) - c);
+  for (int i = 0; i < 3; ++i) r[i] = T(p[i]) * rot.c + T(kxp[i]) * rot.s + T(k[i] * kp) * (T(1) - rot.c);
   return r;
+}
+template <typename T>
+Vec3<T> rotate(const Vec3<double>& k, const T& alpha, const Vec3<double>& p) {
+  return rotate(k, Rotation<T>(alpha), p);
 }
 
 /// One point of a muscle path: coordinates in the humerus-elbow frame for a point on the
@@ -88,14 +100,14 @@ struct PathState {
 /// with u = (b - a)/s, p' = k x p and p'' = k x (k x p) for a rotated forearm point, 0 for a
 /// humerus point. Analytic, so exact for any scalar type T (an AD type differentiates it).
 template <typename T>
-PathState<T> path_state(const std::vector<PathPoint>& path, const Vec3<double>& k, const T& alpha) {
+PathState<T> path_state(const std::vector<PathPoint>& path, const Vec3<double>& k, const Rotation<T>& rot) {
   using std::sqrt;
   PathState<T> out{T(0), T(0), T(0)};
   Vec3<T> a{}, a1{}, a2{};
   for (std::size_t n = 0; n < path.size(); ++n) {
     Vec3<T> b{}, b1{}, b2{};
     if (path[n].on_forearm) {
-      b = rotate(k, alpha, path[n].p);
+      b = rotate(k, rot, path[n].p);
       b1 = cross(k, b);
       b2 = cross(k, b1);
     } else {
@@ -120,6 +132,10 @@ PathState<T> path_state(const std::vector<PathPoint>& path, const Vec3<double>& 
     a2 = b2;
   }
   return out;
+}
+template <typename T>
+PathState<T> path_state(const std::vector<PathPoint>& path, const Vec3<double>& k, const T& alpha) {
+  return path_state(path, k, Rotation<T>(alpha));
 }
 
 }  // namespace armfit::nine_muscle

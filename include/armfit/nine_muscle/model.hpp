@@ -76,6 +76,12 @@ struct Inputs {
 
 /// Gravity moment about k [N m] and its potential [J] at alpha.
 template <typename T>
+T gravity_moment(const NineMuscleModel& m, const Rotation<T>& rot) {
+  const Vec3<T> p = rotate(m.k, rot, m.mass_moment);
+  const Vec3<T> g{T(m.gravity[0]), T(m.gravity[1]), T(m.gravity[2])};
+  return dot(m.k, cross(p, g));
+}
+template <typename T>
 T gravity_moment(const NineMuscleModel& m, const T& alpha) {
   const Vec3<T> p = rotate(m.k, alpha, m.mass_moment);
   const Vec3<T> g{T(m.gravity[0]), T(m.gravity[1]), T(m.gravity[2])};
@@ -111,9 +117,10 @@ Torques<T> rhs(const NineMuscleModel& m, const double* l0, const char* taut, con
   Torques<T> tq;
   tq.J_eff = T(m.J_y);
   const InternalForces<T> none{T(0), T(0), T(0), T(0), T(0)};
+  const Rotation<T> rot(alpha);
   for (std::size_t i = 0; i < m.muscles.size(); ++i) {
     const MuscleSpec& mu = m.muscles[i];
-    const PathState<T> ps = path_state(mu.path, m.k, alpha);
+    const PathState<T> ps = path_state(mu.path, m.k, rot);
     const T u0 = ps.l - T(l0[i]);
     const T u0dot = ps.dl * omega;
     const T* s = y + 2 + chain_states * i;
@@ -123,7 +130,7 @@ Torques<T> rhs(const NineMuscleModel& m, const double* l0, const char* taut, con
     tq.insertion -= T(mu.chain.m[0]) * ps.dl * ps.d2l * omega * omega;
     tq.J_eff += T(mu.chain.m[0]) * ps.dl * ps.dl;
   }
-  tq.gravity = gravity_moment(m, alpha);
+  tq.gravity = gravity_moment(m, rot);
   tq.ligament = ligament_moment(m.ligament, alpha);
   tq.damping = -T(m.b_arm) * omega;
   tq.external = in.M_ext;
@@ -138,6 +145,16 @@ template <typename T>
 T slack_function(const NineMuscleModel& m, const double* l0, const T* y, std::size_t i) {
   const PathState<T> ps = path_state(m.muscles[i].path, m.k, y[0]);
   return tendon_force(m.muscles[i].chain, y + 2 + chain_states * i, ps.l - T(l0[i]), ps.dl * y[1]);
+}
+
+/// All switching functions at once, g[i] = slack_function(m, l0, y, i), with one cos/sin of alpha.
+template <typename T>
+void slack_functions(const NineMuscleModel& m, const double* l0, const T* y, T* g) {
+  const Rotation<T> rot(y[0]);
+  for (std::size_t i = 0; i < m.muscles.size(); ++i) {
+    const PathState<T> ps = path_state(m.muscles[i].path, m.k, rot);
+    g[i] = tendon_force(m.muscles[i].chain, y + 2 + chain_states * i, ps.l - T(l0[i]), ps.dl * y[1]);
+  }
 }
 
 /// Total mechanical energy [J]: the forearm's kinetic energy with the insertion masses,
