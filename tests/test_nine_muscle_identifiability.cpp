@@ -2,6 +2,8 @@
 // identifiability.hpp) and the reduction to the two-muscle model (reduction.hpp).
 #include <catch2/catch.hpp>
 #include <cmath>
+#include <cstdlib>
+#include <fstream>
 #include <string>
 #include <vector>
 
@@ -317,4 +319,34 @@ TEST_CASE("Identifiability: two muscles of identical geometry and chain cannot b
   CHECK(direction_se(f, dk).marginal == Approx(f.prior_sd).epsilon(1e-3));
   // The smallest eigenvalues are that small too, and the FIM code finds those directions.
   CHECK(f.directions.back().eigenvalue < 1e-8 * lmax);
+}
+
+// Not a test: the runs behind docs/nine-muscle-identifiability.md and nine-muscle-reduction.md
+// (hidden; run it by its tag, a few minutes on 2 threads). Writes into $ARMFIT_STUDY_OUT (or
+// the working folder) identifiability_defaults.{json,md}, identifiability_mapped.{json,md},
+// reduction_P1.{json,md}; tools/nine_muscle_identifiability_figures.py draws the figures.
+TEST_CASE("nine-muscle identifiability study and reduction on P1 (the docs' runs)", "[.nine_muscle_study]") {
+  const char* env = std::getenv("ARMFIT_STUDY_OUT");
+  const std::string dir = env ? env : ".";
+  const auto write = [&](const std::string& name, const std::string& text) {
+    std::ofstream(dir + "/" + name) << text;
+  };
+  const ReductionComparison rc = compare_reduction(data(), std::string(ARMFIT_SOURCE_DIR) + "/data/P1.yaml");
+  write("reduction_P1.json", rc.to_json());
+  write("reduction_P1.md", rc.to_markdown());
+  ReductionOptions table3;
+  table3.fit_two_muscle = false;
+  const ReductionComparison rt = compare_reduction(data(), std::string(ARMFIT_SOURCE_DIR) + "/data/P1.yaml", {}, table3);
+  write("reduction_P1_table3.md", rt.to_markdown());
+  StudyOptions o;
+  o.threads = 2;
+  const IdentifiabilityReport a = study_identifiability(data(), p1(), o);
+  write("identifiability_defaults.json", a.to_json());
+  write("identifiability_defaults.md", a.to_markdown());
+  o.nominal = rc.nine.params;
+  o.natural_length_start = true;
+  const IdentifiabilityReport b = study_identifiability(data(), p1(), o);
+  write("identifiability_mapped.json", b.to_json());
+  write("identifiability_mapped.md", b.to_markdown());
+  CHECK(a.journal.fisher.rank > 0);
 }
