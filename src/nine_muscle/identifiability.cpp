@@ -6,6 +6,7 @@
 #include <cmath>
 #include <cstdio>
 #include <exception>
+#include <limits>
 #include <nlohmann/json.hpp>
 #include <sstream>
 #include <stdexcept>
@@ -94,6 +95,24 @@ nlohmann::json directions_json(const std::vector<FisherDirection>& v) {
 }
 
 nlohmann::json se_json(double x) { return std::isfinite(x) ? nlohmann::json(x) : nlohmann::json(nullptr); }
+
+// 1/sqrt(smallest eigenvalue) of the 2 x 2 information of the coordinates along a and b.
+double pair_se(const FisherAnalysis& f, const std::vector<double>& a, const std::vector<double>& b) {
+  const std::size_t n = f.size();
+  double aa = 0, ab = 0, bb = 0;
+  for (std::size_t i = 0; i < n; ++i)
+    for (std::size_t j = 0; j < n; ++j) {
+      aa += a[i] * f.F(i, j) * a[j];
+      ab += a[i] * f.F(i, j) * b[j];
+      bb += b[i] * f.F(i, j) * b[j];
+    }
+  const double tr = aa + bb, det = aa * bb - ab * ab;
+  const double lmin = 0.5 * tr - std::sqrt(std::max(0.0, 0.25 * tr * tr - det));
+  // lmin by the stable form det / lmax (the difference above cancels).
+  const double lmax = 0.5 * tr + std::sqrt(std::max(0.0, 0.25 * tr * tr - det));
+  const double l = lmax > 0 ? std::max(0.0, det / lmax) : std::max(0.0, lmin);
+  return l > 0 ? 1.0 / std::sqrt(l) : std::numeric_limits<double>::infinity();
+}
 
 std::string se_text(double x) {
   if (!std::isfinite(x)) return "inf";
@@ -365,6 +384,8 @@ IdentifiabilityReport study_identifiability(const MuscleData& d, const Subject& 
       for (std::size_t j = 0; j < diff.size(); ++j) diff[j] = st.a[j] / na - st.b[j] / nb;
       st.se = direction_se(rep.journal.fisher, diff);
       st.se_all = direction_se(rep.all, diff);
+      st.se_pair = pair_se(rep.journal.fisher, st.a, st.b);
+      st.se_pair_all = pair_se(rep.all, st.a, st.b);
       rep.separation.push_back(std::move(st));
     }
   rep.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
@@ -398,11 +419,16 @@ std::string IdentifiabilityReport::to_markdown() const {
       << (step_check.empty() ? std::string("-") : fmt("%.2e", step_check[j])) << " |\n";
   if (rank_check >= 0) o << "\nRank with the second step: " << rank_check << ".\n";
   o << "\n### Sec. 7.1: parallel muscles\n\n"
-    << "| pair | column angle [deg] | SE of the difference, conditional | marginal | with all extras, conditional | marginal |\n"
+    << "Column angle: between the two sensitivity columns (journal protocol). Pair alone: SE of the weaker combination of "
+       "the two with every other parameter known. Difference: SE of log a - log b, marginal (all 21 estimated, weak "
+       "prior SD "
+    << journal.fisher.prior_sd << "). Log units; determined below " << journal.fisher.se_threshold << ".\n\n"
+    << "| pair | column angle [deg] | pair alone: SE | difference: marginal SE | all protocols: pair alone | "
+       "all protocols: difference |\n"
     << "|---|---|---|---|---|---|\n";
   for (const SeparationTest& st : separation)
-    o << "| " << st.name << " | " << fmt("%.3g", st.angle_deg) << " | " << se_text(st.se.conditional) << " | "
-      << se_text(st.se.marginal) << " | " << se_text(st.se_all.conditional) << " | " << se_text(st.se_all.marginal) << " |\n";
+    o << "| " << st.name << " | " << fmt("%.3g", st.angle_deg) << " | " << se_text(st.se_pair) << " | "
+      << se_text(st.se.marginal) << " | " << se_text(st.se_pair_all) << " | " << se_text(st.se_all.marginal) << " |\n";
   o << "\n### Extra measurements\n\n| protocol | rank alone | rank with the journal's | new directions (SE) |\n|---|---|---|---|\n";
   for (const ProtocolIdentifiability& p : extras) {
     o << "| " << p.name << " | " << p.fisher.rank << " | " << p.with_journal.rank << " | ";
@@ -457,7 +483,9 @@ std::string IdentifiabilityReport::to_json() const {
                                {"se_conditional", se_json(st.se.conditional)},
                                {"se_marginal", se_json(st.se.marginal)},
                                {"se_all_conditional", se_json(st.se_all.conditional)},
-                               {"se_all_marginal", se_json(st.se_all.marginal)}});
+                               {"se_all_marginal", se_json(st.se_all.marginal)},
+                               {"se_pair", se_json(st.se_pair)},
+                               {"se_pair_all", se_json(st.se_pair_all)}});
   j["trajectories"] = nlohmann::json::array();
   for (const auto& tr : trajectories)
     j["trajectories"].push_back({{"protocol", tr.protocol}, {"label", tr.label}, {"t", tr.t}, {"alpha", tr.alpha}});

@@ -104,6 +104,11 @@ struct SeparationTest {
   double angle_deg = 0;     ///< angle between their sensitivity columns (journal protocol)
   DirectionError se;        ///< of the difference direction a/|a| - b/|b| (journal protocol)
   DirectionError se_all;    ///< the same with every extra protocol added
+  /// The pair alone (every other parameter known): q = q0 + x_a a + x_b b, the 2 x 2 Fisher
+  /// information of (x_a, x_b) and the standard error 1/sqrt(lambda_min) of its weaker
+  /// combination (infinite for collinear columns): can the two be split at all.
+  double se_pair = 0;
+  double se_pair_all = 0;   ///< the same with every extra protocol added
 };
 
 /// One configuration's nominal trajectory (for figures).
