@@ -319,6 +319,10 @@ TEST_CASE("Identifiability: two muscles of identical geometry and chain cannot b
   CHECK(direction_se(f, dk).marginal == Approx(f.prior_sd).epsilon(1e-3));
   // The smallest eigenvalues are that small too, and the FIM code finds those directions.
   CHECK(f.directions.back().eigenvalue < 1e-8 * lmax);
+  // Results by index: one thread gives the same matrix, bit for bit.
+  o.threads = 1;
+  const SensitivityMatrix S1 = protocol_sensitivities(d, s, p, q, 0.01, t, o, nullptr, &failures, &sims);
+  CHECK(S1.v == S.v);
 }
 
 // Not a test: the runs behind docs/nine-muscle-identifiability.md and nine-muscle-reduction.md
