@@ -326,12 +326,18 @@ TEST_CASE("Identifiability: two muscles of identical geometry and chain cannot b
 }
 
 // Not a test: the runs behind docs/nine-muscle-identifiability.md and nine-muscle-reduction.md
-// (hidden; run it by its tag, a few minutes on 2 threads). Writes into $ARMFIT_STUDY_OUT (or
-// the working folder) identifiability_defaults.{json,md}, identifiability_mapped.{json,md},
+// (hidden; run it by its tag with ARMFIT_STUDY_OUT set, about 12 min on 2 threads of a shared
+// machine). Writes into $ARMFIT_STUDY_OUT identifiability_defaults.{json,md}, identifiability_mapped.{json,md},
 // reduction_P1.{json,md}; tools/nine_muscle_identifiability_figures.py draws the figures.
 TEST_CASE("nine-muscle identifiability study and reduction on P1 (the docs' runs)", "[.nine_muscle_study]") {
+  // Catch2 v2 lists hidden cases under a spec of exclusions only (ctest's "~[no_asan]"), so
+  // the runs happen only when asked for by the variable.
   const char* env = std::getenv("ARMFIT_STUDY_OUT");
-  const std::string dir = env ? env : ".";
+  if (!env) {
+    SUCCEED("ARMFIT_STUDY_OUT not set: nothing run");
+    return;
+  }
+  const std::string dir = env;
   const auto write = [&](const std::string& name, const std::string& text) {
     std::ofstream(dir + "/" + name) << text;
   };
