@@ -313,7 +313,9 @@ Rk4Result rk4_reference(const nm::NineMuscleModel& m, const nm::Start& st, const
 }  // namespace
 
 TEST_CASE("nine-muscle Jacobian: AD against central differences of rhs", "[nine_muscle]") {
-  const nm::NineMuscleModel m = nm::make_nine_muscle_model(data(), nm::NinePassiveParams{}, M_PI / 4, 0.2);
+  nm::NinePassiveParams p;
+  p.b_lig = 0.8;  // the ligaments' damper too
+  const nm::NineMuscleModel m = nm::make_nine_muscle_model(data(), p, M_PI / 4, 0.2);
   const nm::Start st = kicked_start(m, 70 * deg, 3.0);
   // A state with loaded, moving chains and both modes: part of a simulated motion.
   nm::SimulationOptions opt;
@@ -481,4 +483,34 @@ TEST_CASE("nine-muscle simulator: the block-arrow and the dense solver give the 
   // error test, the trajectories only within the tolerance.
   CHECK(worst <= 1e-5);
   CHECK(std::abs(a.steps - d.steps) <= a.steps / 10);
+}
+
+TEST_CASE("nine-muscle ligament damper: the energy lost is the damper's work", "[nine_muscle]") {
+  // Every other element conservative: dE/dt = M_d alpha' exactly, so E(t) - E(0) must equal the
+  // integral of the damper's power along the trajectory (a second computation, by quadrature).
+  nm::NinePassiveParams p;
+  p.b_lig = 0.5;
+  p.b_arm = 0;
+  p.K_lig = 2.0;
+  nm::NineMuscleModel m = nm::make_nine_muscle_model(data(), p, 0.0, 0.0);
+  for (nm::MuscleSpec& mu : m.muscles) mu.chain.L = {0, 0, 0, 0, 0};
+  const nm::Start st = kicked_start(m, 20 * deg, -3.0);  // extending into the lower border
+  const std::vector<double> t = grid(0.5, 20000);
+  nm::SimulationOptions opt;
+  opt.rtol = 1e-10;
+  opt.atol = 1e-12;
+  opt.force_tol = 0;
+  opt.max_steps = 2000000;
+  const nm::SimulationResult r = nm::simulate(m, st, t, opt);
+  const double E0 = nm::energy(m, st.l0.data(), st.taut.data(), st.y.data());
+  double work = 0, prev = 0;
+  for (std::size_t k = 0; k < t.size(); ++k) {
+    const double power = nm::ligament_damping_moment(m.ligament, r.y[k][0], r.y[k][1]) * r.y[k][1];
+    if (k > 0) work += 0.5 * (power + prev) * (t[k] - t[k - 1]);
+    prev = power;
+  }
+  const double lost = nm::energy(m, st.l0.data(), r.taut.back().data(), r.y.back().data()) - E0;
+  std::cout << "nine-muscle ligament damper: energy change " << lost << " J, damper work " << work << " J\n";
+  REQUIRE(work < -1e-3);  // the damper did act
+  CHECK(lost == Approx(work).epsilon(1e-4));
 }

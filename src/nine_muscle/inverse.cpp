@@ -503,6 +503,7 @@ InverseResult inverse_evaluation(const NineMuscleModel& m, const std::vector<dou
     }
     tq.gravity = gravity_moment(m, r.alpha[k]);
     tq.ligament = ligament_moment(m.ligament, r.alpha[k]);
+    tq.ligament_damping = ligament_damping_moment(m.ligament, r.alpha[k], w);
     tq.damping = -m.b_arm * w;
     tq.external = in.M_ext.empty() ? 0.0 : in.M_ext[k];
     r.torques[k] = tq;

@@ -50,6 +50,7 @@ NineMuscleModel base_model(const MuscleData& d, const NinePassiveParams& p) {
   m.b_arm = p.b_arm;
   m.ligament.K_lig = p.K_lig;
   m.ligament.w = p.w_lig;
+  m.ligament.b_lig = p.b_lig;
   return m;
 }
 

@@ -22,6 +22,7 @@ struct NinePassiveParams {
   std::vector<double> eta;     ///< damping time [s], >= 0: belly damping b_m = eta F_max / l_opt (default 2e-4)
   double K_lig = 0.5;                  ///< ligament moment at a border [N m], >= 0
   double w_lig = 5.0 * M_PI / 180.0;   ///< ligament stiffening width [rad], > 0
+  double b_lig = 0;                    ///< ligament damping at a border [N m s/rad], >= 0 (0: the paper's spring alone)
   double b_arm = 0.05;                 ///< joint damping [N m s/rad], >= 0
 
   static constexpr double default_kappa = 0.01;

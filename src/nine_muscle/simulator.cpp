@@ -74,7 +74,8 @@ void rhs_jacobian(const NineMuscleModel& m, const double* l0, const char* taut, 
     Jeff += ji.value();
     dJ_da += ji.derivatives()[0];
   }
-  const AD common = gravity_moment(m, alpha) + ligament_moment(m.ligament, alpha) - m.b_arm * omega;
+  const AD common = gravity_moment(m, alpha) + ligament_moment(m.ligament, alpha) +
+                    ligament_damping_moment(m.ligament, alpha, omega) - m.b_arm * omega;
   num += common.value();
   dnum_da += common.derivatives()[0];
   dnum_dw += common.derivatives()[1];

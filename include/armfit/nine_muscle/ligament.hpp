@@ -7,6 +7,11 @@
 //
 // positive (flexing) near full extension, negative near full flexion, conservative with the
 // potential V(alpha) = K_lig w [exp((alpha_min - alpha)/w) + exp((alpha - alpha_max)/w)].
+//
+// Beyond the paper: the ligaments and capsule also dissipate. armfit adds a damper with the same
+// border profile, M_d = -b_lig alpha' [exp((alpha_min - alpha)/w) + exp((alpha - alpha_max)/w)]
+// (b_lig at a border, fading inside the range), the counterpart of the journal's limit damper
+// b_lim (its eqs. 8-9). b_lig = 0 is the paper's spring alone.
 #pragma once
 
 #include <cmath>
@@ -18,6 +23,7 @@ struct Ligament {
   double alpha_max = 150.0 * M_PI / 180;  ///< border of full flexion [rad], <= pi
   double K_lig = 0.5;                     ///< moment at a border [N m], >= 0
   double w = 5.0 * M_PI / 180;            ///< stiffening width [rad], > 0 (moment x e per w inside)
+  double b_lig = 0;                       ///< damping at a border [N m s/rad], >= 0 (0: the paper)
 };
 
 /// M_lig(alpha) [N m] (flexion positive).
@@ -25,6 +31,14 @@ template <typename T>
 T ligament_moment(const Ligament& s, const T& alpha) {
   using std::exp;
   return T(s.K_lig) * (exp((T(s.alpha_min) - alpha) / T(s.w)) - exp((alpha - T(s.alpha_max)) / T(s.w)));
+}
+
+/// M_d(alpha, alpha') [N m]: the ligaments' damping, -b_lig alpha' times the border profile.
+template <typename T>
+T ligament_damping_moment(const Ligament& s, const T& alpha, const T& omega) {
+  using std::exp;
+  if (s.b_lig == 0) return T(0);
+  return -T(s.b_lig) * omega * (exp((T(s.alpha_min) - alpha) / T(s.w)) + exp((alpha - T(s.alpha_max)) / T(s.w)));
 }
 
 /// V(alpha) [J] with -dV/dalpha = M_lig.

@@ -3,7 +3,7 @@
 // moment, as a first-order system for CVODE:
 //
 //   (J_y + sum_i m0_i l_i'^2) alpha'' = sum_i r_i f0_i - sum_i m0_i l_i' l_i'' alpha'^2
-//        + tau_g(alpha) + M_lig(alpha) - b_arm alpha' + M_ext(t)
+//        + tau_g(alpha) + M_lig(alpha) + M_d(alpha, alpha') - b_arm alpha' + M_ext(t)
 //
 // with r_i = -dl_i/dalpha the moment arm of muscle i, f0_i its tendon force (chain.hpp, zero
 // while slack), m0_i the insertion mass that moves with the bone (eq. 9's m0 x0'' term, which
@@ -99,11 +99,12 @@ struct Torques {
   T muscles = T(0);     ///< sum_i r_i f0_i (tendon forces)
   T insertion = T(0);   ///< -sum_i m0_i l_i' l_i'' alpha'^2 (the insertion masses' centripetal part)
   T gravity = T(0);     ///< tau_g
-  T ligament = T(0);    ///< M_lig
+  T ligament = T(0);    ///< M_lig (the spring)
+  T ligament_damping = T(0);  ///< M_d (the ligaments' damper; zero in the paper's model)
   T damping = T(0);     ///< -b_arm alpha'
   T external = T(0);    ///< M_ext
   T J_eff = T(0);       ///< J_y + sum_i m0_i l_i'^2 [kg m^2]
-  T total() const { return muscles + insertion + gravity + ligament + damping + external; }
+  T total() const { return muscles + insertion + gravity + ligament + ligament_damping + damping + external; }
 };
 
 /// Right-hand side dy/dt of the first-order system (see the file's comment) for reference
@@ -132,6 +133,7 @@ Torques<T> rhs(const NineMuscleModel& m, const double* l0, const char* taut, con
   }
   tq.gravity = gravity_moment(m, rot);
   tq.ligament = ligament_moment(m.ligament, alpha);
+  tq.ligament_damping = ligament_damping_moment(m.ligament, alpha, omega);
   tq.damping = -T(m.b_arm) * omega;
   tq.external = in.M_ext;
   dydt[0] = omega;
@@ -159,7 +161,7 @@ void slack_functions(const NineMuscleModel& m, const double* l0, const T* y, T* 
 
 /// Total mechanical energy [J]: the forearm's kinetic energy with the insertion masses,
 /// (1/2) J_eff alpha'^2, each chain's energy (its K0 only while taut), gravity's and the
-/// ligament's potentials. Conserved when every L_j and b_arm are zero and M_ext = 0.
+/// ligament's potentials. Conserved when every L_j, b_arm and b_lig are zero and M_ext = 0.
 inline double energy(const NineMuscleModel& m, const double* l0, const char* taut, const double* y) {
   const double alpha = y[0], omega = y[1];
   double J_eff = m.J_y;
