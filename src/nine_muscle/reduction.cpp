@@ -152,7 +152,7 @@ TwoFromNine two_from_nine(const NineMuscleModel& m, const std::vector<Group>& gr
   out.params.b_m2 = bm[1];
   out.params.b_arm = m.b_arm;
   out.params.k_lim = M_E * m.ligament.K_lig / m.ligament.w;
-  out.params.b_lim = m.ligament.b_lig;
+  out.params.b_lim = M_E * m.ligament.b_lig;
   return out;
 }
 
@@ -238,7 +238,7 @@ NineFromTwo nine_from_two(const MuscleData& d, const Subject& s, const PassivePa
   out.params.b_arm = two.b_arm;
   out.params.w_lig = ligament_depth;
   out.params.K_lig = two.k_lim * ligament_depth / M_E;
-  out.params.b_lig = two.b_lim;
+  out.params.b_lig = two.b_lim / M_E;
   return out;
 }
 

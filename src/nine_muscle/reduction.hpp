@@ -79,7 +79,7 @@ NaturalAngle natural_length_alpha(const ArmGeometry<double>& arm, Group g);
 /// Nine -> two: k_m and b_m of each group by least squares over the range,
 ///   k_m,g = sum_a k_rot,g(a) A_g(a) / sum_a A_g(a)^2,  A_g = two_muscle_arm_squared,
 /// likewise b_m,g; b_arm copied; k_lim = e K_lig / w_lig (the inverse of nine_from_two's
-/// ligament mapping) and b_lim = b_lig (the ligaments' damper at a border, ligament.hpp).
+/// ligament mapping) and b_lim = e b_lig (the ligaments' damper, ligament.hpp, as the spring).
 struct TwoFromNine {
   PassiveParams<double> params{};
   double rel_rms_k[2] = {0, 0};  ///< RMS of (k_rot - k_m A) over RMS of k_rot, per group
@@ -96,7 +96,8 @@ TwoFromNine two_from_nine(const NineMuscleModel& m, const std::vector<Group>& gr
 /// clipped at 0); b_arm copied. The ligament: the journal's limit spring gives k_lim d at a
 /// depth d beyond the limit, the exponential ligament K_lig exp(d / w_lig); both the moment
 /// and its slope agree at d = w_lig = ligament_depth when K_lig = k_lim w_lig / e; the limit
-/// damper b_lim becomes the ligaments' damper at a border, b_lig = b_lim. So two -> nine -> two is the identity (for b_m >= what eta = 0 gives).
+/// damper b_lim becomes the ligaments' damper with the same match at that depth, b_lig = b_lim / e
+/// (the journal's damper acts only moving deeper into the zone, the ligaments' both ways). So two -> nine -> two is the identity (for b_m >= what eta = 0 gives).
 /// This differs from fitting kappa to the curve k_m A_g by least squares by the factor
 /// cos^2 of the angle between the curves' shapes (reported as rel_rms).
 struct NineFromTwo {
