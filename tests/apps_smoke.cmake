@@ -85,6 +85,17 @@ add_test(NAME "cli: fit writes the results folder"
 add_test(NAME "cli: diagnose writes the diagnosis, without surfaces"
   COMMAND ${CMAKE_COMMAND} -DCLI=$<TARGET_FILE:armfit_cli> -DSOURCE=${PROJECT_SOURCE_DIR} -DSUBCOMMAND=diagnose
           -DOUT=${ARMFIT_SMOKE_DIR}/diagnose_small -P ${CMAKE_CURRENT_SOURCE_DIR}/smoke_fit_command.cmake)
+add_test(NAME "cli: fit --model nine-muscle writes its results folder"
+  COMMAND ${CMAKE_COMMAND} -DCLI=$<TARGET_FILE:armfit_cli> -DSOURCE=${PROJECT_SOURCE_DIR}
+          -DOUT=${ARMFIT_SMOKE_DIR}/nine_muscle_small -P ${CMAKE_CURRENT_SOURCE_DIR}/smoke_nine_muscle_fit.cmake)
+add_test(NAME "cli: fit --model bogus is a command-line error"
+  COMMAND ${CMAKE_COMMAND} "-DARGS=$<TARGET_FILE:armfit_cli>|fit|--model|bogus|--subject|${PROJECT_SOURCE_DIR}/data/P1.yaml"
+          -DEXPECT_RC=2 "-DEXPECT_MSG=--model: bogus not in {two-muscle,nine-muscle}" -P ${CMAKE_CURRENT_SOURCE_DIR}/expect_exit.cmake)
+add_test(NAME "cli: simulate --model nine-muscle at a posture phi writes the CSV"
+  COMMAND armfit_cli simulate --model nine-muscle --subject ${PROJECT_SOURCE_DIR}/data/P1.yaml --phi 0.7854 --beta 0.2
+          --theta0 1.8 --duration 0.3 --out ${ARMFIT_SMOKE_DIR}/nine_phi.csv)
+set_tests_properties("cli: simulate --model nine-muscle at a posture phi writes the CSV" PROPERTIES
+  PASS_REGULAR_EXPRESSION "P1: nine-muscle model, phi = 0.7854 rad, beta = 0.2 rad")
 add_test(NAME "cli: fit without --subject is a command-line error"
   COMMAND ${CMAKE_COMMAND} "-DARGS=$<TARGET_FILE:armfit_cli>|fit|--out|${ARMFIT_SMOKE_DIR}/x"
           -DEXPECT_RC=2 "-DEXPECT_MSG=--subject is required" -P ${CMAKE_CURRENT_SOURCE_DIR}/expect_exit.cmake)

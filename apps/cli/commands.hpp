@@ -6,6 +6,8 @@
 
 #include <CLI/CLI.hpp>
 
+#include <atomic>
+
 #include <cstdint>
 #include <optional>
 #include <string>
@@ -18,6 +20,9 @@ namespace armfit_cli {
 
 struct FitCommandOptions {
   std::string subject, out;
+  std::string model = "two-muscle";  ///< fit: two-muscle (the journal's, default) or nine-muscle
+  std::string muscle_data;           ///< nine-muscle: the muscle data file (empty: the shipped one)
+  std::size_t max_evaluations = 0;   ///< nine-muscle: objective evaluations per local run (0: the default)
   unsigned threads = 0;
   CLI::Option* threads_option = nullptr;  ///< to tell "--threads 0" from the default
   bool no_surfaces = false;
@@ -27,11 +32,14 @@ struct FitCommandOptions {
 
 /// --subject (required when `subject_required`, described by `subject_help`), --out, --threads.
 void add_subject_options(CLI::App& app, FitCommandOptions& o, bool subject_required, const std::string& subject_help);
-/// Those and --no-surfaces, --no-diagnose.
+/// Those and --model, --muscle-data, --no-surfaces, --no-diagnose.
 void add_fit_options(CLI::App& app, FitCommandOptions& o, bool subject_required);
 /// The main job: recordings, fit, prediction, diagnosis, results folder (pipeline/subject_fit.hpp).
 /// Ctrl-C, SIGTERM, SIGHUP stop it cleanly: exit 128 + signal.
 int run_fit_command(const FitCommandOptions& o);
+/// fit --model nine-muscle (fit_nine_muscle.cpp): the nine-muscle model's group parameters
+/// fitted to the same recordings (pipeline/nine_muscle_run.hpp); `stop` is the interrupt flag.
+int run_nine_muscle_fit_command(const FitCommandOptions& o, const std::atomic<bool>* stop);
 
 /// --subject, --out, --threads, --surfaces.
 void add_diagnose_options(CLI::App& app, FitCommandOptions& o);
@@ -42,7 +50,12 @@ int run_diagnose_command(FitCommandOptions o);
 
 struct SimulateCommandOptions {
   std::string subject, params, out;
+  std::string model = "two-muscle";  ///< two-muscle (default) or nine-muscle
+  std::string muscle_data;           ///< nine-muscle: the muscle data file (empty: the shipped one)
   int experiment = 0;
+  CLI::Option* experiment_option = nullptr;  ///< given or not
+  std::optional<double> phi;                 ///< nine-muscle: upper-arm posture angle [rad] instead of --experiment
+  double beta = 0;                           ///< nine-muscle: abduction out of the plane of motion [rad]
   double load = 0;
   std::optional<double> theta0;
   double duration = 2.0;
@@ -53,6 +66,10 @@ struct SimulateCommandOptions {
 
 void add_simulate_options(CLI::App& app, SimulateCommandOptions& o);
 int run_simulate_command(const SimulateCommandOptions& o);
+/// The checks of --load, --theta0, --duration and --rate (InputError naming the option).
+void check_simulate_options(const SimulateCommandOptions& o);
+/// simulate --model nine-muscle (simulate_nine_muscle.cpp).
+int run_nine_muscle_simulate_command(const SimulateCommandOptions& o);
 
 // ---- synth ---------------------------------------------------------------------------
 

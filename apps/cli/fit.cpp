@@ -53,6 +53,14 @@ void add_fit_options(CLI::App& app, FitCommandOptions& o, bool subject_required)
              "recordings, fits the seven passive parameters, predicts the held-out experiment, "
              "diagnoses what the model leaves out and writes params.yaml, result.json, "
              "diagnosis.md, CSVs and figures");
+  app.add_option("--model", o.model,
+                 "two-muscle: the journal's model (default); nine-muscle: the nine-muscle model of Wojnicz & "
+                 "Wittbrodt, Part II (its group parameters; results/<subject>-nine-muscle/ by default)")
+      ->check(CLI::IsMember({"two-muscle", "nine-muscle"}));
+  app.add_option("--muscle-data", o.muscle_data,
+                 "--model nine-muscle: the muscle data file (default: the shipped data/elbow-nine-muscles.yaml)");
+  app.add_option("--max-evaluations", o.max_evaluations,
+                 "--model nine-muscle: objective evaluations per local run, 10-100000 (default 400)");
   app.add_flag("--no-surfaces", o.no_surfaces, "Skip the MAE surfaces (21 pairs of parameters)");
   app.add_flag("--no-diagnose", o.no_diagnose,
                "Skip the diagnosis of model mismatch (locate, name and model missing physics)");
@@ -67,6 +75,14 @@ int run_fit_command(const FitCommandOptions& o) {
   sa.sa_flags = SA_RESTART;
   sigemptyset(&sa.sa_mask);
   for (int sig : {SIGINT, SIGTERM, SIGHUP}) sigaction(sig, &sa, nullptr);
+  if (o.model == "nine-muscle") {
+    const int status = run_nine_muscle_fit_command(o, &interrupt_requested);
+    if (status != exit_ok || !interrupt_requested.load()) return status;
+    const int sig = interrupt_signal.load();
+    return 128 + (sig ? sig : SIGINT);
+  }
+  if (!o.muscle_data.empty() || o.max_evaluations)
+    throw UsageError("--muscle-data, --max-evaluations: only for --model nine-muscle");
   armfit::SubjectRunOptions ro;
   ro.subject_file = o.subject;
   ro.out_dir = o.out;

@@ -18,11 +18,16 @@ namespace armfit_cli {
 
 void add_simulate_options(CLI::App& app, SimulateCommandOptions& o) {
   app.add_option("--subject", o.subject, "Subject file (YAML, e.g. data/P1.yaml)")->required();
-  app.add_option("--params", o.params, "Passive parameters file (YAML, e.g. data/P1.table3.yaml)")
-      ->required();
-  app.add_option("--experiment", o.experiment,
-                 "1: upper arm vertical, 2: horizontal (flexion), 3: leaned 45 deg")
-      ->required();
+  app.add_option("--model", o.model,
+                 "two-muscle: the journal's model (default); nine-muscle: the nine-muscle model of Wojnicz & "
+                 "Wittbrodt, Part II")
+      ->check(CLI::IsMember({"two-muscle", "nine-muscle"}));
+  app.add_option("--params", o.params,
+                 "Passive parameters file (YAML, e.g. data/P1.table3.yaml); required for the two-muscle model; "
+                 "nine-muscle: a fit's params.yaml (default: the muscle data file's defaults)");
+  o.experiment_option = app.add_option("--experiment", o.experiment,
+                                       "1: upper arm vertical, 2: horizontal (flexion), 3: leaned 45 deg "
+                                       "(required, except with --model nine-muscle --phi)");
   app.add_option("--load", o.load, "Hand load [kg], 0-10")->default_val(0.0);
   app.add_option("--out", o.out,
                  "Output file: CSV, or an OpenSim storage when it ends in .sto or .mot (time, the elbow angle as "
@@ -39,6 +44,14 @@ void add_simulate_options(CLI::App& app, SimulateCommandOptions& o) {
   app.add_option("--sign", o.sign,
                  "Muscle torque sign: consistent (virtual work, default) or as_printed "
                  "(eqs. 2, 10, 11 as printed); overrides the subject file");
+  app.add_option("--muscle-data", o.muscle_data,
+                 "--model nine-muscle: the muscle data file (default: the shipped data/elbow-nine-muscles.yaml)");
+  app.add_option("--phi", o.phi,
+                 "--model nine-muscle: upper-arm posture angle [rad] instead of --experiment (0 hanging as "
+                 "experiment 1, pi/2 horizontal as 2, pi/4 as 3)");
+  app.add_option("--beta", o.beta,
+                 "--model nine-muscle: abduction of the upper arm out of the plane of motion [rad] (default 0)")
+      ->default_val(0.0);
 }
 
 namespace {
@@ -58,11 +71,7 @@ void check_theta0(double theta0) {
 
 }  // namespace
 
-int run_simulate_command(const SimulateCommandOptions& o) {
-  const auto experiment = armfit::experiment_from_number(o.experiment);
-  if (!experiment)
-    throw armfit::InputError("--experiment", 0, "",
-                             fmt::format("unknown experiment {} (expected 1, 2 or 3)", o.experiment));
+void check_simulate_options(const SimulateCommandOptions& o) {
   if (!(o.load >= 0) || !std::isfinite(o.load))
     throw armfit::InputError("--load", 0, "", "hand load must be a finite number of kg >= 0");
   if (o.load > armfit::max_hand_load_kg)  // the limit of the subject files' loads too
@@ -79,6 +88,19 @@ int run_simulate_command(const SimulateCommandOptions& o) {
     throw armfit::InputError("--duration", 0, "",
                              fmt::format("{:g} s at {:g} Hz is {:.3g} samples; at most 1e7 are written", o.duration,
                                          o.rate, o.duration * o.rate));
+}
+
+int run_simulate_command(const SimulateCommandOptions& o) {
+  if (o.model == "nine-muscle") return run_nine_muscle_simulate_command(o);
+  if (!o.muscle_data.empty() || o.phi || o.beta != 0)
+    throw UsageError("--muscle-data, --phi and --beta: only for --model nine-muscle");
+  if (o.params.empty()) throw UsageError("--params is required (the two-muscle model's parameters file)");
+  if (o.experiment_option && o.experiment_option->count() == 0) throw UsageError("--experiment is required");
+  const auto experiment = armfit::experiment_from_number(o.experiment);
+  if (!experiment)
+    throw armfit::InputError("--experiment", 0, "",
+                             fmt::format("unknown experiment {} (expected 1, 2 or 3)", o.experiment));
+  check_simulate_options(o);
 
   armfit::LoadedSubject loaded = armfit::load_subject(o.subject);
   for (const auto& w : loaded.warnings) fmt::print(stderr, "warning: {}\n", w);

@@ -1,0 +1,41 @@
+# Runs `armfit_cli fit --model nine-muscle --subject tests/data/small/P1_small.yaml --out OUT`
+# with a small evaluation budget and checks the nine-muscle results folder.
+file(REMOVE_RECURSE ${OUT})
+execute_process(COMMAND ${CLI} fit --model nine-muscle --subject ${SOURCE}/tests/data/small/P1_small.yaml --out ${OUT}
+  --threads 2 --max-evaluations 12
+  RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+if(NOT rc EQUAL 0)
+  message(FATAL_ERROR "armfit_cli fit --model nine-muscle failed (${rc}): ${out} ${err}")
+endif()
+foreach(f params.yaml result.json mae.csv recordings.json fit_exp2_0kg.csv fit_exp3_0kg.csv fit.png moment_arms.png
+          tendon_forces.png moment_deviation.png)
+  if(NOT EXISTS ${OUT}/${f})
+    message(FATAL_ERROR "armfit_cli fit --model nine-muscle did not write ${f}")
+  endif()
+endforeach()
+file(READ ${OUT}/result.json json)
+string(JSON model GET "${json}" model)
+string(JSON statement GET "${json}" fitted_and_fixed)
+string(JSON mae GET "${json}" mae overall)
+if(NOT model STREQUAL "nine-muscle" OR NOT statement MATCHES "^fitted: .*; fixed at the data file's defaults: ")
+  message(FATAL_ERROR "result.json: model ${model}, fitted_and_fixed ${statement}")
+endif()
+if(NOT mae GREATER 0 OR NOT mae LESS 0.5)
+  message(FATAL_ERROR "result.json: overall MAE ${mae} rad is not plausible")
+endif()
+file(READ ${OUT}/params.yaml params)
+if(NOT params MATCHES "model: nine-muscle" OR NOT params MATCHES "BIClong: {kappa: ")
+  message(FATAL_ERROR "params.yaml is not a nine-muscle parameters file:\n${params}")
+endif()
+# The fitted parameters simulate.
+execute_process(COMMAND ${CLI} simulate --model nine-muscle --subject ${SOURCE}/data/P1.yaml --params ${OUT}/params.yaml
+  --experiment 2 --duration 0.5 --out ${OUT}/simulated.csv RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+if(NOT rc EQUAL 0)
+  message(FATAL_ERROR "simulate --model nine-muscle --params failed (${rc}): ${out} ${err}")
+endif()
+file(STRINGS ${OUT}/simulated.csv lines)
+list(LENGTH lines n)
+list(GET lines 0 header)
+if(NOT n EQUAL 102 OR NOT header MATCHES "^t,theta,omega,alpha_flexion,F_")
+  message(FATAL_ERROR "simulated.csv: ${n} lines, header ${header}")
+endif()
