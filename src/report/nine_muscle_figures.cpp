@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <iterator>
+#include <map>
 #include <set>
 #include <stdexcept>
 
@@ -74,7 +75,7 @@ void plot_moment_arms(const MomentArmFigure& fig, const std::filesystem::path& p
                           "noborder\n",
                           obj++, a_lo, fig.data_lo_deg, kOutsideBand);
   if (fig.data_hi_deg < a_hi)
-    script += fmt::format("set label 1 \"outside the data\\n(> {:g} deg)\" at {:g},graph 0.95 center font ',10' tc rgb "
+    script += fmt::format("set label 1 \"outside the data\\n(> {:g} deg)\" at {:g},graph 0.07 center font ',10' tc rgb "
                           "'#707070'\n",
                           fig.data_hi_deg, 0.5 * (fig.data_hi_deg + a_hi));
   script += "set arrow 1 from graph 0, first 0 to graph 1, first 0 nohead lc rgb '#808080' lw 1 back\n";
@@ -117,7 +118,10 @@ void plot_tendon_forces(const TendonForceFigure& fig, const std::filesystem::pat
       "set key at screen 0.99,0.90 top right vertical noenhanced font ',11' spacing 1.3\n";
   std::string plot = "plot ";
   for (std::size_t i = 0; i < n; ++i) {
-    const std::string name = fig.names[i] + (fig.flexor[i] ? " (flexor)" : " (extensor)");
+    bool slack = true;
+    for (double f : fig.force_N[i]) slack = slack && !(f != 0);
+    const std::string name =
+        fig.names[i] + (fig.flexor[i] ? " (flexor" : " (extensor") + (slack ? ", slack throughout)" : ")");
     plot += fmt::format("$f{} using 1:2 with lines lw 2 {} lc rgb '{}' title {}{}", i, dash(fig.flexor[i]), colour(i),
                         gnuplot_quote(name), i + 1 < n ? ", " : "\n");
   }
@@ -135,7 +139,8 @@ void plot_moment_deviations(const std::string& title, const std::vector<MomentDe
   if (panels.empty()) throw std::invalid_argument("plot_moment_deviations: no panels for " + png.string());
   std::set<int> experiments;
   std::set<double> loads;
-  double lo = HUGE_VAL, hi = -HUGE_VAL, t_hi = 0;
+  std::map<int, std::pair<double, double>> range;  // per experiment (a row shares it)
+  double t_hi = 0;
   std::string script;
   bool any_sim = false;
   for (std::size_t k = 0; k < panels.size(); ++k) {
@@ -145,6 +150,7 @@ void plot_moment_deviations(const std::string& title, const std::vector<MomentDe
     experiments.insert(p.experiment);
     loads.insert(p.load_kg);
     any_sim = any_sim || !p.simulated.empty();
+    auto& [lo, hi] = range.try_emplace(p.experiment, HUGE_VAL, -HUGE_VAL).first->second;
     for (const auto* v : {&p.measured, &p.simulated})
       for (double x : *v)
         if (std::isfinite(x)) lo = std::min(lo, x), hi = std::max(hi, x);
@@ -153,15 +159,18 @@ void plot_moment_deviations(const std::string& title, const std::vector<MomentDe
     if (sim.empty()) sim.assign(p.t.size(), std::nan(""));
     script += gnuplot_datablock(fmt::format("d{}", k), {p.t, p.measured, sim});
   }
-  if (!(hi >= lo)) lo = -1, hi = 1;
-  if (!(hi > lo)) lo -= 1, hi += 1;
-  const double pad = 0.05 * (hi - lo);
+  for (auto& [e, r] : range) {
+    if (!(r.second >= r.first)) r = {-1, 1};
+    if (!(r.second > r.first)) r.first -= 1, r.second += 1;
+    const double pad = 0.05 * (r.second - r.first);
+    r.first -= pad, r.second += pad;
+  }
   const int rows = static_cast<int>(experiments.size()), cols = static_cast<int>(loads.size());
   const int width = std::max(1000, 80 + 420 * cols), height = 140 + 300 * rows;
   const double left = 75.0 / width, right = 1.0 - 20.0 / width, top = 1.0 - 75.0 / height,
                bottom = 70.0 / height;
   const double cw = (right - left) / cols, ch = (top - bottom) / rows;
-  script += fmt::format("set xrange [0:{:g}]\nset yrange [{:g}:{:g}]\n", t_hi > 0 ? t_hi : 1, lo - pad, hi + pad);
+  script += fmt::format("set xrange [0:{:g}]\n", t_hi > 0 ? t_hi : 1);
   script +=
       "set grid back lc rgb '#e2e2e2'\nset tics out nomirror font ',10'\nset border 3\nunset key\n"
       "set multiplot\n";
@@ -175,13 +184,13 @@ void plot_moment_deviations(const std::string& title, const std::vector<MomentDe
   const double ly = 1.0 - 46.0 / height;
   script += fmt::format("set arrow 11 from screen 0.20,{0:.5f} to screen 0.24,{0:.5f} nohead lw 2 lc rgb '{1}'\n", ly,
                         kMeasuredColour);
-  script += fmt::format("set label 4 'the measured mean (the recordings)' at screen 0.25,{:.5f} left font ',11'\n", ly);
+  script += fmt::format("set label 4 'the measured mean (the recordings)' at screen 0.25,{:.5f} left font ',11' noenhanced\n", ly);
   if (any_sim) {
     script += fmt::format("set arrow 12 from screen 0.55,{0:.5f} to screen 0.59,{0:.5f} nohead lw 1.5 dt (7,4) lc rgb "
                           "'black'\n",
                           ly);
     script += fmt::format("set label 5 'the fitted model own trajectory (a check: ~0)' at screen 0.60,{:.5f} left font "
-                          "',11'\n",
+                          "',11' noenhanced\n",
                           ly);
   }
   for (std::size_t k = 0; k < panels.size(); ++k) {
@@ -193,6 +202,7 @@ void plot_moment_deviations(const std::string& title, const std::vector<MomentDe
         "set lmargin at screen {:.5f}\nset rmargin at screen {:.5f}\nset tmargin at screen {:.5f}\n"
         "set bmargin at screen {:.5f}\n",
         x0 + 0.035, x0 + cw - 0.01, y1 - 40.0 / height, y1 - ch + 40.0 / height);
+    script += fmt::format("set yrange [{:g}:{:g}]\n", range[p.experiment].first, range[p.experiment].second);
     script += fmt::format("set title {} font ',11' offset 0,-0.6\n",
                           gnuplot_quote(fmt::format("exp {}, {:g} kg{}", p.experiment, p.load_kg,
                                                     p.held_out ? " (held out)" : " (fitted)")));
