@@ -10,6 +10,7 @@
 #include <filesystem>
 #include <random>
 
+#include "io/input_error.hpp"
 #include "io/subject_file.hpp"
 #include "nine_muscle/nine_fit.hpp"
 #include "nine_muscle/nine_params_file.hpp"
@@ -136,6 +137,15 @@ TEST_CASE("nine-muscle parameters file: written values read back bit for bit", "
   CHECK(q.w_lig == p.w_lig);
   armfit_test::write(file, "model: two-muscle\n");
   CHECK_THROWS_WITH(load_nine_params(file, data()), Catch::Contains("model: nine-muscle"));
+  // A two-muscle parameters file (no model key) is refused as such, naming the key.
+  armfit_test::write(file, armfit_test::read(ARMFIT_SOURCE_DIR "/data/P1.table3.yaml"));
+  CHECK_THROWS_AS(load_nine_params(file, data()), armfit::InputError);
+  CHECK_THROWS_WITH(load_nine_params(file, data()), Catch::Contains("model: missing"));
+  // A muscle left out is named.
+  std::string text = format_nine_params_yaml(p, g, data(), flexor, "P1", "s", "n");
+  text.erase(text.find("  BRA:"), text.find('\n', text.find("  BRA:")) - text.find("  BRA:") + 1);
+  armfit_test::write(file, text);
+  CHECK_THROWS_WITH(load_nine_params(file, data()), Catch::Contains("muscles.BRA: missing"));
   std::filesystem::remove(file);
 }
 
@@ -171,12 +181,13 @@ TEST_CASE("nine-muscle fit recovers hidden group parameters from its own free fa
     INFO("fitted " << fit.params.log_kappa_flexors << " " << fit.params.log_kappa_extensors << " "
                    << fit.params.log_eta << " " << fit.params.b_arm << " " << fit.params.K_lig << ", MAE " << fit.mae
                    << " after " << fit.evaluations);
+    // Measured 2026-12-18: MAE 1.7e-8 rad, every group within 1e-5 of the truth.
     CHECK(fit.mae < 2e-5);
-    CHECK(fit.params.log_kappa_flexors == Approx(hidden.log_kappa_flexors).margin(0.05));
-    CHECK(fit.params.log_kappa_extensors == Approx(hidden.log_kappa_extensors).margin(0.1));
-    CHECK(fit.params.log_eta == Approx(hidden.log_eta).margin(0.05));
-    CHECK(fit.params.b_arm == Approx(hidden.b_arm).margin(0.005));
-    CHECK(fit.params.K_lig == Approx(hidden.K_lig).margin(0.05));
+    CHECK(fit.params.log_kappa_flexors == Approx(hidden.log_kappa_flexors).margin(0.005));
+    CHECK(fit.params.log_kappa_extensors == Approx(hidden.log_kappa_extensors).margin(0.01));
+    CHECK(fit.params.log_eta == Approx(hidden.log_eta).margin(0.005));
+    CHECK(fit.params.b_arm == Approx(hidden.b_arm).margin(0.0005));
+    CHECK(fit.params.K_lig == Approx(hidden.K_lig).margin(0.005));
   }
   SECTION("with noise of 0.3 deg") {
     const double sd = 0.3 * M_PI / 180;
@@ -190,9 +201,11 @@ TEST_CASE("nine-muscle fit recovers hidden group parameters from its own free fa
     CHECK(at_truth == Approx(sd * std::sqrt(2 / M_PI)).epsilon(0.15));
     CHECK(fit.mae <= at_truth * 1.0001);
     CHECK(fit.mae > 0.9 * at_truth);
-    CHECK(fit.params.log_kappa_flexors == Approx(hidden.log_kappa_flexors).margin(0.15));
-    CHECK(fit.params.log_eta == Approx(hidden.log_eta).margin(0.15));
-    CHECK(fit.params.b_arm == Approx(hidden.b_arm).margin(0.015));
-    CHECK(fit.params.K_lig == Approx(hidden.K_lig).margin(0.15));
+    // Measured 2026-12-18: 0.599, -0.426, 0.906, 0.0801, 0.806 against 0.6, -0.4, 0.9, 0.08, 0.8.
+    CHECK(fit.params.log_kappa_flexors == Approx(hidden.log_kappa_flexors).margin(0.08));
+    CHECK(fit.params.log_kappa_extensors == Approx(hidden.log_kappa_extensors).margin(0.15));
+    CHECK(fit.params.log_eta == Approx(hidden.log_eta).margin(0.08));
+    CHECK(fit.params.b_arm == Approx(hidden.b_arm).margin(0.008));
+    CHECK(fit.params.K_lig == Approx(hidden.K_lig).margin(0.08));
   }
 }

@@ -30,8 +30,12 @@ std::string yaml_string(const std::string& s) {
   return out + "\"";
 }
 
+// The line of a node, 0 for a missing one (yaml-cpp's zombie nodes have no mark).
+int line_or_0(const YAML::Node& n) { return n.IsDefined() ? line_of(n) : 0; }
+
 double read_number(const std::string& file, const YAML::Node& n, const std::string& key) {
-  if (!n || !n.IsScalar()) throw InputError(file, line_of(n), key, "expected a number, got " + describe(n));
+  if (!n.IsDefined()) throw InputError(file, 0, key, "missing (a number)");
+  if (!n.IsScalar()) throw InputError(file, line_of(n), key, "expected a number, got " + describe(n));
   const std::string s = n.Scalar();
   double v = 0;
   const auto [end, ec] = std::from_chars(s.data(), s.data() + s.size(), v);
@@ -67,20 +71,24 @@ NinePassiveParams load_nine_params(const std::filesystem::path& path, const Musc
   const std::string file = path.string();
   const YAML::Node root = read_yaml_map_file(path);
   const YAML::Node model = root["model"];
-  if (!model || !model.IsScalar() || model.Scalar() != "nine-muscle")
+  if (!model.IsDefined())
+    throw InputError(file, 0, "model",
+                     "missing: expected `model: nine-muscle` (a nine-muscle parameters file, as fit --model nine-muscle "
+                     "writes; a two-muscle parameters file is for --model two-muscle)");
+  if (!model.IsScalar() || model.Scalar() != "nine-muscle")
     throw InputError(file, line_of(model), "model",
                      "expected `model: nine-muscle` (a nine-muscle parameters file, as fit --model nine-muscle writes), "
                      "got " + describe(model));
   NinePassiveParams p;
   p.b_arm = read_number(file, root["b_arm"], "b_arm");
-  if (!(p.b_arm >= 0)) throw InputError(file, line_of(root["b_arm"]), "b_arm", "must be >= 0 [N m s/rad]");
+  if (!(p.b_arm >= 0)) throw InputError(file, line_or_0(root["b_arm"]), "b_arm", "must be >= 0 [N m s/rad]");
   p.K_lig = read_number(file, root["K_lig"], "K_lig");
-  if (!(p.K_lig >= 0)) throw InputError(file, line_of(root["K_lig"]), "K_lig", "must be >= 0 [N m]");
+  if (!(p.K_lig >= 0)) throw InputError(file, line_or_0(root["K_lig"]), "K_lig", "must be >= 0 [N m]");
   p.w_lig = read_number(file, root["w_lig"], "w_lig");
-  if (!(p.w_lig > 0)) throw InputError(file, line_of(root["w_lig"]), "w_lig", "must be > 0 [rad]");
+  if (!(p.w_lig > 0)) throw InputError(file, line_or_0(root["w_lig"]), "w_lig", "must be > 0 [rad]");
   const YAML::Node muscles = root["muscles"];
-  if (!muscles || !muscles.IsMap())
-    throw InputError(file, line_of(muscles), "muscles", "expected a map of muscles, got " + describe(muscles));
+  if (!muscles.IsDefined() || !muscles.IsMap())
+    throw InputError(file, line_or_0(muscles), "muscles", "expected a map of muscles, got " + describe(muscles));
   std::set<std::string> known;
   for (const MuscleSpec& m : data.muscles) known.insert(m.name);
   for (const auto& kv : muscles) {
@@ -92,11 +100,11 @@ NinePassiveParams load_nine_params(const std::filesystem::path& path, const Musc
   for (const MuscleSpec& m : data.muscles) {
     const YAML::Node n = muscles[m.name];
     const std::string key = "muscles." + m.name;
-    if (!n || !n.IsMap()) throw InputError(file, line_of(muscles), key, "missing (every muscle of the data file needs kappa and eta)");
+    if (!n.IsDefined() || !n.IsMap()) throw InputError(file, line_of(muscles), key, "missing (every muscle of the data file needs kappa and eta)");
     const double kappa = read_number(file, n["kappa"], key + ".kappa");
-    if (!(kappa > 0)) throw InputError(file, line_of(n["kappa"]), key + ".kappa", "must be > 0");
+    if (!(kappa > 0)) throw InputError(file, line_or_0(n["kappa"]), key + ".kappa", "must be > 0");
     const double eta = read_number(file, n["eta"], key + ".eta");
-    if (!(eta >= 0)) throw InputError(file, line_of(n["eta"]), key + ".eta", "must be >= 0 [s]");
+    if (!(eta >= 0)) throw InputError(file, line_or_0(n["eta"]), key + ".eta", "must be >= 0 [s]");
     p.kappa.push_back(kappa);
     p.eta.push_back(eta);
   }
