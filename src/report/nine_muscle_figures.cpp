@@ -189,9 +189,8 @@ void plot_moment_deviations(const std::string& title, const std::vector<MomentDe
     script += fmt::format("set arrow 12 from screen 0.55,{0:.5f} to screen 0.59,{0:.5f} nohead lw 1.5 dt (7,4) lc rgb "
                           "'black'\n",
                           ly);
-    script += fmt::format("set label 5 'the fitted model own trajectory (a check: ~0)' at screen 0.60,{:.5f} left font "
-                          "',11' noenhanced\n",
-                          ly);
+    script += "set label 5 " + gnuplot_quote("the fitted model's own trajectory (a check: ~0)") +
+              fmt::format(" at screen 0.60,{:.5f} left font ',11' noenhanced\n", ly);
   }
   for (std::size_t k = 0; k < panels.size(); ++k) {
     const MomentDeviationPanel& p = panels[k];
