@@ -11,6 +11,7 @@
 #include "io/atomic_file.hpp"
 #include "io/input_error.hpp"
 #include "io/subject_file.hpp"
+#include "io/yaml_document.hpp"
 #include "report/trajectory_csv.hpp"
 #include "simulate/simulator.hpp"
 
@@ -69,6 +70,21 @@ void check_theta0(double theta0) {
   throw armfit::InputError("--theta0", 0, "", reason);
 }
 
+// A nine-muscle parameters file (fit --model nine-muscle's params.yaml) given to the
+// two-muscle model: say which model it is for, not that its keys are unknown.
+void refuse_nine_muscle_params(const std::string& file) {
+  YAML::Node root;
+  try {
+    root = armfit::read_yaml_map_file(file);
+  } catch (const armfit::InputError&) {
+    return;  // load_model_params reports it
+  }
+  const YAML::Node model = root["model"];
+  if (model.IsDefined() && model.IsScalar() && model.Scalar() == "nine-muscle")
+    throw armfit::InputError(file, armfit::line_of(model), "model",
+                             "a nine-muscle parameters file: give --model nine-muscle to simulate it");
+}
+
 }  // namespace
 
 void check_simulate_options(const SimulateCommandOptions& o) {
@@ -111,6 +127,7 @@ int run_simulate_command(const SimulateCommandOptions& o) {
       throw armfit::InputError("--sign", 0, "", e.what());
     }
   }
+  refuse_nine_muscle_params(o.params);
   const armfit::ModelParams params = armfit::load_model_params(o.params);  // a final model's terms too
   const armfit::ArmModel<double> model =
       armfit::make_model(loaded.subject, params.passive, *experiment, o.load, params.effects);
