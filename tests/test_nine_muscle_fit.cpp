@@ -149,8 +149,7 @@ TEST_CASE("nine-muscle parameters file: written values read back bit for bit", "
   std::filesystem::remove(file);
 }
 
-TEST_CASE("nine-muscle objective: 1 and 2 threads give bit-identical MAEs and trajectories",
-          "[nine_muscle][fit][no_asan]") {
+TEST_CASE("nine-muscle objective: 1 and 2 threads give bit-identical MAEs and trajectories", "[nine_muscle][fit]") {
   const auto targets = simulated_targets(truth(), 0.0, 0.5);
   armfit::ThreadPool one(1), two(2);
   NineObjective a(data(), subject(), targets, one), b(data(), subject(), targets, two);
@@ -181,7 +180,7 @@ TEST_CASE("nine-muscle fit recovers hidden group parameters from its own free fa
     INFO("fitted " << fit.params.log_kappa_flexors << " " << fit.params.log_kappa_extensors << " "
                    << fit.params.log_eta << " " << fit.params.b_arm << " " << fit.params.K_lig << ", MAE " << fit.mae
                    << " after " << fit.evaluations);
-    // Measured 2026-12-18: MAE 1.7e-8 rad, every group within 1e-5 of the truth.
+    // Measured 2026-12-18: MAE 1.8e-9 rad, every group within 1e-5 of the truth.
     CHECK(fit.mae < 2e-5);
     CHECK(fit.params.log_kappa_flexors == Approx(hidden.log_kappa_flexors).margin(0.005));
     CHECK(fit.params.log_kappa_extensors == Approx(hidden.log_kappa_extensors).margin(0.01));
@@ -201,7 +200,7 @@ TEST_CASE("nine-muscle fit recovers hidden group parameters from its own free fa
     CHECK(at_truth == Approx(sd * std::sqrt(2 / M_PI)).epsilon(0.15));
     CHECK(fit.mae <= at_truth * 1.0001);
     CHECK(fit.mae > 0.9 * at_truth);
-    // Measured 2026-12-18: 0.599, -0.426, 0.906, 0.0801, 0.806 against 0.6, -0.4, 0.9, 0.08, 0.8.
+    // Measured 2026-12-18: 0.599, -0.425, 0.905, 0.0801, 0.806 against 0.6, -0.4, 0.9, 0.08, 0.8.
     CHECK(fit.params.log_kappa_flexors == Approx(hidden.log_kappa_flexors).margin(0.08));
     CHECK(fit.params.log_kappa_extensors == Approx(hidden.log_kappa_extensors).margin(0.15));
     CHECK(fit.params.log_eta == Approx(hidden.log_eta).margin(0.08));
