@@ -28,7 +28,7 @@ namespace armfit {
 
 struct NineMuscleRunOptions {
   std::filesystem::path subject_file;
-  std::filesystem::path out_dir;       ///< empty: results/<subject>-nine-muscle
+  std::filesystem::path out_dir;       ///< empty: results/SUBJECT-nine-muscle
   std::filesystem::path muscle_data;   ///< empty: nine_muscle::default_muscle_data_path()
   unsigned threads = 0;                ///< 0: the hardware's
   std::size_t max_evaluations = 400;   ///< per local run
