@@ -40,6 +40,7 @@ GroupParams truth() {
   g.log_eta = 0.9;
   g.b_arm = 0.08;
   g.K_lig = 0.8;
+  g.b_lig = 0.3;
   return g;
 }
 
@@ -116,6 +117,7 @@ TEST_CASE("nine-muscle groups: flexors by the data's moment arms, factors applie
   }
   CHECK(p.b_arm == g.b_arm);
   CHECK(p.K_lig == g.K_lig);
+  CHECK(p.b_lig == g.b_lig);
   CHECK(p.w_lig == NinePassiveParams{}.w_lig);
   const std::string s = fitted_fixed_statement(d, flexor);
   CHECK(s.find("fitted: ") == 0);
@@ -135,6 +137,7 @@ TEST_CASE("nine-muscle parameters file: written values read back bit for bit", "
   CHECK(q.b_arm == p.b_arm);
   CHECK(q.K_lig == p.K_lig);
   CHECK(q.w_lig == p.w_lig);
+  CHECK(q.b_lig == p.b_lig);
   armfit_test::write(file, "model: two-muscle\n");
   CHECK_THROWS_WITH(load_nine_params(file, data()), Catch::Contains("model: nine-muscle"));
   // A two-muscle parameters file (no model key) is refused as such, naming the key.
@@ -178,7 +181,7 @@ TEST_CASE("nine-muscle fit recovers hidden group parameters from its own free fa
     CHECK(objective(GroupParams{}) > 1e-3);  // the defaults do not fit
     const NineFitResult fit = fit_nine_muscle(objective, quick_options(600));
     INFO("fitted " << fit.params.log_kappa_flexors << " " << fit.params.log_kappa_extensors << " "
-                   << fit.params.log_eta << " " << fit.params.b_arm << " " << fit.params.K_lig << ", MAE " << fit.mae
+                   << fit.params.log_eta << " " << fit.params.b_arm << " " << fit.params.K_lig << " " << fit.params.b_lig << ", MAE " << fit.mae
                    << " after " << fit.evaluations);
     // Measured 2026-12-18: MAE 1.8e-9 rad, every group within 1e-5 of the truth.
     CHECK(fit.mae < 2e-5);
@@ -187,6 +190,7 @@ TEST_CASE("nine-muscle fit recovers hidden group parameters from its own free fa
     CHECK(fit.params.log_eta == Approx(hidden.log_eta).margin(0.005));
     CHECK(fit.params.b_arm == Approx(hidden.b_arm).margin(0.0005));
     CHECK(fit.params.K_lig == Approx(hidden.K_lig).margin(0.005));
+    CHECK(fit.params.b_lig == Approx(hidden.b_lig).margin(0.005));
   }
   SECTION("with noise of 0.3 deg") {
     const double sd = 0.3 * M_PI / 180;
@@ -194,7 +198,7 @@ TEST_CASE("nine-muscle fit recovers hidden group parameters from its own free fa
     const double at_truth = objective(hidden);
     const NineFitResult fit = fit_nine_muscle(objective, quick_options(600));
     INFO("fitted " << fit.params.log_kappa_flexors << " " << fit.params.log_kappa_extensors << " "
-                   << fit.params.log_eta << " " << fit.params.b_arm << " " << fit.params.K_lig << ", MAE " << fit.mae
+                   << fit.params.log_eta << " " << fit.params.b_arm << " " << fit.params.K_lig << " " << fit.params.b_lig << ", MAE " << fit.mae
                    << ", at the truth " << at_truth);
     // The noise's own MAE is sd sqrt(2/pi); the fit reaches it (not much below: it cannot fit noise).
     CHECK(at_truth == Approx(sd * std::sqrt(2 / M_PI)).epsilon(0.15));
@@ -206,5 +210,6 @@ TEST_CASE("nine-muscle fit recovers hidden group parameters from its own free fa
     CHECK(fit.params.log_eta == Approx(hidden.log_eta).margin(0.08));
     CHECK(fit.params.b_arm == Approx(hidden.b_arm).margin(0.008));
     CHECK(fit.params.K_lig == Approx(hidden.K_lig).margin(0.08));
+    CHECK(fit.params.b_lig == Approx(hidden.b_lig).margin(0.1));
   }
 }

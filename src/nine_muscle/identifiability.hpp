@@ -19,10 +19,10 @@
 
 #include "armfit/experiment.hpp"
 #include "armfit/subject.hpp"
-#include "nine_muscle/fisher.hpp"
-#include "nine_muscle/muscle_data.hpp"
-#include "nine_muscle/muscle_set.hpp"
-#include "nine_muscle/simulator.hpp"
+#include "fisher.hpp"
+#include "muscle_data.hpp"
+#include "muscle_set.hpp"
+#include "simulator.hpp"
 
 namespace armfit::nine_muscle {
 

@@ -10,14 +10,15 @@
 
 namespace armfit::nine_muscle {
 
-std::vector<double> group_lower_bounds() { return {-7.0, -7.0, -7.0, 0.0, 0.0}; }
-std::vector<double> group_upper_bounds() { return {7.0, 7.0, 7.0, 2.0, 20.0}; }
-std::vector<double> group_scale() { return {1.0, 1.0, 1.0, 0.05, 0.5}; }
+std::vector<double> group_lower_bounds() { return {-7.0, -7.0, -7.0, 0.0, 0.0, 0.0}; }
+std::vector<double> group_upper_bounds() { return {7.0, 7.0, 7.0, 2.0, 20.0, 5.0}; }
+std::vector<double> group_scale() { return {1.0, 1.0, 1.0, 0.05, 0.5, 0.2}; }
 
 GroupParams groups_of(const NinePassiveParams& base) {
   GroupParams g;
   g.b_arm = base.b_arm;
   g.K_lig = base.K_lig;
+  g.b_lig = base.b_lig;
   return g;
 }
 
@@ -43,6 +44,7 @@ NinePassiveParams expand(const GroupParams& g, const NinePassiveParams& base, co
   }
   p.b_arm = g.b_arm;
   p.K_lig = g.K_lig;
+  p.b_lig = g.b_lig;
   return p;
 }
 
@@ -53,7 +55,7 @@ std::string fitted_fixed_statement(const MuscleData& data, const std::vector<boo
                                 data.muscles[i].name;
   return fmt::format(
       "fitted: a common log-scale of kappa for the flexors ({}), one for the extensors ({}), a common log-scale "
-      "of eta for all {} muscles, b_arm and K_lig (5 parameters); fixed at the data file's defaults: each "
+      "of eta for all {} muscles, b_arm, K_lig and the ligaments' damper b_lig (6 parameters); fixed at the data file's defaults: each "
       "muscle's kappa_i and eta_i relative to its group (the default ratios), the chains' masses and tendon "
       "springs and dampers (default_chain), the ligament width w_lig and borders, the segment inertia and geometry",
       flex, ext, data.muscles.size());

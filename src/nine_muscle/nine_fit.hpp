@@ -6,8 +6,8 @@
 // What is fitted: free-fall data cannot separate muscles that act in parallel (they add up
 // to one moment about the elbow), so the fit moves GROUPS: one common log-scale of the
 // flexors' belly stiffness kappa, one of the extensors', one common log-scale of every
-// muscle's damping eta, the joint damping b_arm and the ligament moment K_lig (five
-// parameters). Each muscle's kappa_i and eta_i keep their ratio to the base parameters'
+// muscle's damping eta, the joint damping b_arm, the ligament moment K_lig and the ligaments'
+// damper b_lig (six parameters; b_lig is armfit's addition to the paper, ligament.hpp). Each muscle's kappa_i and eta_i keep their ratio to the base parameters'
 // (the data file's defaults: NinePassiveParams::default_kappa, default_eta); the ligament
 // width w_lig and the chains' masses and tendons stay as the base gives them.
 #pragma once
@@ -29,20 +29,23 @@
 
 namespace armfit::nine_muscle {
 
-/// The five group parameters of the nine-muscle fit.
+/// The six group parameters of the nine-muscle fit.
 struct GroupParams {
   double log_kappa_flexors = 0;    ///< ln of the flexors' kappa factor on the base [-], in [-7, 7] (0: the base)
   double log_kappa_extensors = 0;  ///< ln of the extensors' kappa factor [-], in [-7, 7]
   double log_eta = 0;              ///< ln of every muscle's eta factor [-], in [-7, 7]
   double b_arm = 0.05;             ///< joint damping [N m s/rad], in [0, 2]
   double K_lig = 0.5;              ///< ligament moment at a border [N m], in [0, 20]
+  double b_lig = 0;                ///< ligaments' damper at a border [N m s/rad], in [0, 5]
 
-  static constexpr std::size_t size = 5;
+  static constexpr std::size_t size = 6;
   static constexpr std::array<const char*, size> names{"log_kappa_flexors", "log_kappa_extensors", "log_eta",
-                                                       "b_arm", "K_lig"};
-  static constexpr std::array<const char*, size> units{"-", "-", "-", "N m s/rad", "N m"};
-  std::array<double, size> as_array() const { return {log_kappa_flexors, log_kappa_extensors, log_eta, b_arm, K_lig}; }
-  static GroupParams from_array(const std::array<double, size>& v) { return {v[0], v[1], v[2], v[3], v[4]}; }
+                                                       "b_arm", "K_lig", "b_lig"};
+  static constexpr std::array<const char*, size> units{"-", "-", "-", "N m s/rad", "N m", "N m s/rad"};
+  std::array<double, size> as_array() const {
+    return {log_kappa_flexors, log_kappa_extensors, log_eta, b_arm, K_lig, b_lig};
+  }
+  static GroupParams from_array(const std::array<double, size>& v) { return {v[0], v[1], v[2], v[3], v[4], v[5]}; }
 };
 
 /// Bounds and typical magnitudes of the group parameters, in GroupParams order.
@@ -50,7 +53,7 @@ std::vector<double> group_lower_bounds();
 std::vector<double> group_upper_bounds();
 std::vector<double> group_scale();
 
-/// The group parameters of a base: zero log-scales, its b_arm and K_lig.
+/// The group parameters of a base: zero log-scales, its b_arm, K_lig and b_lig.
 GroupParams groups_of(const NinePassiveParams& base);
 
 /// Which muscles are flexors: moment arm r_i = -dl_i/dalpha > 0 at alpha = 90 deg (the data's
@@ -60,7 +63,7 @@ std::vector<bool> flexor_mask(const MuscleData& data);
 /// The per-muscle parameters of group parameters g on `base` (an empty kappa or eta there:
 /// the default for every muscle): kappa_i = kappa_base_i exp(g.log_kappa_flexors) for a
 /// flexor, exp(g.log_kappa_extensors) for an extensor; eta_i = eta_base_i exp(g.log_eta);
-/// b_arm, K_lig from g; w_lig from base. Vectors of one entry per muscle.
+/// b_arm, K_lig, b_lig from g; w_lig from base. Vectors of one entry per muscle.
 NinePassiveParams expand(const GroupParams& g, const NinePassiveParams& base, const std::vector<bool>& flexor);
 
 /// "fitted: ...; fixed at the data file's defaults: ..." for results and reports.

@@ -55,11 +55,13 @@ std::string format_nine_params_yaml(const NinePassiveParams& p, const GroupParam
   out += "model: nine-muscle\n";
   out += "subject: " + yaml_string(subject) + "\n";
   out += "fitted: " + yaml_string(statement) + "\n";
-  out += fmt::format("groups: {{log_kappa_flexors: {}, log_kappa_extensors: {}, log_eta: {}, b_arm: {}, K_lig: {}}}\n",
-                     num(g.log_kappa_flexors), num(g.log_kappa_extensors), num(g.log_eta), num(g.b_arm), num(g.K_lig));
+  out += fmt::format(
+      "groups: {{log_kappa_flexors: {}, log_kappa_extensors: {}, log_eta: {}, b_arm: {}, K_lig: {}, b_lig: {}}}\n",
+      num(g.log_kappa_flexors), num(g.log_kappa_extensors), num(g.log_eta), num(g.b_arm), num(g.K_lig), num(g.b_lig));
   out += fmt::format("b_arm: {}   # joint damping [N m s/rad]\n", num(p.b_arm));
   out += fmt::format("K_lig: {}   # ligament moment at a border [N m]\n", num(p.K_lig));
   out += fmt::format("w_lig: {}   # ligament stiffening width [rad] (fixed)\n", num(p.w_lig));
+  out += fmt::format("b_lig: {}   # ligaments' damper at a border [N m s/rad]\n", num(p.b_lig));
   out += "muscles:   # kappa [-]: belly stiffness k_m = kappa F_max / l_opt; eta [s]: damping b_m = eta F_max / l_opt\n";
   for (std::size_t i = 0; i < data.muscles.size(); ++i)
     out += fmt::format("  {}: {{kappa: {}, eta: {}, group: {}}}\n", data.muscles[i].name, num(p.kappa.at(i)),
@@ -86,6 +88,8 @@ NinePassiveParams load_nine_params(const std::filesystem::path& path, const Musc
   if (!(p.K_lig >= 0)) throw InputError(file, line_or_0(root["K_lig"]), "K_lig", "must be >= 0 [N m]");
   p.w_lig = read_number(file, root["w_lig"], "w_lig");
   if (!(p.w_lig > 0)) throw InputError(file, line_or_0(root["w_lig"]), "w_lig", "must be > 0 [rad]");
+  p.b_lig = read_number(file, root["b_lig"], "b_lig");
+  if (!(p.b_lig >= 0)) throw InputError(file, line_or_0(root["b_lig"]), "b_lig", "must be >= 0 [N m s/rad]");
   const YAML::Node muscles = root["muscles"];
   if (!muscles.IsDefined() || !muscles.IsMap())
     throw InputError(file, line_or_0(muscles), "muscles", "expected a map of muscles, got " + describe(muscles));

@@ -30,9 +30,9 @@
 #include "armfit/nine_muscle/model.hpp"
 #include "armfit/parameters.hpp"
 #include "armfit/subject.hpp"
-#include "nine_muscle/muscle_data.hpp"
-#include "nine_muscle/muscle_set.hpp"
-#include "nine_muscle/simulator.hpp"
+#include "muscle_data.hpp"
+#include "muscle_set.hpp"
+#include "simulator.hpp"
 #include "recordings/averaging.hpp"
 #include "simulate/simulator.hpp"
 
