@@ -11,14 +11,15 @@ namespace armfit::nine_muscle {
 std::vector<std::string> nine_simulation_columns(const NineMuscleModel& m) {
   std::vector<std::string> c{"t", "theta", "omega", "alpha_flexion"};
   for (const MuscleSpec& mu : m.muscles) c.push_back("F_" + mu.name);
-  for (const char* n : {"tau_muscles", "tau_insertion", "tau_gravity", "tau_ligament", "tau_damping"}) c.push_back(n);
+  for (const char* n : {"tau_muscles", "tau_insertion", "tau_gravity", "tau_ligament", "tau_ligament_damping",
+                        "tau_damping"}) c.push_back(n);
   return c;
 }
 
 std::vector<std::vector<double>> nine_simulation_values(const NineMuscleModel& m, const std::vector<double>& l0,
                                                         const SimulationResult& r) {
   const std::size_t n = m.muscles.size();
-  std::vector<std::vector<double>> c(4 + n + 5);
+  std::vector<std::vector<double>> c(4 + n + 6);
   std::vector<double> dy(static_cast<std::size_t>(m.state_size()));
   std::vector<char> taut(n, 0);
   for (std::size_t k = 0; k < r.y.size(); ++k) {
@@ -33,8 +34,8 @@ std::vector<std::vector<double>> nine_simulation_values(const NineMuscleModel& m
       const double f0 = tendon_force(m.muscles[i].chain, y.data() + 2 + chain_states * i, ps.l - l0[i], ps.dl * y[1]);
       c[4 + i].push_back(taut[i] ? f0 : 0.0);
     }
-    const double torques[5] = {tq.muscles, tq.insertion, tq.gravity, tq.ligament, tq.damping};
-    for (std::size_t j = 0; j < 5; ++j) c[4 + n + j].push_back(torques[j]);
+    const double torques[6] = {tq.muscles, tq.insertion, tq.gravity, tq.ligament, tq.ligament_damping, tq.damping};
+    for (std::size_t j = 0; j < 6; ++j) c[4 + n + j].push_back(torques[j]);
   }
   return c;
 }

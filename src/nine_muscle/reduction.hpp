@@ -33,8 +33,8 @@
 #include "muscle_data.hpp"
 #include "muscle_set.hpp"
 #include "simulator.hpp"
-#include "recordings/averaging.hpp"
-#include "simulate/simulator.hpp"
+#include "../recordings/averaging.hpp"
+#include "../simulate/simulator.hpp"
 
 namespace armfit::nine_muscle {
 
