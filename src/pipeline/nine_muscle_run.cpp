@@ -34,16 +34,6 @@ double seconds_since(clock_type::time_point t0) {
   return std::chrono::duration<double>(clock_type::now() - t0).count();
 }
 
-template <class Write>
-void staged(const ResultsFolder& folder, Write&& write) {
-  try {
-    write();
-  } catch (const InputError&) {
-    throw;
-  } catch (const std::runtime_error& e) {
-    throw ResultsNotWritten(folder.not_written_message(e.what()));
-  }
-}
 
 /// One group of configurations (fitted or held out) at the fitted parameters.
 struct Group {

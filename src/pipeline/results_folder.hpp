@@ -13,6 +13,8 @@
 #include <stdexcept>
 #include <string>
 
+#include "../io/input_error.hpp"
+
 namespace armfit {
 
 class FolderLock;
@@ -81,5 +83,18 @@ class ResultsFolder {
 /// True when `dir` holds a complete result: a result.json that parses and says
 /// "interrupted": false.
 bool holds_complete_result(const std::filesystem::path& dir);
+
+/// Runs a writer into the staging folder; a failure (a full disk, gnuplot) becomes
+/// ResultsNotWritten, saying that the earlier result is kept. Bad input stays InputError.
+template <class Write>
+void staged(const ResultsFolder& folder, Write&& write) {
+  try {
+    write();
+  } catch (const InputError&) {
+    throw;
+  } catch (const std::runtime_error& e) {
+    throw ResultsNotWritten(folder.not_written_message(e.what()));
+  }
+}
 
 }  // namespace armfit

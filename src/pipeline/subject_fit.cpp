@@ -40,18 +40,6 @@ void print_recordings(std::ostream& out, const std::string& subject, const Recor
   }
 }
 
-/// Runs a writer into the staging folder; a failure (a full disk, gnuplot) becomes
-/// ResultsNotWritten, saying that the earlier result is kept.
-template <class Write>
-void staged(const ResultsFolder& folder, Write&& write) {
-  try {
-    write();
-  } catch (const InputError&) {
-    throw;
-  } catch (const std::runtime_error& e) {
-    throw ResultsNotWritten(folder.not_written_message(e.what()));
-  }
-}
 
 void print_table(std::ostream& out, const FitReport& r) {
   const auto p = r.outcome.params.as_array();
