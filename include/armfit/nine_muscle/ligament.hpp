@@ -9,9 +9,11 @@
 // potential V(alpha) = K_lig w [exp((alpha_min - alpha)/w) + exp((alpha - alpha_max)/w)].
 //
 // Beyond the paper: the ligaments and capsule also dissipate. armfit adds a damper with the same
-// border profile, M_d = -b_lig alpha' [exp((alpha_min - alpha)/w) + exp((alpha - alpha_max)/w)]
-// (b_lig at a border, fading inside the range), the counterpart of the journal's limit damper
-// b_lim (its eqs. 8-9). b_lig = 0 is the paper's spring alone.
+// border profile that acts, like the journal's limit damper b_lim (its eqs. 8-9), only while the
+// joint moves towards a border:
+//   M_d = -b_lig [exp((alpha_min - alpha)/w) min(alpha', 0) + exp((alpha - alpha_max)/w) max(alpha', 0)]
+// (b_lig at a border, fading inside the range; continuous, its slope in alpha' jumps at alpha' = 0).
+// b_lig = 0 is the paper's spring alone.
 #pragma once
 
 #include <cmath>
@@ -33,12 +35,15 @@ T ligament_moment(const Ligament& s, const T& alpha) {
   return T(s.K_lig) * (exp((T(s.alpha_min) - alpha) / T(s.w)) - exp((alpha - T(s.alpha_max)) / T(s.w)));
 }
 
-/// M_d(alpha, alpha') [N m]: the ligaments' damping, -b_lig alpha' times the border profile.
+/// M_d(alpha, alpha') [N m]: the ligaments' damper, acting while the joint moves towards a border.
 template <typename T>
 T ligament_damping_moment(const Ligament& s, const T& alpha, const T& omega) {
   using std::exp;
   if (s.b_lig == 0) return T(0);
-  return -T(s.b_lig) * omega * (exp((T(s.alpha_min) - alpha) / T(s.w)) + exp((alpha - T(s.alpha_max)) / T(s.w)));
+  const T towards_extension = omega < T(0) ? omega : T(0);
+  const T towards_flexion = omega > T(0) ? omega : T(0);
+  return -T(s.b_lig) * (exp((T(s.alpha_min) - alpha) / T(s.w)) * towards_extension +
+                        exp((alpha - T(s.alpha_max)) / T(s.w)) * towards_flexion);
 }
 
 /// V(alpha) [J] with -dV/dalpha = M_lig.
