@@ -115,11 +115,21 @@ std::pair<std::string, int> damaged_copy(const std::string& find, const std::str
   return {file.string(), line};
 }
 
+// Removes a damaged copy when its section ends, passed or failed.
+struct RemoveOnExit {
+  std::string file;
+  ~RemoveOnExit() {
+    std::error_code ec;
+    std::filesystem::remove(file, ec);
+  }
+};
+
 }  // namespace
 
 TEST_CASE("nine-muscle data: a damaged file names field and line", "[nine_muscle]") {
   SECTION("missing field") {
     const auto [file, line] = damaged_copy("  max_isometric_force_N: 624.3\n", "", "missing");
+    const RemoveOnExit cleanup{file};
     try {
       nm::read_muscle_data(file);
       FAIL("no error");
@@ -133,6 +143,7 @@ TEST_CASE("nine-muscle data: a damaged file names field and line", "[nine_muscle
   }
   SECTION("wrong type") {
     const auto [file, line] = damaged_copy("optimal_fiber_length_m: 0.1138", "optimal_fiber_length_m: [1, 2]", "type");
+    const RemoveOnExit cleanup{file};
     try {
       nm::read_muscle_data(file);
       FAIL("no error");
@@ -144,6 +155,7 @@ TEST_CASE("nine-muscle data: a damaged file names field and line", "[nine_muscle
   }
   SECTION("text for a number") {
     const auto [file, line] = damaged_copy("point_m: [-0.0219, 0.01046, -0.00078]", "point_m: [-0.0219, abc, -0.00078]", "text");
+    const RemoveOnExit cleanup{file};
     try {
       nm::read_muscle_data(file);
       FAIL("no error");
@@ -154,6 +166,7 @@ TEST_CASE("nine-muscle data: a damaged file names field and line", "[nine_muscle
   }
   SECTION("axis not a unit vector") {
     const auto [file, line] = damaged_copy("unit_vector: [0.0494, 0.0366, 0.998108]", "unit_vector: [0.0494, 0.0366, 0.99]", "axis");
+    const RemoveOnExit cleanup{file};
     try {
       nm::read_muscle_data(file);
       FAIL("no error");
