@@ -83,9 +83,7 @@ T gravity_moment(const NineMuscleModel& m, const Rotation<T>& rot) {
 }
 template <typename T>
 T gravity_moment(const NineMuscleModel& m, const T& alpha) {
-  const Vec3<T> p = rotate(m.k, alpha, m.mass_moment);
-  const Vec3<T> g{T(m.gravity[0]), T(m.gravity[1]), T(m.gravity[2])};
-  return dot(m.k, cross(p, g));
+  return gravity_moment(m, Rotation<T>(alpha));
 }
 template <typename T>
 T gravity_potential(const NineMuscleModel& m, const T& alpha) {
