@@ -188,3 +188,51 @@ TEST_CASE("modes: the consistent muscle torque opposes stretch and as_printed fl
     CHECK(tq.biceps == Approx((Vb(th + d) - Vb(th - d)) / (2 * d)).epsilon(1e-7).margin(1e-9));
   }
 }
+
+TEST_CASE("modes: the journal-model fast path (TermSet::none) gives the catalogue path's values bit for bit") {
+  // The simulator evaluates a model whose candidate terms are all off with TermSet::none; the
+  // values must be the same doubles as the general path's, in every mode, experiment, sign
+  // and posture, so that the choice never changes a result.
+  std::mt19937 rng(2718);
+  std::uniform_real_distribution<double> th(0.05, 3.1), om(-15.0, 15.0), u(0.0, 1.0);
+  using armfit::TermSet;
+  int cases = 0;
+  for (int n = 0; n < 3000; ++n) {
+    const int p = 1 + static_cast<int>(u(rng) * 4) % 4;
+    const int e = 1 + static_cast<int>(u(rng) * 3) % 3;
+    const auto sign = u(rng) < 0.5 ? MuscleTorqueSign::consistent : MuscleTorqueSign::as_printed;
+    auto m = armfit_test::model(p, random_params(rng), e, std::floor(u(rng) * 3), sign);
+    if (u(rng) < 0.2) m.upper_arm_angle = 2.0 * u(rng) - 0.5;
+    REQUIRE_FALSE(m.effects.any());
+    Mode mode;
+    mode.zone = static_cast<LimitZone>(static_cast<int>(u(rng) * 3) % 3);
+    mode.limit_damping = u(rng) < 0.5;
+    mode.taut = {u(rng) < 0.7, u(rng) < 0.7};
+    armfit::ActiveForces<double> fce{};
+    if (u(rng) < 0.3) fce = {20.0 * u(rng), 20.0 * u(rng)};
+    const double theta = th(rng), omega = om(rng);
+    const auto a = armfit::torque_terms(m, mode, theta, omega, fce);
+    const auto b = armfit::torque_terms<TermSet::none>(m, mode, theta, omega, fce);
+    INFO("P" << p << " exp " << e << " theta " << theta << " omega " << omega);
+    CHECK(a.gravity == b.gravity);
+    CHECK(a.F1 == b.F1);
+    CHECK(a.F2 == b.F2);
+    CHECK(a.biceps == b.biceps);
+    CHECK(a.triceps == b.triceps);
+    CHECK(a.total() == b.total());
+    CHECK(armfit::acceleration(m, mode, theta, omega, fce) ==
+          armfit::acceleration<TermSet::none>(m, mode, theta, omega, fce));
+    std::array<double, armfit::switch_count> ga{}, gb{};
+    armfit::switching_functions(m, mode, theta, omega, fce, ga.data());
+    armfit::switching_functions<TermSet::none>(m, mode, theta, omega, fce, gb.data());
+    CHECK(ga == gb);
+    // The gravity factor the fast path reuses from the biceps path's cos and sin is eq. 2's,
+    // 10's or 11's own, computed independently here.
+    if (!m.upper_arm_angle) {
+      const double G = e == 1 ? std::sin(theta) : e == 2 ? std::cos(theta) : std::sin(theta + M_PI / 4);
+      CHECK(b.gravity == armfit::gravity_moment(m) * m.g * G);
+    }
+    ++cases;
+  }
+  CHECK(cases == 3000);
+}

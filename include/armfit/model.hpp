@@ -90,6 +90,15 @@ enum SwitchIndex : int {
   switch_count = 5,
 };
 
+/// Which candidate terms (armfit/terms/) a model function evaluates.
+enum class TermSet {
+  catalogue,  ///< every term of the catalogue, each where one of its amplitudes is non-zero
+  /// None: the journal's model. The same values as `catalogue` for a model whose terms are
+  /// all off (!effects.any()), without checking each term at every call; the simulator picks
+  /// it once per simulation for its right-hand side and switching functions.
+  none,
+};
+
 /// The torque terms of the equation of motion, named as in the paper [N m], with the muscle
 /// tensions [N] that produce the muscle torques.
 template <typename T>
@@ -210,10 +219,10 @@ TermArgs<T> joint_term_args(const ArmModel<T>& m, const T& theta, const T& omega
 }  // namespace detail
 
 /// Gravity lever moment (m_arm d_arm + gravity-moment terms + m_load d_load) [kg m].
-template <typename T>
+template <TermSet terms = TermSet::catalogue, typename T>
 T gravity_moment(const ArmModel<T>& m) {
   T md = m.arm.m_arm * m.arm.d_arm;
-  add_constant_terms<Acts::gravity_moment>(m.effects, m.experiment, md);
+  if constexpr (terms == TermSet::catalogue) add_constant_terms<Acts::gravity_moment>(m.effects, m.experiment, md);
   return md + m.m_load * m.arm.d_load;
 }
 
@@ -221,8 +230,9 @@ T gravity_moment(const ArmModel<T>& m) {
 /// J_forearm = m_arm r_arm^2 / 4 + m_arm l_arm^2 / 3 is eq. 12's cylinder without the load:
 /// an inertia error belongs to the forearm, whose shape eq. 12 assumes, not to the hand load,
 /// a known mass at a measured distance (J's load part m_load d_load^2 is exact).
-template <typename T>
+template <TermSet terms = TermSet::catalogue, typename T>
 T effective_inertia(const ArmModel<T>& m) {
+  if constexpr (terms == TermSet::none) return m.J;
   T f = T(0);
   add_constant_terms<Acts::inertia>(m.effects, m.experiment, f);
   if (f == T(0)) return m.J;  // bit-identical J without the term
@@ -230,20 +240,37 @@ T effective_inertia(const ArmModel<T>& m) {
 }
 
 /// The angle at which gravity acts, theta + gravity-angle terms (the upper arm's orientation).
-template <typename T>
+template <TermSet terms = TermSet::catalogue, typename T>
 T gravity_angle(const ArmModel<T>& m, const T& theta) {
   T a = theta;
-  add_constant_terms<Acts::gravity_angle>(m.effects, m.experiment, a);
+  if constexpr (terms == TermSet::catalogue) add_constant_terms<Acts::gravity_angle>(m.effects, m.experiment, a);
   return a;
 }
 
 /// Gravity factor at the model's upper-arm orientation, G(theta + gravity-angle terms): the
 /// experiment's G (eqs. 2, 10, 11), or sin(. + phi) for a general posture (upper_arm_angle).
-template <typename T>
+template <TermSet terms = TermSet::catalogue, typename T>
 T model_gravity_factor(const ArmModel<T>& m, const T& theta) {
-  if (m.upper_arm_angle) return gravity_factor_at(*m.upper_arm_angle, gravity_angle(m, theta));
-  return gravity_factor(m.experiment, gravity_angle(m, theta));
+  if (m.upper_arm_angle) return gravity_factor_at(*m.upper_arm_angle, gravity_angle<terms>(m, theta));
+  return gravity_factor(m.experiment, gravity_angle<terms>(m, theta));
 }
+
+namespace detail {
+
+/// model_gravity_factor at theta given cos(theta) and sin(theta), which the biceps path has
+/// computed already: eq. 2's sin(theta) and eq. 10's cos(theta) are those values exactly
+/// when no gravity-angle term moves the angle (the journal's model); otherwise, and for
+/// eq. 11 and a general posture, it is computed as model_gravity_factor does.
+template <TermSet terms, typename T>
+T gravity_factor_cs(const ArmModel<T>& m, const T& theta, const T& cos_theta, const T& sin_theta) {
+  if (terms == TermSet::none && !m.upper_arm_angle) {
+    if (m.experiment == Experiment::extension_vertical) return sin_theta;
+    if (m.experiment == Experiment::flexion_horizontal) return cos_theta;
+  }
+  return model_gravity_factor<terms>(m, theta);
+}
+
+}  // namespace detail
 
 /// dG/dtheta at the model's upper-arm orientation (model_gravity_factor).
 template <typename T>
@@ -255,9 +282,10 @@ T model_gravity_factor_derivative(const ArmModel<T>& m, const T& theta) {
 /// Muscle i's unclipped tension with the candidate muscle terms: eq. 3 with F_CE,i plus the
 /// activation terms as the contractile force, plus the passive terms [N]. Its zero crossing
 /// is the slack surface.
-template <typename T>
+template <TermSet terms = TermSet::catalogue, typename T>
 T muscle_tension_unclipped(const ArmModel<T>& m, Muscle mu, const MusclePath<T>& path, const T& omega,
                            const T& F_CE, const EffectInputs<T>& in) {
+  if constexpr (terms == TermSet::none) return muscle_force_unclipped(mu, m.arm, m.params, path, omega, F_CE);
   TermArgs<T> a = detail::muscle_term_args(m, mu, path, omega, in);
   T F_active = F_CE;
   detail::for_each_active_term<Acts::muscle_activation>(m.effects, [&](auto slot, const T* block) {
@@ -274,9 +302,13 @@ T muscle_tension_unclipped(const ArmModel<T>& m, Muscle mu, const MusclePath<T>&
 
 /// Torques of the joint-level candidate terms: damping terms, limit terms (in the limit zone
 /// `zone`), joint terms.
-template <typename T>
+template <TermSet terms = TermSet::catalogue, typename T>
 void add_joint_effects(const ArmModel<T>& m, LimitZone zone, const T& theta, const T& omega,
                        const EffectInputs<T>& in, TorqueTerms<T>& t) {
+  if constexpr (terms == TermSet::none) {
+    t.damping_terms = t.limit_terms = t.joint_terms = T(0);
+    return;
+  }
   TermArgs<T> a = detail::joint_term_args(m, theta, omega, in);
   t.damping_terms = T(0);
   detail::for_each_active_term<Acts::joint_damping>(m.effects, [&](auto slot, const T* block) {
@@ -302,23 +334,27 @@ void add_joint_effects(const ArmModel<T>& m, LimitZone zone, const T& theta, con
 
 /// All torque terms in a given mode. Tensions of taut muscles are their unclipped Hill forces
 /// (eq. 3); slack muscles carry none. Limit torques follow eqs. 8-9 with zone and damper
-/// taken from the mode (see limit_torque).
-template <typename T>
+/// taken from the mode (see limit_torque). cos(theta) and sin(theta) are computed once, for
+/// the biceps path and, where they are the gravity factor, for gravity.
+template <TermSet terms = TermSet::catalogue, typename T>
 TorqueTerms<T> torque_terms(const ArmModel<T>& m, const Mode& mode, const T& theta, const T& omega,
                             const ActiveForces<T>& fce = {}, const EffectInputs<T>& in = {}) {
-  const MusclePath<T> p1 = biceps_path(m.arm, theta);
+  using std::cos;
+  using std::sin;
+  const T cos_theta = cos(theta), sin_theta = sin(theta);
+  const MusclePath<T> p1 = biceps_path_cs(m.arm, cos_theta, sin_theta);
   const MusclePath<T> p2 = triceps_path(m.arm, theta);
   TorqueTerms<T> t;
-  t.gravity = gravity_moment(m) * m.g * model_gravity_factor(m, theta);
+  t.gravity = gravity_moment<terms>(m) * m.g * detail::gravity_factor_cs<terms>(m, theta, cos_theta, sin_theta);
   t.joint_damping = -m.params.b_arm * omega;
-  t.F1 = mode.taut[0] ? muscle_tension_unclipped(m, Muscle::biceps, p1, omega, fce.F_CE1, in) : T(0);
-  t.F2 = mode.taut[1] ? muscle_tension_unclipped(m, Muscle::triceps, p2, omega, fce.F_CE2, in) : T(0);
+  t.F1 = mode.taut[0] ? muscle_tension_unclipped<terms>(m, Muscle::biceps, p1, omega, fce.F_CE1, in) : T(0);
+  t.F2 = mode.taut[1] ? muscle_tension_unclipped<terms>(m, Muscle::triceps, p2, omega, fce.F_CE2, in) : T(0);
   t.biceps = muscle_torque(m.sign, t.F1, p1.dl);
   t.triceps = muscle_torque(m.sign, t.F2, p2.dl);
   const T tau_lim = limit_torque(mode.zone, mode.limit_damping, m.limits, m.params, theta, omega);
   t.lim1 = mode.zone == LimitZone::extension ? tau_lim : T(0);
   t.lim2 = mode.zone == LimitZone::flexion ? tau_lim : T(0);
-  add_joint_effects(m, mode.zone, theta, omega, in, t);
+  add_joint_effects<terms>(m, mode.zone, theta, omega, in, t);
   return t;
 }
 
@@ -351,10 +387,10 @@ TorqueTerms<T> torque_terms_from_state(const ArmModel<T>& m, const T& theta, con
 }
 
 /// theta'' = (sum of torques) / J in a given mode (eqs. 2, 10, 11) [rad/s^2].
-template <typename T>
+template <TermSet terms = TermSet::catalogue, typename T>
 T acceleration(const ArmModel<T>& m, const Mode& mode, const T& theta, const T& omega,
                const ActiveForces<T>& fce = {}, const EffectInputs<T>& in = {}) {
-  return torque_terms(m, mode, theta, omega, fce, in).total() / effective_inertia(m);
+  return torque_terms<terms>(m, mode, theta, omega, fce, in).total() / effective_inertia<terms>(m);
 }
 
 /// Partial derivatives of theta'' with respect to theta and theta' in a mode; the Jacobian
@@ -452,7 +488,7 @@ bool muscle_effects_inert(const ArmModel<T>& m, Muscle mu) {
 /// The switching functions of a mode, g[switch_count]; the mode changes where one crosses
 /// zero. switch_limit_rate is theta' inside a limit zone and the constant 1 outside (no event
 /// there). A muscle with k = b = 0 and no active force never switches (constant 1).
-template <typename T>
+template <TermSet terms = TermSet::catalogue, typename T>
 void switching_functions(const ArmModel<T>& m, const Mode& mode, const T& theta, const T& omega,
                          const ActiveForces<T>& fce, T* g, const EffectInputs<T>& in = {}) {
   g[switch_lim1] = theta - m.limits.theta_lim1;
@@ -463,9 +499,9 @@ void switching_functions(const ArmModel<T>& m, const Mode& mode, const T& theta,
   for (int i = 0; i < 2; ++i) {
     const Muscle mu = muscles[i];
     const bool inert = muscle_spring(mu, m.params) == T(0) && muscle_damper(mu, m.params) == T(0) &&
-                       F_CE[i] == T(0) && muscle_effects_inert(m, mu);
+                       F_CE[i] == T(0) && (terms == TermSet::none || muscle_effects_inert(m, mu));
     g[switch_biceps + i] =
-        inert ? T(1) : muscle_tension_unclipped(m, mu, muscle_path(mu, m.arm, theta), omega, F_CE[i], in);
+        inert ? T(1) : muscle_tension_unclipped<terms>(m, mu, muscle_path(mu, m.arm, theta), omega, F_CE[i], in);
   }
 }
 

@@ -31,17 +31,24 @@ struct MusclePath {
 };
 
 /// Biceps path, journal eq. 4: l_1 = sqrt(d11^2 + d12^2 - 2 d11 d12 cos(theta)) (law of
-/// cosines); eq. 5 gives dl_1/dtheta = d11 d12 sin(theta) / l_1.
+/// cosines); eq. 5 gives dl_1/dtheta = d11 d12 sin(theta) / l_1. From cos(theta) and
+/// sin(theta), for a caller that needs them for something else too.
+template <typename T>
+MusclePath<T> biceps_path_cs(const ArmGeometry<T>& a, const T& cos_theta, const T& sin_theta) {
+  using std::sqrt;
+  const T c = a.d11 * a.d12;
+  const T l = sqrt(a.d11 * a.d11 + a.d12 * a.d12 - T(2) * c * cos_theta);
+  const T dl = c * sin_theta / l;
+  const T d2l = c * cos_theta / l - dl * dl / l;
+  return {l, dl, d2l};
+}
+
+/// Biceps path at elbow angle theta [rad] (eqs. 4-5, biceps_path_cs).
 template <typename T>
 MusclePath<T> biceps_path(const ArmGeometry<T>& a, const T& theta) {
   using std::cos;
   using std::sin;
-  using std::sqrt;
-  const T c = a.d11 * a.d12;
-  const T l = sqrt(a.d11 * a.d11 + a.d12 * a.d12 - T(2) * c * cos(theta));
-  const T dl = c * sin(theta) / l;
-  const T d2l = c * cos(theta) / l - dl * dl / l;
-  return {l, dl, d2l};
+  return biceps_path_cs(a, T(cos(theta)), T(sin(theta)));
 }
 
 /// Triceps path, journal eq. 6: l_2 = sqrt(d22^2 - d21^2) + d21 (pi - theta): a straight

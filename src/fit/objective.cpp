@@ -1,6 +1,7 @@
 #include "fit/objective.hpp"
 
 #include <algorithm>
+#include <utility>
 #include <cmath>
 #include <stdexcept>
 
@@ -105,7 +106,10 @@ double Objective::evaluate(const PassiveParams<double>& p, const EffectParams<do
     if (!out[i].sim.ok()) ++counters_.failures;
     cost_[i] = out[i].sim.rhs_evals + out[i].sim.root_evals;
   }
-  std::stable_sort(order_.begin(), order_.end(), [&](std::size_t a, std::size_t b) { return cost_[a] > cost_[b]; });
+  // Stable insertion sort, costliest first: a handful of entries, and no allocation (std::stable_sort
+  // takes a buffer at every call).
+  for (std::size_t i = 1; i < order_.size(); ++i)
+    for (std::size_t j = i; j > 0 && cost_[order_[j]] > cost_[order_[j - 1]]; --j) std::swap(order_[j], order_[j - 1]);
   ++counters_.evaluations;
   counters_.simulations += targets_.size();
   return total / static_cast<double>(targets_.size());

@@ -129,6 +129,9 @@ struct Simulator::Impl {
 
   // Per-simulation workspace, read by the C callbacks through user_data.
   const ArmModel<double>* model = nullptr;
+  // Whether a candidate term of the model is on; if none is, the right-hand side and the
+  // switching functions skip the per-term checks (TermSet::none: the same values).
+  bool terms_on = true;
   const ActiveForceFunction* active = nullptr;
   const StateForceFunction* active_state = nullptr;  // instead of active (simulate_from)
   const AugmentedFunction* augmented = nullptr;      // instead of both (simulate_augmented)
@@ -294,7 +297,10 @@ struct Simulator::Impl {
   // Returns false (and sets g_nonfinite) if a value is not finite.
   bool eval_g(double t, const double* state, double* g) {
     refresh_active_forces(t, state);
-    switching_functions(*model, ws.mode, state[0], state[1], ws.fce, g, ws.in);
+    if (terms_on)
+      switching_functions(*model, ws.mode, state[0], state[1], ws.fce, g, ws.in);
+    else
+      switching_functions<TermSet::none>(*model, ws.mode, state[0], state[1], ws.fce, g, ws.in);
     if (augmented) {
       g[switch_count] = aug.switching[0];
       g[switch_count + 1] = aug.switching[1];
@@ -408,7 +414,8 @@ struct Simulator::Impl {
   int eval_rhs(double t, const double* s, double* d) noexcept {
     try {
       refresh_active_forces(t, s);
-      const double acc = acceleration(*model, ws.mode, s[0], s[1], ws.fce, ws.in);
+      const double acc = terms_on ? acceleration(*model, ws.mode, s[0], s[1], ws.fce, ws.in)
+                                  : acceleration<TermSet::none>(*model, ws.mode, s[0], s[1], ws.fce, ws.in);
       d[0] = s[1];
       d[1] = acc;
       if (augmented) {
@@ -612,6 +619,7 @@ SimResult Simulator::run(const ArmModel<double>& model, const StartState& start,
     return fail(SimStatus::invalid_input, "moment of inertia J must be positive and finite");
 
   s.model = &model;
+  s.terms_on = model.effects.any();
   double* const y = s.y;
   double t = t_grid.front();
   const double t_end = t_grid.back();
