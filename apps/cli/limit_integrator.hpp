@@ -1,7 +1,8 @@
 // The benchmarks' speed limit: a plain Dormand-Prince 5(4) integrator of the passive arm
 // with exact switch location, no library (docs/cvode-build.md, "The limit").
 //
-// It shares the model (armfit/model.hpp: acceleration, switching_functions, mode_from_state)
+// It shares the model (armfit/model.hpp: acceleration, switching_functions, mode_from_state,
+// the TermSet the simulator picks)
 // with the simulator and nothing else: its own steps, error control, dense output, event
 // location and output sampling. It is what a hand-written integrator costs on this model, so
 // that the benchmark can say how far the CVODE simulator is from it, measured in the same
@@ -44,16 +45,24 @@ class DormandPrinceLimit {
     const double t0 = grid.front(), t_end = grid.back();
     armfit::EffectInputs<double> in;
     in.theta_rest = theta0;
+    // The model evaluated as the simulator evaluates it: the journal's model without the
+    // per-term checks when no candidate term is on.
+    const bool terms_on = m.effects.any();
+    using armfit::TermSet;
     auto f = [&](const armfit::Mode& mode, double t, const State& y) {
       in.t = t - t0;
       ++r.rhs_evals;
-      return State{y[1], armfit::acceleration(m, mode, y[0], y[1], {}, in)};
+      return State{y[1], terms_on ? armfit::acceleration(m, mode, y[0], y[1], {}, in)
+                                  : armfit::acceleration<TermSet::none>(m, mode, y[0], y[1], {}, in)};
     };
     auto g = [&](const armfit::Mode& mode, double t, const State& y) {
       in.t = t - t0;
       ++r.g_evals;
       std::array<double, armfit::switch_count> v;
-      armfit::switching_functions(m, mode, y[0], y[1], {}, v.data(), in);
+      if (terms_on)
+        armfit::switching_functions(m, mode, y[0], y[1], {}, v.data(), in);
+      else
+        armfit::switching_functions<TermSet::none>(m, mode, y[0], y[1], {}, v.data(), in);
       return v;
     };
     auto norm = [&](const State& e, const State& y0, const State& y1) {

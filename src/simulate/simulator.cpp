@@ -116,7 +116,8 @@ struct SolverSet {
 
 }  // namespace
 
-struct Simulator::Impl {
+// A cache line of its own at both ends: one Simulator per thread writes it at every step.
+struct alignas(64) Simulator::Impl {
   SolverOptions opt;
   // The length-2 solver, made with the Simulator; the length-4 one at its first use.
   SolverSet s2;

@@ -16,8 +16,12 @@ namespace {
 // two activations). Each component is computed with the same operations in the same order
 // as the hand-written two-element code this replaced, so the length-2 results are
 // unchanged bit for bit (sums start from 0.0, and 0.0 + x is x exactly).
+// Each vector's data, and each solver's state below, has a cache line of its own: the fit runs
+// one simulator per thread, and CVODE's vectors of two simulators were allocated side by side
+// (16-byte blocks, two to a line), so the threads' writes at every step evicted each other's
+// lines (false sharing: the objective on 2 threads took 425 instead of 347 us).
 template <int N>
-struct Content {
+struct alignas(64) Content {
   alignas(16) double v[N] = {};
 };
 
@@ -355,7 +359,7 @@ inline double* D(N_Vector x) { return D<2>(x); }
 // ---- the 2x2 direct linear solver ----------------------------------------------------
 
 // LU factors with partial pivoting of [[a00 a01] [a10 a11]]: rows swapped when `swap`.
-struct Dense2 {
+struct alignas(64) Dense2 {
   double l10 = 0, u00 = 1, u01 = 0, u11 = 1;
   bool swap = false;
 };
@@ -416,7 +420,7 @@ int ls_free(SUNLinearSolver S) noexcept {
 // ---- the 4x4 direct linear solver (the state with the two activations) ------------------
 
 // LU factors with partial pivoting (Doolittle, row interchanges in perm), column-major.
-struct Dense4 {
+struct alignas(64) Dense4 {
   double lu[16] = {};
   int perm[4] = {0, 1, 2, 3};
 };
@@ -482,7 +486,7 @@ int ls4_free(SUNLinearSolver S) noexcept {
 
 // ---- the fixed-point nonlinear solver --------------------------------------------------
 
-struct FixedPoint {
+struct alignas(64) FixedPoint {
   FixedRhs rhs = nullptr;
   void* data = nullptr;
   N_Vector delta = nullptr;
