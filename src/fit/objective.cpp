@@ -1,9 +1,9 @@
 #include "fit/objective.hpp"
 
 #include <algorithm>
-#include <utility>
 #include <cmath>
 #include <stdexcept>
+#include <utility>
 
 #include "recordings/median.hpp"
 
