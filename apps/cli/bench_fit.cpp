@@ -5,6 +5,8 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cmath>
+#include <thread>
 #include <vector>
 
 #include "io/subject_file.hpp"
@@ -85,6 +87,31 @@ class LimitObjective {
   DormandPrinceLimit dp_{armfit::SolverOptions{}.rtol, armfit::SolverOptions{}.atol};
 };
 
+// Whether the machine gives two cores right now: a fixed amount of arithmetic (no shared
+// memory) run on one thread, then on two threads at once; the ratio of the two times is the
+// per-thread slowdown, 1.00 when both cores are free. On a shared VM the host can take the
+// second vCPU for minutes, and every 2-thread figure of the run shrinks with it.
+double two_thread_slowdown() {
+  auto work = [] {
+    double s = 0;
+    for (int i = 0; i < 4000000; ++i) s += std::sin(i * 1e-3) * std::sqrt(i + 1.0);
+    return s;
+  };
+  std::vector<double> ratio;
+  for (int rep = 0; rep < 3; ++rep) {
+    volatile double sink = 0;
+    auto start = clock_type::now();
+    sink = work();
+    const double one = seconds_since(start);
+    start = clock_type::now();
+    std::thread other([&sink, &work] { sink = work(); });
+    sink = work();
+    other.join();
+    ratio.push_back(seconds_since(start) / one);
+  }
+  return median(ratio);
+}
+
 }  // namespace
 
 void run_fit_benchmarks(const FitBenchOptions& o) {
@@ -99,6 +126,7 @@ void run_fit_benchmarks(const FitBenchOptions& o) {
 
   // 1. One objective evaluation (six 2-s simulations), 1 and 2 threads, alternating batches
   //    so that both see the same machine.
+  const double slowdown_before = two_thread_slowdown();
   fmt::print("objective evaluation of {} ({} configurations), median of {} batches x {} evaluations\n",
              loaded.subject.name, targets.fitted.size(), o.batches, o.reps);
   armfit::FitProblem problem1(loaded.subject, targets, 1), problem2(loaded.subject, targets, 2);
@@ -130,6 +158,9 @@ void run_fit_benchmarks(const FitBenchOptions& o) {
                "MAE {:.6g} vs {:.6g} rad, largest |theta difference| {:.1e} rad\n",
                ml, limit(p), problem1.objective(p), d);
     fmt::print("  2 threads / limit: {:.2f} (target <= 1.3); 1 thread / limit: {:.2f}\n", m2 / ml, m1 / ml);
+    fmt::print("  machine: fixed arithmetic on 2 threads at once took {:.2f}x / {:.2f}x its 1-thread time "
+               "before / after the batches (1.00: both cores free)\n",
+               slowdown_before, two_thread_slowdown());
   }
   const armfit::PoolOverhead po = armfit::measure_pool_overhead(2, 6, 150.0, 200);
   fmt::print("  pool alone (6 busy tasks of 150 us): {:.1f} us vs {:.1f} us inline, overhead {:.1f} us per call, "
