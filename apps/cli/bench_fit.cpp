@@ -99,15 +99,16 @@ double two_thread_slowdown() {
   };
   std::vector<double> ratio;
   for (int rep = 0; rep < 3; ++rep) {
-    volatile double sink = 0;
+    volatile double mine = 0, theirs = 0;  // each thread its own: the results are kept, not shared
     auto start = clock_type::now();
-    sink = work();
+    mine = work();
     const double one = seconds_since(start);
     start = clock_type::now();
-    std::thread other([&sink, &work] { sink = work(); });
-    sink = work();
+    std::thread other([&theirs, &work] { theirs = work(); });
+    mine = work();
     other.join();
     ratio.push_back(seconds_since(start) / one);
+    (void)(mine + theirs);  // read once both are done
   }
   return median(ratio);
 }
